@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.22)
+project(stereo_sad_fpga VERSION 0.1.0 LANGUAGES CXX)
+
+# SystemC 2.3.4 in Debian is built for C++17: -std=c++20 fails at link time (docs/toolchain notes).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(StereoDependencies)
+include(StereoTesting)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(common)
+add_subdirectory(golden)
+add_subdirectory(data)
+
+enable_testing()
+add_subdirectory(tests)

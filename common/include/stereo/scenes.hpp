@@ -1,0 +1,44 @@
+// Middlebury scenes: the index in ../shared/middlebury/scenes.tsv, and folders a user downloaded.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace stereo {
+
+struct Scene {
+  std::string name;            // e.g. "teddy"
+  std::string set;             // e.g. "2003-Q"
+  std::string left, right;     // absolute or caller-relative paths to the images
+  std::string gt;              // left-view ground truth ("" when none)
+  std::string gt_right;        // right-view ground truth, when published (used to derive occlusions)
+  double gt_scale = 1.0;       // ground-truth value / gt_scale = disparity in pixels
+  double max_disp_px = 0.0;    // largest true disparity, 0 when unknown
+  int num_disparities = 0;     // suggested disparity count (multiple of 16), 0 when unknown
+  std::string nonocc_mask;     // "" when none published
+  std::string all_mask;
+  std::string disc_mask;
+  std::string mask_kind;       // "2003" (nonocc/all/disc.png), "2014" (mask0nocc.png) or "" (none)
+};
+
+// Reads scenes.tsv; paths become <tsv dir>/<scene>/<file>. Throws InputError on a malformed file.
+std::vector<Scene> readSceneIndex(const std::string& tsv_path);
+
+// Recognises a downloaded Middlebury folder: 2001 (scene1.row3.col3.ppm / truedisp, or im2/im6 + disp2.pgm),
+// 2003 (im2/im6 + disp2.pgm), 2005/2006 (view1/view5 + disp1.png), 2014 (im0/im1 + disp0GT.pfm + calib.txt).
+// gt_scale: required where the layout cannot tell (2003 quarter = 4 vs full = 1; 2005/2006 third = 3, half = 2,
+// full = 1); when absent the function infers it from the image width where the published sizes allow, else throws.
+// set becomes "2001", "2003-Q", "2003-F", "2005/2006-full|half|third" or "2014" (the bare layout, e.g.
+// "2001/2003", for an unpublished width); max_disp_px and num_disparities come from the ground truth, except
+// that a calib.txt's ndisp (rounded up to a multiple of 16) gives num_disparities. Masks present are recorded.
+Scene openMiddleburyFolder(const std::string& dir, std::optional<double> gt_scale = std::nullopt);
+
+// The shared Middlebury folder: $STEREO_MIDDLEBURY_DIR if set, else <source tree>/../shared/middlebury;
+// nullopt when neither holds a scenes.tsv.
+std::optional<std::string> findSharedMiddlebury();
+
+// ndisp from a Middlebury 2014 calib.txt (tolerates stray spaces); throws InputError when absent.
+int readCalibNdisp(const std::string& calib_path);
+
+}  // namespace stereo

@@ -1,0 +1,49 @@
+#include "stereo/config.hpp"
+
+#include <string>
+
+namespace stereo {
+
+namespace {
+std::string str(int v) { return std::to_string(v); }
+}  // namespace
+
+void SadConfig::validate() const {
+  if (window < Limits::kMinWindow || window > Limits::kMaxWindow || window % 2 == 0)
+    throw ConfigError("window must be odd and in [" + str(Limits::kMinWindow) + ", " + str(Limits::kMaxWindow) +
+                      "], got " + str(window));
+  if (disparities < Limits::kMinDisparities || disparities > Limits::kMaxDisparities)
+    throw ConfigError("disparities must be in [" + str(Limits::kMinDisparities) + ", " +
+                      str(Limits::kMaxDisparities) + "], got " + str(disparities));
+}
+
+void SadConfig::validateFrame(int width, int height) const {
+  validate();
+  if (width <= 0 || height <= 0) throw ConfigError("image is empty");
+  if (width < minWidth())
+    throw ConfigError("image width " + str(width) + " is narrower than disparities + window = " + str(minWidth()));
+  if (height < minHeight())
+    throw ConfigError("image height " + str(height) + " is smaller than the window " + str(window));
+  if (width > Limits::kMaxLineWidth || height > Limits::kMaxHeight)
+    throw ConfigError("image " + str(width) + "x" + str(height) + " exceeds the design's counter range " +
+                      str(Limits::kMaxLineWidth) + "x" + str(Limits::kMaxHeight));
+}
+
+void PipelineConfig::validate() const {
+  sad.validate();
+  if (parallel_units < 1 || parallel_units > sad.disparities || sad.disparities % parallel_units != 0)
+    throw ConfigError("parallel-units must divide disparities (" + str(sad.disparities) + "), got " +
+                      str(parallel_units));
+  if (max_width < sad.minWidth() || max_width > Limits::kMaxLineWidth)
+    throw ConfigError("max-width must be in [disparities + window = " + str(sad.minWidth()) + ", " +
+                      str(Limits::kMaxLineWidth) + "], got " + str(max_width));
+}
+
+void PipelineConfig::validateFrame(int width, int height) const {
+  validate();
+  sad.validateFrame(width, height);
+  if (width > max_width)
+    throw ConfigError("image width " + str(width) + " exceeds the line buffers' maximum width " + str(max_width));
+}
+
+}  // namespace stereo

@@ -1,0 +1,105 @@
+// Golden SAD block matcher: each stage of the definition in stereo/config.hpp as its own function, written to
+// be read against that definition rather than to be fast. Knows OpenCV containers only; no SystemC, nothing
+// from rtl_model/.
+#include "golden/sad.hpp"
+
+#include <climits>
+#include <cstdlib>
+#include <string>
+
+#include "stereo/errors.hpp"
+
+namespace golden {
+
+cv::Mat1w absoluteDifference(const cv::Mat1b& left, const cv::Mat1b& right, int d) {
+  CV_Assert(left.size() == right.size() && d >= 0);
+  cv::Mat1w out(left.size(), 0);
+  for (int y = 0; y < left.rows; ++y) {
+    const uchar* l = left[y];
+    const uchar* r = right[y];
+    ushort* o = out[y];
+    for (int x = d; x < left.cols; ++x) o[x] = static_cast<ushort>(std::abs(int{l[x]} - int{r[x - d]}));
+  }
+  return out;
+}
+
+cv::Mat1i windowSum(const cv::Mat1w& cost, int window) {
+  CV_Assert(window > 0 && window % 2 == 1);
+  const int r = window / 2;
+  const int rows = cost.rows;
+  const int cols = cost.cols;
+  cv::Mat1i out(cost.size(), 0);
+  if (rows < window || cols < window) return out;
+
+  // Separable box sum. First, for each row whose window fits vertically, the sum of each column over rows
+  // [y - r, y + r]; a running sum moves it down one row at a time (add the row entering, drop the row leaving).
+  cv::Mat1i column_sum(cost.size(), 0);
+  for (int j = 0; j < window; ++j)
+    for (int x = 0; x < cols; ++x) column_sum(r, x) += cost(j, x);
+  for (int y = r + 1; y < rows - r; ++y)
+    for (int x = 0; x < cols; ++x) column_sum(y, x) = column_sum(y - 1, x) + cost(y + r, x) - cost(y - r - 1, x);
+
+  // Then the same along each row over columns [x - r, x + r].
+  for (int y = r; y < rows - r; ++y) {
+    const int* c = column_sum[y];
+    int* o = out[y];
+    int sum = 0;
+    for (int i = 0; i < window; ++i) sum += c[i];
+    o[r] = sum;
+    for (int x = r + 1; x < cols - r; ++x) {
+      sum += c[x + r] - c[x - r - 1];
+      o[x] = sum;
+    }
+  }
+  return out;
+}
+
+cv::Mat1b validRegion(cv::Size size, const stereo::SadConfig& config) {
+  const int r = config.radius();
+  cv::Mat1b valid(size, 0);
+  const int first_row = r, end_row = size.height - r;
+  const int first_col = config.firstValidColumn(), end_col = size.width - r;
+  if (first_row < end_row && first_col < end_col)
+    valid(cv::Range(first_row, end_row), cv::Range(first_col, end_col)).setTo(255);
+  return valid;
+}
+
+Winner::Winner(cv::Size size) : cost(size, INT_MAX), disparity(size, 0) {}
+
+void winnerTakeAll(const cv::Mat1i& cost, int d, Winner& winner) {
+  CV_Assert(cost.size() == winner.cost.size());
+  for (int y = 0; y < cost.rows; ++y) {
+    const int* c = cost[y];
+    int* best = winner.cost[y];
+    short* best_d = winner.disparity[y];
+    for (int x = 0; x < cost.cols; ++x) {
+      // <=: a later (larger) disparity with an equal cost wins the tie.
+      if (c[x] <= best[x]) {
+        best[x] = c[x];
+        best_d[x] = static_cast<short>(d);
+      }
+    }
+  }
+}
+
+stereo::DisparityMap computeSad(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::SadConfig& config) {
+  if (left.empty() || right.empty()) throw stereo::InputError("computeSad: an input image is empty");
+  if (left.size() != right.size())
+    throw stereo::InputError("computeSad: left image is " + std::to_string(left.cols) + "x" +
+                             std::to_string(left.rows) + " but right image is " + std::to_string(right.cols) +
+                             "x" + std::to_string(right.rows));
+  config.validateFrame(left.cols, left.rows);
+
+  Winner winner(left.size());
+  for (int d = 0; d < config.disparities; ++d)
+    winnerTakeAll(windowSum(absoluteDifference(left, right, d), config.window), d, winner);
+
+  stereo::DisparityMap map;
+  map.frac_bits = 0;
+  map.valid = validRegion(left.size(), config);
+  map.value = cv::Mat1s(left.size(), 0);
+  winner.disparity.copyTo(map.value, map.valid);
+  return map;
+}
+
+}  // namespace golden

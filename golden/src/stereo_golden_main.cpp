@@ -1,0 +1,233 @@
+// stereo_golden: runs the golden SAD model on one rectified pair, writes its disparity map as a Middlebury PFM,
+// and, given ground truth, prints Middlebury metrics (optionally beside cv::StereoBM's). Bad input of any kind
+// gives a one-line reason on stderr and exit status 2, and leaves no output file behind.
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "golden/opencv_bm.hpp"
+#include "golden/sad.hpp"
+#include "stereo/cli.hpp"
+#include "stereo/config.hpp"
+#include "stereo/errors.hpp"
+#include "stereo/ground_truth.hpp"
+#include "stereo/image_io.hpp"
+#include "stereo/metrics.hpp"
+
+namespace {
+
+constexpr const char* kTool = "stereo_golden";
+
+struct Options {
+  std::string left, right;
+  std::string gt;
+  std::optional<double> gt_scale;
+  stereo::SadConfig sad;
+  std::string out_dir = ".";
+  std::string mask;
+  std::string mask_kind;
+  bool with_opencv = false;
+  std::string json;
+};
+
+const std::map<std::string, stereo::MaskKind>& maskKinds() {
+  static const std::map<std::string, stereo::MaskKind> kinds = {
+      {"nonocc", stereo::MaskKind::kNonOccluded},
+      {"all", stereo::MaskKind::kAll},
+      {"disc", stereo::MaskKind::kDiscontinuity},
+      {"mask0nocc", stereo::MaskKind::kMask0Nocc},
+  };
+  return kinds;
+}
+
+bool endsWithPfm(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".pfm";
+}
+
+std::string sizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
+
+void requireSameSize(const cv::Mat& m, const cv::Mat& left, const std::string& what, const std::string& path) {
+  if (m.size() != left.size())
+    throw stereo::InputError(what + " '" + path + "' is " + sizeText(m) + " but the left image is " + sizeText(left));
+}
+
+// Metrics of one estimate over every ground-truth pixel and, when a mask is given, over the mask.
+struct Scores {
+  stereo::Metrics all;
+  std::optional<stereo::Metrics> masked;
+};
+
+Scores score(const stereo::DisparityMap& map, const stereo::GroundTruth& truth, const cv::Mat1b& mask) {
+  const cv::Mat1f estimate = map.toFloat();
+  Scores s;
+  s.all = stereo::evaluate(estimate, map.valid, truth);
+  if (!mask.empty()) s.masked = stereo::evaluate(estimate, map.valid, truth, mask);
+  return s;
+}
+
+nlohmann::json toJson(const stereo::Metrics& m) {
+  return {{"region_pixels", m.region_pixels}, {"evaluated_pixels", m.evaluated_pixels},
+          {"coverage", m.coverage},           {"bad05", m.bad05},
+          {"bad1", m.bad1},                   {"bad2", m.bad2},
+          {"bad4", m.bad4},                   {"avg_err", m.avg_err},
+          {"rms", m.rms}};
+}
+
+nlohmann::json toJson(const Scores& s) {
+  nlohmann::json j = {{"all", toJson(s.all)}};
+  if (s.masked) j["mask"] = toJson(*s.masked);
+  return j;
+}
+
+void printMetricsHeader() {
+  std::printf("%-26s %7s %7s %7s %7s %8s %8s %9s\n", "metrics", "bad0.5", "bad1", "bad2", "bad4", "avg_err", "rms",
+              "coverage");
+}
+
+void printMetricsRow(const std::string& label, const stereo::Metrics& m) {
+  std::printf("%-26s %6.2f%% %6.2f%% %6.2f%% %6.2f%% %8.3f %8.3f %8.2f%%\n", label.c_str(), 100.0 * m.bad05,
+              100.0 * m.bad1, 100.0 * m.bad2, 100.0 * m.bad4, m.avg_err, m.rms, 100.0 * m.coverage);
+}
+
+long long validPixels(const stereo::DisparityMap& map) { return cv::countNonZero(map.valid); }
+
+int run(const Options& opt) {
+  // Load and check every input before any work, so a bad file costs nothing and writes nothing.
+  const cv::Mat1b left = stereo::loadGray(opt.left);
+  const cv::Mat1b right = stereo::loadGray(opt.right);
+  requireSameSize(right, left, "right image", opt.right);
+  opt.sad.validateFrame(left.cols, left.rows);
+
+  std::optional<stereo::GroundTruth> truth;
+  cv::Mat1b mask;
+  if (!opt.gt.empty()) {
+    double scale = 1.0;
+    if (opt.gt_scale) {
+      scale = *opt.gt_scale;
+      if (!(scale > 0.0)) throw stereo::InputError("--gt-scale must be > 0, got " + std::to_string(scale));
+    } else if (!endsWithPfm(opt.gt)) {
+      throw stereo::InputError("ground truth '" + opt.gt +
+                               "' is not a PFM file: give its scale with --gt-scale (e.g. 4 for 2003 quarter size)");
+    }
+    truth = stereo::loadGroundTruth(opt.gt, scale);
+    requireSameSize(truth->disparity, left, "ground truth", opt.gt);
+    if (!opt.mask.empty()) {
+      mask = stereo::loadMask(opt.mask, maskKinds().at(opt.mask_kind));
+      requireSameSize(mask, left, "mask", opt.mask);
+    }
+  }
+  const golden::BmParams bm_params = golden::BmParams::fromSad(opt.sad);
+
+  stereo::OutputStage output(opt.out_dir);  // checks the folder before the long part
+
+  const auto start = std::chrono::steady_clock::now();
+  const stereo::DisparityMap golden_map = golden::computeSad(left, right, opt.sad);
+  const double golden_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::optional<golden::BmResult> bm;
+  if (opt.with_opencv) bm = golden::runStereoBM(left, right, bm_params);
+
+  std::optional<Scores> golden_scores, bm_scores;
+  if (truth) {
+    golden_scores = score(golden_map, *truth, mask);
+    if (bm) bm_scores = score(bm->map, *truth, mask);
+  }
+
+  const std::string pfm_path = (std::filesystem::path(output.dir()) / "disparity.pfm").string();
+  stereo::writeDisparityPfm(output.stage("disparity.pfm"), golden_map);
+  std::string bm_pfm_path;
+  if (bm) {
+    bm_pfm_path = (std::filesystem::path(output.dir()) / "disparity_opencv.pfm").string();
+    stereo::writeDisparityPfm(output.stage("disparity_opencv.pfm"), bm->map);
+  }
+  // OutputStage's rule: a bare file name lands in the output folder, a path is taken as given.
+  const std::string json_path = opt.json.empty() || std::filesystem::path(opt.json).has_parent_path()
+                                    ? opt.json
+                                    : (std::filesystem::path(output.dir()) / opt.json).string();
+  if (!opt.json.empty()) {
+    nlohmann::json j;
+    j["left"] = opt.left;
+    j["right"] = opt.right;
+    j["width"] = left.cols;
+    j["height"] = left.rows;
+    j["window"] = opt.sad.window;
+    j["disparities"] = opt.sad.disparities;
+    if (truth) {
+      j["gt"] = opt.gt;
+      if (!opt.mask.empty()) j["mask"] = {{"path", opt.mask}, {"kind", opt.mask_kind}};
+    }
+    j["golden"] = {{"seconds", golden_seconds}, {"valid_pixels", validPixels(golden_map)}, {"output", pfm_path}};
+    if (golden_scores) j["golden"]["metrics"] = toJson(*golden_scores);
+    if (bm) {
+      j["opencv"] = {{"params", bm_params.describe()},
+                     {"seconds", bm->seconds},
+                     {"valid_pixels", validPixels(bm->map)},
+                     {"output", bm_pfm_path}};
+      if (bm_scores) j["opencv"]["metrics"] = toJson(*bm_scores);
+    }
+    const std::string json_temp = output.stage(opt.json);
+    std::ofstream out(json_temp);
+    out << j.dump(2) << '\n';
+    out.close();
+    if (!out) throw stereo::InputError("cannot write '" + json_path + "'");
+  }
+  output.commit();
+
+  const double pixels = static_cast<double>(left.total());
+  std::printf("%s: %dx%d, window %d, disparities %d\n", kTool, left.cols, left.rows, opt.sad.window,
+              opt.sad.disparities);
+  std::printf("golden:   %lld valid pixels (%.1f%%), compute %.3f s\n", validPixels(golden_map),
+              100.0 * validPixels(golden_map) / pixels, golden_seconds);
+  if (bm)
+    std::printf("opencv:   %lld valid pixels (%.1f%%), compute %.4f s, %s\n", validPixels(bm->map),
+                100.0 * validPixels(bm->map) / pixels, bm->seconds, bm_params.describe().c_str());
+  if (golden_scores) {
+    printMetricsHeader();
+    printMetricsRow("golden, all GT pixels", golden_scores->all);
+    if (bm_scores) printMetricsRow("opencv, all GT pixels", bm_scores->all);
+    if (golden_scores->masked) {
+      printMetricsRow("golden, mask " + opt.mask_kind, *golden_scores->masked);
+      if (bm_scores) printMetricsRow("opencv, mask " + opt.mask_kind, *bm_scores->masked);
+    }
+  }
+  std::printf("wrote %s%s%s%s%s\n", pfm_path.c_str(), bm ? ", " : "", bm_pfm_path.c_str(),
+              json_path.empty() ? "" : ", ", json_path.c_str());
+  return stereo::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  CLI::App app{"Golden SAD block matching on a rectified pair; writes DIR/disparity.pfm (+inf = invalid)."};
+  app.add_option("--left", opt.left, "left image (converted to grey)")->required();
+  app.add_option("--right", opt.right, "right image (converted to grey)")->required();
+  auto* gt = app.add_option("--gt", opt.gt, "left-view ground truth (PGM/PNG with 0 = unknown, or PFM)");
+  app.add_option("--gt-scale", opt.gt_scale, "ground-truth value / scale = disparity in pixels (PFM: 1)")
+      ->needs(gt);
+  app.add_option("--window", opt.sad.window, "SAD window size (odd)")->capture_default_str();
+  app.add_option("--disparities", opt.sad.disparities, "disparities searched: 0 .. N-1")->capture_default_str();
+  app.add_option("--out-dir", opt.out_dir, "output folder (created when missing)")->capture_default_str();
+  auto* mask = app.add_option("--mask", opt.mask, "evaluation mask (metrics also over the mask)")->needs(gt);
+  auto* kind = app.add_option("--mask-kind", opt.mask_kind, "how to read --mask")
+                   ->check(CLI::IsMember({"nonocc", "all", "disc", "mask0nocc"}))
+                   ->needs(mask);
+  mask->needs(kind);
+  app.add_flag("--with-opencv", opt.with_opencv,
+               "also run cv::StereoBM (window raised to 5, disparities rounded up to 16) and write "
+               "DIR/disparity_opencv.pfm");
+  app.add_option("--json", opt.json, "write the numbers as JSON (a bare file name goes into --out-dir)");
+  return stereo::runTool(kTool, app, argc, argv, [&] { return run(opt); });
+}

@@ -1,0 +1,9 @@
+# Labels: unit (no simulation), sim (SystemC simulation), middlebury (reads ../shared/middlebury; skips
+# cleanly when absent), slow (long simulations).
+# sc_main for test executables that link SystemC (which owns main()).
+add_library(stereo_sc_gtest_main OBJECT support/sc_gtest_main.cpp)
+target_link_libraries(stereo_sc_gtest_main PUBLIC GTest::gtest stereo_systemc)
+
+add_subdirectory(eval)
+add_subdirectory(golden)
+add_subdirectory(data)

@@ -1,0 +1,236 @@
+// Tests of the stereo_golden command-line tool, run as a separate process on small generated images: its PFM
+// equals the library's result at every pixel, its metrics and JSON are right on a pair with a known answer, and
+// every bad input gives exit status 2, one line on stderr and no output file.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "golden/sad.hpp"
+#include "stereo/pfm.hpp"
+#include "test_images.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+long long countLines(const std::string& text) {
+  long long lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines;
+}
+
+// A fresh folder per test holding a 97x41 pair whose right view is the left view moved 5 pixels, a ground truth
+// of 5 everywhere, and a pair of the wrong size; removed afterwards.
+class GoldenCli : public ::testing::Test {
+ protected:
+  static constexpr int kShift = 5;
+
+  void SetUp() override {
+    const char* bin_dir = std::getenv("STEREO_BIN_DIR");
+    ASSERT_NE(bin_dir, nullptr) << "STEREO_BIN_DIR is not set (stereo_add_gtest sets it)";
+    binary_ = fs::path(bin_dir) / "stereo_golden";
+    ASSERT_TRUE(fs::exists(binary_)) << binary_;
+
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("stereo_golden_cli_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+
+    const auto pair = golden_test::shiftedPair({97, 41}, kShift, 21);
+    left_ = (dir_ / "left.png").string();
+    right_ = (dir_ / "right.png").string();
+    ASSERT_TRUE(cv::imwrite(left_, pair.left));
+    ASSERT_TRUE(cv::imwrite(right_, pair.right));
+    small_ = (dir_ / "small.png").string();
+    ASSERT_TRUE(cv::imwrite(small_, golden_test::randomImage({96, 41}, 3)));
+    gt_pfm_ = (dir_ / "gt.pfm").string();
+    stereo::writePfm(gt_pfm_, cv::Mat1f(41, 97, static_cast<float>(kShift)));
+    gt_png_ = (dir_ / "gt.png").string();
+    ASSERT_TRUE(cv::imwrite(gt_png_, cv::Mat1b(41, 97, static_cast<uchar>(4 * kShift))));
+    out_ = dir_ / "out";
+  }
+
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  ToolRun run(const std::vector<std::string>& args) const {
+    std::string command = shellQuote(binary_.string());
+    for (const std::string& a : args) command += " " + shellQuote(a);
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    command += " >" + shellQuote(out.string()) + " 2>" + shellQuote(err.string());
+    ToolRun r;
+    const int raw = std::system(command.c_str());
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = readText(out);
+    r.err = readText(err);
+    return r;
+  }
+
+  std::vector<std::string> basic() const {
+    return {"--left", left_, "--right", right_, "--window", "5", "--disparities", "16", "--out-dir", out_.string()};
+  }
+
+  // Exit 2, exactly one non-empty line on stderr, and nothing written to the output folder.
+  void expectRejected(const std::vector<std::string>& args, const std::string& why) const {
+    const ToolRun r = run(args);
+    EXPECT_EQ(r.status, 2) << why << "\nstderr: " << r.err;
+    EXPECT_EQ(countLines(r.err), 1) << why << "\nstderr: " << r.err;
+    EXPECT_GT(r.err.size(), 1u) << why;
+    EXPECT_FALSE(fs::exists(out_ / "disparity.pfm")) << why;
+    if (fs::is_directory(out_)) {
+      EXPECT_TRUE(fs::is_empty(out_)) << why << ": partial files left";
+    }
+  }
+
+  fs::path binary_, dir_, out_;
+  std::string left_, right_, small_, gt_pfm_, gt_png_;
+};
+
+TEST_F(GoldenCli, PfmEqualsTheLibraryAtEveryPixel) {
+  const ToolRun r = run(basic());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_FALSE(r.out.empty());
+
+  const cv::Mat1b left = cv::imread(left_, cv::IMREAD_GRAYSCALE), right = cv::imread(right_, cv::IMREAD_GRAYSCALE);
+  const cv::Mat1f want = golden::computeSad(left, right, {5, 16}).toFloat();
+  const cv::Mat1f got = stereo::readPfm((out_ / "disparity.pfm").string());
+  ASSERT_EQ(got.size(), want.size());
+  long long finite = 0;
+  for (int y = 0; y < want.rows; ++y)
+    for (int x = 0; x < want.cols; ++x) {
+      if (std::isinf(want(y, x))) {
+        ASSERT_TRUE(std::isinf(got(y, x)) && got(y, x) > 0) << "x=" << x << " y=" << y << " got " << got(y, x);
+      } else {
+        ASSERT_EQ(got(y, x), want(y, x)) << "x=" << x << " y=" << y;
+        ++finite;
+      }
+    }
+  EXPECT_EQ(finite, (41 - 4) * (97 - 2 - (15 + 2)));
+  // Only the committed file remains: no staging leftovers.
+  EXPECT_EQ(std::distance(fs::directory_iterator(out_), fs::directory_iterator()), 1);
+}
+
+TEST_F(GoldenCli, MetricsAndJsonOnAKnownShift) {
+  std::vector<std::string> args = basic();
+  args.insert(args.end(), {"--gt", gt_pfm_, "--with-opencv", "--json", "result.json"});
+  const ToolRun r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("bad1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("opencv"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out_ / "disparity_opencv.pfm"));
+
+  const nlohmann::json j = nlohmann::json::parse(readText(out_ / "result.json"));
+  const auto& golden_all = j.at("golden").at("metrics").at("all");
+  const long long valid = (41 - 4) * (97 - 2 - (15 + 2));
+  EXPECT_EQ(golden_all.at("region_pixels").get<long long>(), 97 * 41);
+  EXPECT_EQ(golden_all.at("evaluated_pixels").get<long long>(), valid);
+  EXPECT_DOUBLE_EQ(golden_all.at("coverage").get<double>(), static_cast<double>(valid) / (97 * 41));
+  EXPECT_EQ(golden_all.at("bad05").get<double>(), 0.0);
+  EXPECT_EQ(golden_all.at("avg_err").get<double>(), 0.0);
+  EXPECT_EQ(j.at("window").get<int>(), 5);
+  EXPECT_EQ(j.at("disparities").get<int>(), 16);
+  const auto& bm_all = j.at("opencv").at("metrics").at("all");
+  EXPECT_GT(bm_all.at("evaluated_pixels").get<long long>(), 0);
+  EXPECT_EQ(bm_all.at("bad1").get<double>(), 0.0);  // StereoBM is within 1 px of a plain shift
+}
+
+TEST_F(GoldenCli, MaskAddsMaskedMetrics) {
+  // A mask selecting the left half of the image.
+  cv::Mat1b mask(41, 97, static_cast<uchar>(0));
+  mask.colRange(0, 48).setTo(255);
+  const std::string mask_path = (dir_ / "nonocc.png").string();
+  ASSERT_TRUE(cv::imwrite(mask_path, mask));
+  const std::string json_path = (out_ / "m.json").string();
+  std::vector<std::string> args = basic();
+  args.insert(args.end(),
+              {"--gt", gt_png_, "--gt-scale", "4", "--mask", mask_path, "--mask-kind", "nonocc", "--json", json_path});
+  const ToolRun r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(readText(json_path));
+  const auto& masked = j.at("golden").at("metrics").at("mask");
+  EXPECT_EQ(masked.at("region_pixels").get<long long>(), 48 * 41);
+  EXPECT_EQ(masked.at("evaluated_pixels").get<long long>(), (48 - 17) * (41 - 4));
+  EXPECT_EQ(masked.at("bad05").get<double>(), 0.0);
+}
+
+TEST_F(GoldenCli, BadInputsExitTwoWithOneLineAndNoOutput) {
+  const std::string missing = (dir_ / "missing.png").string();
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = basic();
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  auto replacing = [&](const std::string& flag, const std::string& value) {
+    std::vector<std::string> args = basic();
+    for (size_t i = 0; i + 1 < args.size(); ++i)
+      if (args[i] == flag) args[i + 1] = value;
+    return args;
+  };
+  expectRejected(replacing("--left", missing), "missing left file");
+  expectRejected(replacing("--right", missing), "missing right file");
+  expectRejected(with({"--frobnicate"}), "unknown flag");
+  expectRejected(replacing("--window", "4"), "even window");
+  expectRejected(replacing("--window", "nine"), "non-numeric window");
+  expectRejected(replacing("--disparities", "0"), "no disparities");
+  expectRejected(replacing("--disparities", "93"), "image narrower than disparities + window");
+  expectRejected(replacing("--right", small_), "mismatched sizes");
+  expectRejected(with({"--gt", missing}), "missing ground truth");
+  expectRejected(with({"--gt", gt_png_}), "8-bit ground truth without --gt-scale");
+  expectRejected(with({"--gt", gt_png_, "--gt-scale", "0"}), "zero ground-truth scale");
+  expectRejected(with({"--gt-scale", "4"}), "--gt-scale without --gt");
+  expectRejected(with({"--gt", gt_pfm_, "--mask", small_, "--mask-kind", "nonocc"}), "mask of the wrong size");
+  expectRejected(with({"--gt", gt_pfm_, "--mask", small_}), "mask without --mask-kind");
+  expectRejected(with({"--gt", gt_pfm_, "--mask", small_, "--mask-kind", "sideways"}), "unknown mask kind");
+  expectRejected({"--left", left_}, "no right image");
+
+  // Out dir below a regular file cannot be created (a chmod-ed folder would not stop root).
+  const fs::path blocker = dir_ / "a_file";
+  std::ofstream(blocker) << "x";
+  const ToolRun r = run(replacing("--out-dir", (blocker / "sub").string()));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(countLines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(blocker / "sub" / "disparity.pfm"));
+}
+
+TEST_F(GoldenCli, GtScaleHintNamesTheFlag) {
+  std::vector<std::string> args = basic();
+  args.insert(args.end(), {"--gt", gt_png_});
+  const ToolRun r = run(args);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--gt-scale"), std::string::npos) << r.err;
+}
+
+}  // namespace

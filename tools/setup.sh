@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what is missing (Debian 12 packages, as root or through sudo), then configures and builds the project
+# in build/ (Release). Sourced by tools/run.sh and tools/test.sh; safe to run again.
+set -euo pipefail
+
+STEREO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+STEREO_BUILD="${STEREO_BUILD:-$STEREO_ROOT/build}"
+packages=(build-essential cmake pkg-config libsystemc-dev libopencv-dev nlohmann-json3-dev libcli11-dev
+          libgtest-dev libgmock-dev libbenchmark-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  as_root=()
+  [[ $(id -u) -eq 0 ]] || as_root=(sudo)
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+cmake -S "$STEREO_ROOT" -B "$STEREO_BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$STEREO_BUILD" -j "$(nproc)"
