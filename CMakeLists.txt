@@ -19,6 +19,8 @@ add_compile_options(-Wall -Wextra)
 
 add_subdirectory(common)
 add_subdirectory(golden)
+add_subdirectory(rtl_model)
+add_subdirectory(testbench)
 add_subdirectory(data)
 
 enable_testing()

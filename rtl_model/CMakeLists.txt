@@ -1,0 +1,15 @@
+# The SystemC model of the FPGA pipeline: SystemC, the standard library and stereo_config only (no OpenCV).
+add_library(stereo_rtl STATIC
+  stream.cpp
+  m4k_ram.cpp
+  line_buffer.cpp
+  window_registers.cpp
+  sad_unit.cpp
+  sad_array.cpp
+  wta_tree.cpp
+  frame_controller.cpp
+  disparity_output.cpp
+  stereo_top.cpp
+  timing.cpp)
+target_include_directories(stereo_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stereo_rtl PUBLIC stereo_config stereo_systemc)

@@ -1,0 +1,64 @@
+#include "disparity_output.hpp"
+
+namespace rtl {
+
+DisparityOutput::DisparityOutput(sc_core::sc_module_name name, int fifo_depth)
+    : sc_module(name), fifo_(static_cast<std::size_t>(fifo_depth)) {
+  SC_HAS_PROCESS(DisparityOutput);
+  SC_METHOD(tick);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+void DisparityOutput::trace(sc_core::sc_trace_file* tf) const {
+  sc_core::sc_trace(tf, count_, std::string(name()) + ".fifo_count");
+}
+
+void DisparityOutput::drive() {
+  if (count_ == 0) {
+    disp_valid.write(false);
+    return;
+  }
+  const Pixel& p = fifo_[static_cast<std::size_t>(head_)];
+  disp_valid.write(true);
+  disp_data.write(p.data);
+  disp_invalid.write(p.invalid);
+  disp_sop.write(p.sop);
+  disp_eop.write(p.eop);
+}
+
+void DisparityOutput::tick() {
+  if (reset.read()) {
+    head_ = count_ = 0;
+    overflow_ = false;
+    credit_return.write(false);
+    overflow.write(false);
+    drive();
+    return;
+  }
+  const int depth = static_cast<int>(fifo_.size());
+  // The beat on the port moved if the sink was ready at this edge.
+  const bool popped = disp_valid.read() && disp_ready.read();
+  if (popped) {
+    head_ = head_ + 1 == depth ? 0 : head_ + 1;
+    --count_;
+  }
+  credit_return.write(popped);
+  const WinnerBeat& w = winner.read();
+  if (w.slot.emit) {
+    if (count_ == depth) {
+      overflow_ = true;
+    } else {
+      Pixel& p = fifo_[static_cast<std::size_t>((head_ + count_) % depth)];
+      p.invalid = w.slot.out_invalid || !w.slot.emit_from_work;
+      p.data = p.invalid ? 0 : w.disparity;
+      p.sop = w.slot.out_sop;
+      p.eop = w.slot.out_eop;
+      ++count_;
+    }
+  }
+  overflow.write(overflow_);
+  drive();
+}
+
+}  // namespace rtl

@@ -1,0 +1,61 @@
+// DisparityOutput: the output stage. Slots that carry an output pixel push it into a small FIFO (registers on
+// the FPGA); the FIFO's head drives the Avalon-ST disparity port, and each beat the sink takes returns one credit
+// to the FrameController, which never has more output pixels in flight than the FIFO holds — so the datapath
+// never stalls and the sink's back-pressure reaches the inputs through the controller.
+//
+// Ports: winner (from WtaTree), disp_{data,invalid,valid,ready,sop,eop}, credit_return (to FrameController),
+// overflow (to FrameController's status).
+// Latency: 1 cycle (a pushed pixel is on the port at the next edge when the FIFO was empty).
+// Cost: fifoDepth() x (disparityBits + 3) register bits, the FIFO pointers.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <systemc>
+
+#include "stereo/config.hpp"
+#include "stream.hpp"
+
+namespace rtl {
+
+class DisparityOutput : public sc_core::sc_module {
+ public:
+  static constexpr int kLatency = 1;
+
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<bool> reset{"reset"};
+  sc_core::sc_in<WinnerBeat> winner{"winner"};
+  sc_core::sc_out<std::uint16_t> disp_data{"disp_data"};
+  sc_core::sc_out<bool> disp_invalid{"disp_invalid"};
+  sc_core::sc_out<bool> disp_valid{"disp_valid"};
+  sc_core::sc_in<bool> disp_ready{"disp_ready"};
+  sc_core::sc_out<bool> disp_sop{"disp_sop"};
+  sc_core::sc_out<bool> disp_eop{"disp_eop"};
+  sc_core::sc_out<bool> credit_return{"credit_return"};
+  sc_core::sc_out<bool> overflow{"overflow"};  // sticky: a push found the FIFO full (never expected)
+
+  DisparityOutput(sc_core::sc_module_name name, int fifo_depth);
+
+  int fifoDepth() const { return static_cast<int>(fifo_.size()); }
+  int occupancy() const { return count_; }
+  bool overflowed() const { return overflow_; }
+  void trace(sc_core::sc_trace_file* tf) const;
+
+ private:
+  struct Pixel {
+    std::uint16_t data = 0;
+    bool invalid = true;
+    bool sop = false;
+    bool eop = false;
+  };
+  void tick();
+  void drive();
+
+  std::vector<Pixel> fifo_;
+  int head_ = 0;
+  int count_ = 0;
+  bool overflow_ = false;  // a credit bug: reported by the top as a protocol error
+};
+
+}  // namespace rtl

@@ -1,0 +1,171 @@
+#include "frame_controller.hpp"
+
+namespace rtl {
+
+FrameController::FrameController(sc_core::sc_module_name name, const stereo::PipelineConfig& config,
+                                 int output_fifo_depth)
+    : sc_module(name),
+      config_(config),
+      sweeps_(config.sweeps()),
+      radius_(config.sad.radius()),
+      output_fifo_depth_(output_fifo_depth) {
+  SC_HAS_PROCESS(FrameController);
+  SC_METHOD(tick);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+void FrameController::trace(sc_core::sc_trace_file* tf) const {
+  const std::string p = name();
+  sc_core::sc_trace(tf, trace_state_, p + ".state");
+  sc_core::sc_trace(tf, x_, p + ".column");
+  sc_core::sc_trace(tf, y_, p + ".row");
+  sc_core::sc_trace(tf, next_group_, p + ".group");
+  sc_core::sc_trace(tf, flush_remaining_, p + ".flush_remaining");
+  sc_core::sc_trace(tf, in_flight_, p + ".in_flight");
+}
+
+void FrameController::clear() {
+  left_fifo_ = Fifo{};
+  right_fifo_ = Fifo{};
+  state_ = ControllerState::kIdle;
+  width_ = height_ = x_ = y_ = 0;
+  pixel_active_ = false;
+  next_group_ = 0;
+  pixel_ends_frame_ = false;
+  pixel_flush_ = 0;
+  flush_remaining_ = 0;
+  in_flight_ = 0;
+}
+
+void FrameController::raise(ProtocolError e) {
+  if (!error_) code_ = e;
+  error_ = true;
+}
+
+FrameController::Tag FrameController::tagOf(int x, int y) const {
+  Tag t;
+  const long long k = static_cast<long long>(y) * width_ + x;
+  const long long lag = static_cast<long long>(radius_) * width_ + radius_;
+  t.emit = k >= lag;
+  t.sop = k == lag;
+  t.invalid = !(y >= 2 * radius_ && x >= config_.sad.disparities - 1 + 2 * radius_);
+  return t;
+}
+
+bool FrameController::admitPair() {
+  const Beat l = left_fifo_.front();
+  const Beat r = right_fifo_.front();
+  left_fifo_.pop();
+  right_fifo_.pop();
+  if (state_ == ControllerState::kIdle) {
+    if (!(l.sop && r.sop)) {
+      raise(ProtocolError::kMissingStartOfPacket);
+      return false;
+    }
+    if (l.width < config_.sad.minWidth() || l.width > config_.max_width || l.height < config_.sad.minHeight() ||
+        l.height > stereo::Limits::kMaxHeight) {
+      raise(ProtocolError::kUnsupportedFrameSize);
+      return false;
+    }
+    state_ = ControllerState::kRun;
+    width_ = l.width;
+    height_ = l.height;
+    x_ = y_ = 0;
+  } else if (l.sop || r.sop) {
+    raise(ProtocolError::kUnexpectedStartOfPacket);
+  }
+  const bool last = x_ == width_ - 1 && y_ == height_ - 1;
+  if (l.eop != last || r.eop != last) raise(ProtocolError::kEndOfPacketMismatch);
+
+  pixel_slot_ = Slot{};
+  pixel_slot_.work = true;
+  pixel_slot_.new_column = true;
+  pixel_slot_.left_px = l.px;
+  pixel_slot_.right_px = r.px;
+  pixel_slot_.column = static_cast<std::uint16_t>(x_);
+  pixel_tag_ = tagOf(x_, y_);
+  pixel_ends_frame_ = last;
+  pixel_flush_ = radius_ * width_ + radius_;
+  pixel_active_ = true;
+  next_group_ = 0;
+  if (last) {
+    state_ = ControllerState::kIdle;
+  } else if (++x_ == width_) {
+    x_ = 0;
+    ++y_;
+  }
+  return true;
+}
+
+void FrameController::tick() {
+  if (reset.read()) {
+    clear();
+    error_ = false;
+    code_ = ProtocolError::kNone;
+    left_ready.write(false);
+    right_ready.write(false);
+    slot.write(Slot{});
+    status_error.write(false);
+    status_code.write(0);
+    return;
+  }
+  if (credit_return.read()) --in_flight_;
+  if (output_overflow.read()) raise(ProtocolError::kOutputOverflow);
+
+  // The next (pixel, group) to process, if any: the current pixel's next group, else a new pair.
+  bool have_work = pixel_active_ && next_group_ < sweeps_;
+  if (!have_work && left_fifo_.count > 0 && right_fifo_.count > 0) have_work = admitPair();
+  const bool last_group = have_work && next_group_ == sweeps_ - 1;
+  const bool work_emits = last_group && pixel_tag_.emit;
+  const bool credit = in_flight_ < output_fifo_depth_;
+
+  Slot s;
+  bool issue_work = false;
+  Tag tag;
+  if (flush_remaining_ > 0) {
+    // Border pixels of the previous frame go first; they ride on slots that emit nothing.
+    issue_work = have_work && !work_emits;
+    if (credit) {
+      tag.emit = true;
+      tag.invalid = true;
+      tag.eop = flush_remaining_ == 1;
+      --flush_remaining_;
+    }
+  } else if (have_work && (!work_emits || credit)) {
+    issue_work = true;
+    if (work_emits) tag = pixel_tag_;
+  }
+  if (issue_work) {
+    s = pixel_slot_;
+    s.new_column = next_group_ == 0;
+    s.group = static_cast<std::uint16_t>(next_group_);
+    s.emit_from_work = work_emits && tag.emit;
+    if (++next_group_ == sweeps_) {
+      pixel_active_ = false;
+      if (pixel_ends_frame_) flush_remaining_ = pixel_flush_;
+    }
+  }
+  if (tag.emit) {
+    s.emit = true;
+    s.out_invalid = tag.invalid;
+    s.out_sop = tag.sop;
+    s.out_eop = tag.eop;
+    ++in_flight_;
+  }
+  slot.write(s);
+
+  // Inputs land in the FIFOs after this edge's decision (one register stage).
+  if (left_valid.read() && left_ready.read())
+    left_fifo_.push(Beat{left_data.read(), left_sop.read(), left_eop.read(), cfg_width.read(), cfg_height.read()});
+  if (right_valid.read() && right_ready.read())
+    right_fifo_.push(Beat{right_data.read(), right_sop.read(), right_eop.read(), 0, 0});
+  left_ready.write(left_fifo_.count < kInputFifoDepth);
+  right_ready.write(right_fifo_.count < kInputFifoDepth);
+
+  trace_state_ = static_cast<int>(state_);
+  status_error.write(error_);
+  status_code.write(static_cast<std::uint8_t>(code_));
+}
+
+}  // namespace rtl

@@ -1,0 +1,135 @@
+// FrameController: the pipeline's FSM. It takes pixel pairs from the two input streams, counts rows and
+// columns, generates each output pixel's validity, start and end of frame, and issues one slot per cycle to the
+// datapath: a (pixel, disparity group) to process and, independently, at most one output pixel to emit.
+//
+// - Inputs: each stream lands in a 2-entry FIFO with a registered ready; a pair is taken when both hold a beat.
+// - Sweeps: each pixel takes D / P slots (groups 0 .. D/P - 1); the input is back-pressured meanwhile.
+// - Output order: pixel k of a W x H frame completes output pixel k - (rW + r) (r = w / 2): the window centred
+//   r rows and r columns back. The first rW + r pixels of a frame complete none; after its last pixel the
+//   controller flushes rW + r border pixels (all invalid), riding on the next frame's slots that emit nothing
+//   (frame n + 1 enters while frame n's last rows leave), or on slots of their own.
+// - Validity: output (xc, yc) is valid iff rows r <= yc < H - r and columns D - 1 + r <= xc < W - r, i.e. iff the
+//   completing input pixel has y >= 2r and x >= D - 1 + 2r.
+// - Credits: at most fifoDepth output pixels are in flight between here and the sink.
+// - Protocol checks: a frame must start with startofpacket on both inputs, end with endofpacket on both at pixel
+//   W x H, and have a supported size; a violation raises status_error (sticky) with the first error's code.
+//   Pixels before a valid startofpacket are dropped.
+//
+// Ports: left_*/right_* (Avalon-ST in), cfg_width/cfg_height (sampled with the left startofpacket beat),
+// slot (to the datapath), credit_return (from DisparityOutput), status_error, status_code.
+// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs of 10 + 26 bits, 13-bit column
+// and row counters, the flush counter, a credit counter, the sweep counter, a few comparators.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <systemc>
+
+#include "stereo/config.hpp"
+#include "stream.hpp"
+
+namespace rtl {
+
+enum class ControllerState : int { kIdle = 0, kRun = 1 };
+
+enum class ProtocolError : std::uint8_t {
+  kNone = 0,
+  kMissingStartOfPacket = 1,  // a pixel arrived outside a frame
+  kUnexpectedStartOfPacket = 2,
+  kEndOfPacketMismatch = 3,   // endofpacket missing at pixel W x H, or present elsewhere
+  kUnsupportedFrameSize = 4,  // cfg_width/cfg_height outside what the elaborated design accepts
+  kOutputOverflow = 5,        // output FIFO overflow (a design bug; never expected)
+};
+
+class FrameController : public sc_core::sc_module {
+ public:
+  static constexpr int kLatency = 2;
+  static constexpr int kInputFifoDepth = 2;
+
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<bool> reset{"reset"};
+  sc_core::sc_in<std::uint8_t> left_data{"left_data"};
+  sc_core::sc_in<bool> left_valid{"left_valid"};
+  sc_core::sc_out<bool> left_ready{"left_ready"};
+  sc_core::sc_in<bool> left_sop{"left_sop"};
+  sc_core::sc_in<bool> left_eop{"left_eop"};
+  sc_core::sc_in<std::uint8_t> right_data{"right_data"};
+  sc_core::sc_in<bool> right_valid{"right_valid"};
+  sc_core::sc_out<bool> right_ready{"right_ready"};
+  sc_core::sc_in<bool> right_sop{"right_sop"};
+  sc_core::sc_in<bool> right_eop{"right_eop"};
+  sc_core::sc_in<std::uint16_t> cfg_width{"cfg_width"};
+  sc_core::sc_in<std::uint16_t> cfg_height{"cfg_height"};
+  sc_core::sc_out<Slot> slot{"slot"};
+  sc_core::sc_in<bool> credit_return{"credit_return"};
+  sc_core::sc_in<bool> output_overflow{"output_overflow"};
+  sc_core::sc_out<bool> status_error{"status_error"};
+  sc_core::sc_out<std::uint8_t> status_code{"status_code"};
+
+  FrameController(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int output_fifo_depth);
+
+  void trace(sc_core::sc_trace_file* tf) const;
+
+ private:
+  struct Beat {
+    std::uint8_t px = 0;
+    bool sop = false;
+    bool eop = false;
+    std::uint16_t width = 0;
+    std::uint16_t height = 0;
+  };
+  struct Fifo {
+    std::array<Beat, kInputFifoDepth> entry{};
+    int head = 0;
+    int count = 0;
+    void push(const Beat& b) {
+      entry[static_cast<std::size_t>((head + count) % kInputFifoDepth)] = b;
+      ++count;
+    }
+    const Beat& front() const { return entry[static_cast<std::size_t>(head)]; }
+    void pop() {
+      head = (head + 1) % kInputFifoDepth;
+      --count;
+    }
+  };
+  // The output pixel (if any) a slot carries.
+  struct Tag {
+    bool emit = false;
+    bool invalid = true;
+    bool sop = false;
+    bool eop = false;
+  };
+
+  void tick();
+  void clear();
+  void raise(ProtocolError e);
+  // Takes the pair at the FIFO heads into the frame: returns false when it was dropped (outside a frame).
+  bool admitPair();
+  Tag tagOf(int x, int y) const;
+
+  const stereo::PipelineConfig config_;
+  const int sweeps_;
+  const int radius_;
+  const int output_fifo_depth_;
+  Fifo left_fifo_, right_fifo_;
+  ControllerState state_ = ControllerState::kIdle;
+  // Frame being received.
+  int width_ = 0, height_ = 0;
+  int x_ = 0, y_ = 0;  // position of the next pixel
+  // Pixel being swept.
+  bool pixel_active_ = false;
+  int next_group_ = 0;
+  Slot pixel_slot_;     // its slot (group 0 form)
+  Tag pixel_tag_;       // the output it completes, emitted with its last group
+  bool pixel_ends_frame_ = false;
+  int pixel_flush_ = 0; // border pixels its frame leaves to flush
+  // Output bookkeeping.
+  int flush_remaining_ = 0;
+  int in_flight_ = 0;
+  bool error_ = false;
+  ProtocolError code_ = ProtocolError::kNone;
+  int trace_state_ = 0;
+};
+
+}  // namespace rtl

@@ -1,0 +1,53 @@
+// LineBuffer: the window - 1 previous lines of one image, held in M4K block RAM.
+//
+// On the FPGA: one logical RAM of max_width words x (window - 1) pixels. At column x it reads the word holding
+// rows y - w + 1 .. y - 1, appends the arriving pixel to form the image column, and writes the word back shifted
+// by one row (oldest row dropped) to the same address, which the next row reads W cycles later. Read and write
+// ports work on different addresses in any cycle (x and x - 1), so read-during-write never arises.
+//
+// Ports: slot_in (the controller's slot: pixel, column address), column_out (the w-pixel column with the slot).
+// Latency: 2 cycles (address/pixel register, then the registered M4K read feeding the column register). A slot
+// without a new pixel passes through with the previous column held.
+// Cost: max_width x (w - 1) x 8 bits of block RAM (see footprint()), 8 x w column register bits, a 2-deep slot
+// pipeline.
+#pragma once
+
+#include <systemc>
+
+#include "m4k_ram.hpp"
+#include "stereo/config.hpp"
+#include "stream.hpp"
+
+namespace rtl {
+
+enum class Image { kLeft, kRight };
+
+class LineBuffer : public sc_core::sc_module {
+ public:
+  static constexpr int kLatency = 2;
+
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<bool> reset{"reset"};
+  sc_core::sc_in<Slot> slot_in{"slot_in"};
+  sc_core::sc_out<ColumnBeat> column_out{"column_out"};
+
+  LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfig& config, Image image);
+
+  MemoryFootprint footprint() const;
+  void trace(sc_core::sc_trace_file* tf) const;
+
+ private:
+  void tick();
+
+  const int window_;
+  const Image image_;
+  M4kRam ram_;
+  // Stage-1 registers: the slot and its pixel, waiting for the RAM word.
+  Slot stage1_slot_;
+  std::uint8_t stage1_px_ = 0;
+  ColumnBeat column_;  // stage-2 register (drives column_out)
+  int trace_read_address_ = 0;
+  int trace_write_address_ = 0;
+};
+
+}  // namespace rtl

@@ -1,0 +1,91 @@
+// StereoTop: the whole SAD pipeline as it would sit on the Cyclone II, wired from its blocks:
+//
+//   left/right Avalon-ST -> FrameController -slot-> LineBuffer (left)  -column-> SadArray -costs-> WtaTree
+//                                                 \-> LineBuffer (right) -column-/                     |
+//   disparity Avalon-ST <- DisparityOutput <-winner------------------------------------------------------/
+//                              \-credit_return-> FrameController
+//
+// Structural parameters (window, disparities, parallel units, maximum line width) come from one validated
+// stereo::PipelineConfig, fixed at elaboration. Timing formulas: timing.hpp; block latencies in each header.
+#pragma once
+
+#include <cstdint>
+
+#include <systemc>
+
+#include "disparity_output.hpp"
+#include "frame_controller.hpp"
+#include "line_buffer.hpp"
+#include "m4k_ram.hpp"
+#include "sad_array.hpp"
+#include "stereo/config.hpp"
+#include "stream.hpp"
+#include "wta_tree.hpp"
+
+namespace rtl {
+
+// Storage the elaborated design occupies.
+struct Footprint {
+  MemoryFootprint line_buffers;  // block RAM
+  long long register_bits = 0;   // window registers, SAD unit state, tree and FIFO registers
+  int sad_units = 0;
+  int comparator_nodes = 0;
+};
+
+class StereoTop : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<bool> reset{"reset"};
+  sc_core::sc_in<std::uint8_t> left_data{"left_data"};
+  sc_core::sc_in<bool> left_valid{"left_valid"};
+  sc_core::sc_out<bool> left_ready{"left_ready"};
+  sc_core::sc_in<bool> left_sop{"left_sop"};
+  sc_core::sc_in<bool> left_eop{"left_eop"};
+  sc_core::sc_in<std::uint8_t> right_data{"right_data"};
+  sc_core::sc_in<bool> right_valid{"right_valid"};
+  sc_core::sc_out<bool> right_ready{"right_ready"};
+  sc_core::sc_in<bool> right_sop{"right_sop"};
+  sc_core::sc_in<bool> right_eop{"right_eop"};
+  sc_core::sc_in<std::uint16_t> cfg_width{"cfg_width"};
+  sc_core::sc_in<std::uint16_t> cfg_height{"cfg_height"};
+  sc_core::sc_out<std::uint16_t> disp_data{"disp_data"};
+  sc_core::sc_out<bool> disp_invalid{"disp_invalid"};
+  sc_core::sc_out<bool> disp_valid{"disp_valid"};
+  sc_core::sc_in<bool> disp_ready{"disp_ready"};
+  sc_core::sc_out<bool> disp_sop{"disp_sop"};
+  sc_core::sc_out<bool> disp_eop{"disp_eop"};
+  sc_core::sc_out<bool> status_error{"status_error"};
+  sc_core::sc_out<std::uint8_t> status_code{"status_code"};
+
+  // Validates config (stereo::ConfigError) before anything is built.
+  StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+
+  const stereo::PipelineConfig& config() const { return config_; }
+  Footprint footprint() const;
+  // Adds the ports, the internal buses and each block's key registers to a trace file.
+  void trace(sc_core::sc_trace_file* tf) const;
+
+ private:
+  static const stereo::PipelineConfig& validated(const stereo::PipelineConfig& config);
+
+  stereo::PipelineConfig config_;
+
+ public:
+  FrameController controller;
+  LineBuffer left_lines;
+  LineBuffer right_lines;
+  SadArray sad_array;
+  WtaTree wta;
+  DisparityOutput output;
+
+ private:
+  sc_core::sc_signal<Slot> slot_{"slot"};
+  sc_core::sc_signal<ColumnBeat> left_column_{"left_column"};
+  sc_core::sc_signal<ColumnBeat> right_column_{"right_column"};
+  sc_core::sc_signal<CostBeat> costs_{"costs"};
+  sc_core::sc_signal<WinnerBeat> winner_{"winner"};
+  sc_core::sc_signal<bool> credit_return_{"credit_return"};
+  sc_core::sc_signal<bool> output_overflow_{"output_overflow"};
+};
+
+}  // namespace rtl

@@ -1,0 +1,41 @@
+#include "stream.hpp"
+
+namespace rtl {
+
+bool Slot::operator==(const Slot& o) const {
+  return work == o.work && new_column == o.new_column && left_px == o.left_px && right_px == o.right_px &&
+         column == o.column && group == o.group && emit == o.emit && emit_from_work == o.emit_from_work &&
+         out_invalid == o.out_invalid && out_sop == o.out_sop && out_eop == o.out_eop;
+}
+
+std::ostream& operator<<(std::ostream& os, const Slot& s) {
+  return os << "{work=" << s.work << " new=" << s.new_column << " x=" << s.column << " g=" << s.group
+            << " emit=" << s.emit << " inv=" << s.out_invalid << "}";
+}
+std::ostream& operator<<(std::ostream& os, const ColumnBeat& b) { return os << b.slot; }
+std::ostream& operator<<(std::ostream& os, const CostBeat& b) { return os << b.slot << " costs=" << b.cost.size(); }
+std::ostream& operator<<(std::ostream& os, const WinnerBeat& b) {
+  return os << b.slot << " d=" << b.disparity << " cost=" << b.cost;
+}
+
+void sc_trace(sc_core::sc_trace_file* tf, const Slot& s, const std::string& name) {
+  sc_core::sc_trace(tf, s.work, name + ".work");
+  sc_core::sc_trace(tf, s.new_column, name + ".new_column");
+  sc_core::sc_trace(tf, s.column, name + ".column");
+  sc_core::sc_trace(tf, s.group, name + ".group");
+  sc_core::sc_trace(tf, s.emit, name + ".emit");
+  sc_core::sc_trace(tf, s.out_invalid, name + ".out_invalid");
+}
+void sc_trace(sc_core::sc_trace_file* tf, const ColumnBeat& b, const std::string& name) {
+  sc_trace(tf, b.slot, name + ".slot");
+}
+void sc_trace(sc_core::sc_trace_file* tf, const CostBeat& b, const std::string& name) {
+  sc_trace(tf, b.slot, name + ".slot");
+}
+void sc_trace(sc_core::sc_trace_file* tf, const WinnerBeat& b, const std::string& name) {
+  sc_trace(tf, b.slot, name + ".slot");
+  sc_core::sc_trace(tf, b.disparity, name + ".disparity");
+  sc_core::sc_trace(tf, b.cost, name + ".cost");
+}
+
+}  // namespace rtl

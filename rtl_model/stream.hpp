@@ -1,0 +1,86 @@
+// Streaming interfaces of the pipeline, in the style of Altera's Avalon-ST video (ready latency 0).
+//
+// Transfer rules (every interface: left pixels in, right pixels in, disparities out):
+//  1. A beat moves on a rising clock edge at which valid and ready are both high; at no other edge.
+//  2. The writer holds data, startofpacket and endofpacket unchanged while valid is high and ready is low.
+//  3. ready is a register output of the reader; the writer may raise valid whether ready is high or not.
+//  4. A frame is one packet in raster order: startofpacket on its first beat (x = 0, y = 0), endofpacket on its
+//     last (x = W - 1, y = H - 1), exactly W x H beats.
+//  5. cfg_width and cfg_height (the frame's size, as an Avalon-ST video control packet would carry it) are
+//     sampled with the left input's startofpacket beat and apply to that whole frame.
+//  6. The left and right streams are independent: each moves by its own valid/ready; the pipeline pairs the
+//     n-th left beat with the n-th right beat.
+//  7. The disparity stream has one beat per input pixel, the same raster order and packet framing;
+//     disp_invalid = 1 marks a pixel outside the valid region (its disp_data is 0).
+//
+// This header also defines the beats carried inside the pipeline between blocks (one sc_signal per bus).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+namespace rtl {
+
+// The controller's per-cycle instruction to the datapath ("slot"): which pixel and disparity group is
+// processed this cycle, and which output pixel (if any) leaves the pipeline with it.
+struct Slot {
+  bool work = false;          // a (pixel, disparity group) is processed in this slot
+  bool new_column = false;    // first group of a pixel: the pixel pair enters the line buffers and windows
+  std::uint8_t left_px = 0;   // the pair's pixels (meaningful with new_column)
+  std::uint8_t right_px = 0;
+  std::uint16_t column = 0;   // x of the pixel: the line buffers' address
+  std::uint16_t group = 0;    // disparity group g: this slot evaluates disparities [g P, (g + 1) P)
+  bool emit = false;          // an output pixel leaves with this slot
+  bool emit_from_work = false;// ... carrying this slot's winner (else a flushed border pixel)
+  bool out_invalid = false;   // the output pixel's flag
+  bool out_sop = false;
+  bool out_eop = false;
+
+  bool operator==(const Slot& o) const;
+};
+
+constexpr int kMaxWindow = 31;
+// A column bus is kColumnLanes pixels wide; lanes beyond the window are tied to 0 (they add nothing to a SAD).
+constexpr int kColumnLanes = 32;
+
+// Line-buffer output: one image column of `window` pixels, oldest row first, current row last.
+struct ColumnBeat {
+  Slot slot;
+  std::array<std::uint8_t, kColumnLanes> px{};
+  bool operator==(const ColumnBeat& o) const { return slot == o.slot && px == o.px; }
+};
+
+// SAD array output: the window costs of the slot's disparity group, unit u -> disparity g P + u.
+struct CostBeat {
+  Slot slot;
+  std::vector<std::uint32_t> cost;
+  bool operator==(const CostBeat& o) const { return slot == o.slot && cost == o.cost; }
+};
+
+// Winner-take-all output: the best disparity over the groups evaluated so far for the slot's pixel.
+struct WinnerBeat {
+  Slot slot;
+  std::uint16_t disparity = 0;
+  std::uint32_t cost = 0;
+  bool operator==(const WinnerBeat& o) const {
+    return slot == o.slot && disparity == o.disparity && cost == o.cost;
+  }
+};
+
+std::ostream& operator<<(std::ostream& os, const Slot& s);
+std::ostream& operator<<(std::ostream& os, const ColumnBeat& b);
+std::ostream& operator<<(std::ostream& os, const CostBeat& b);
+std::ostream& operator<<(std::ostream& os, const WinnerBeat& b);
+
+// Trace the fields that matter on a waveform (flags, address, group, winner).
+void sc_trace(sc_core::sc_trace_file* tf, const Slot& s, const std::string& name);
+void sc_trace(sc_core::sc_trace_file* tf, const ColumnBeat& b, const std::string& name);
+void sc_trace(sc_core::sc_trace_file* tf, const CostBeat& b, const std::string& name);
+void sc_trace(sc_core::sc_trace_file* tf, const WinnerBeat& b, const std::string& name);
+
+}  // namespace rtl

@@ -1,0 +1,34 @@
+// Cycle formulas of the elaborated pipeline, built from each block's latency. The tests measure every one.
+//
+// Definitions (cycles are rising clock edges; "accepted" = the edge at which a beat moves, rule 1 of stream.hpp):
+// - latency: from the edge at which the input pixel completing an output's window is accepted to the edge at which
+//   that output beat is accepted by the sink, with no input gaps and no output stalls. With P < D a pixel also
+//   waits behind the pixels ahead of it in the input FIFO (full in steady state) and its own D / P - 1 later slots.
+// - cycles per frame: from the frame's first input pixel accepted to its last output pixel accepted, for one frame
+//   on an idle pipeline with no input gaps and no output stalls: the controller issues D / P slots per pixel without
+//   a break, then r W + r flush slots; the last of them reaches the sink a datapath latency later, less the input
+//   FIFO's cycle it never passed through.
+// - steady-state cycles per frame: the distance between consecutive frames' last output pixels when frames of the
+//   same size follow back to back with no gaps: D / P slots per pixel, one slot per cycle.
+#pragma once
+
+#include "stereo/config.hpp"
+
+namespace rtl {
+
+struct Timing {
+  // Sum of the block latencies along the datapath: FrameController + LineBuffer + SadArray + WtaTree +
+  // DisparityOutput (the last one ends at the sink's acceptance edge). The latency when P = D.
+  static int pipelineLatency(const stereo::PipelineConfig& config);
+  // pipelineLatency + (input FIFO depth + 1) (D / P - 1).
+  static int latencyCycles(const stereo::PipelineConfig& config);
+  // Output FIFO depth: enough credits for a full pipeline at one pixel per cycle, plus margin.
+  static int outputFifoDepth(const stereo::PipelineConfig& config);
+  // Per pixel: D / P slots; per frame: W x H pixels.
+  static long long steadyStateCyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
+  static long long cyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
+  // Input pixels between a frame's start and its first output: r W + r.
+  static long long windowLag(const stereo::PipelineConfig& config, int width);
+};
+
+}  // namespace rtl

@@ -1,0 +1,44 @@
+// WindowRegisters: the image columns the SAD units read. On the FPGA: a w-pixel register for the current left
+// column and a shift register of the last D right columns (right column x - d feeds the units for disparity d).
+// Loaded by SadArray's clocked process when a slot brings a new column; no process of its own.
+// Cost: 8 w (D + 1) register bits; the right-column shift register is a ring here (same contents, O(1) shift).
+// Columns are stored kColumnLanes wide with the lanes beyond the window at 0, as the column bus carries them.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <systemc>
+
+#include "stereo/config.hpp"
+#include "stream.hpp"
+
+namespace rtl {
+
+class WindowRegisters : public sc_core::sc_module {
+ public:
+  WindowRegisters(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+
+  // Clock edge with a new column: left column replaces the register, right column enters the shift register.
+  void shift(const std::uint8_t* left_column, const std::uint8_t* right_column);
+  void clear();
+
+  const std::uint8_t* leftColumn() const { return left_.data(); }
+  // The right column d positions back (d = 0: the column that arrived with the current left column).
+  const std::uint8_t* rightColumn(int d) const {
+    int slot = head_ - d;
+    if (slot < 0) slot += depth_;
+    return &right_[static_cast<std::size_t>(slot) * kColumnLanes];
+  }
+  int window() const { return window_; }
+  long long registerBits() const { return 8LL * window_ * (depth_ + 1); }
+
+ private:
+  int window_;
+  int depth_;
+  int head_ = 0;
+  std::vector<std::uint8_t> left_;
+  std::vector<std::uint8_t> right_;
+};
+
+}  // namespace rtl

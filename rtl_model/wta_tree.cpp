@@ -1,0 +1,83 @@
+#include "wta_tree.hpp"
+
+namespace rtl {
+
+Candidate wtaReduce(const Candidate* c, int n) {
+  if (n == 1) return c[0];
+  const int half = n / 2;
+  return wtaNode(wtaReduce(c, half), wtaReduce(c + half, n - half));
+}
+
+WtaTree::WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
+    : sc_module(name),
+      parallel_units_(config.parallel_units),
+      levels_(config.wtaLevels()),
+      level_(static_cast<std::size_t>(levels_)),
+      level_slot_(static_cast<std::size_t>(levels_)),
+      leaves_(static_cast<std::size_t>(config.parallel_units)) {
+  std::size_t n = leaves_.size();
+  for (auto& level : level_) {
+    n = (n + 1) / 2;
+    level.resize(n);
+  }
+  SC_HAS_PROCESS(WtaTree);
+  SC_METHOD(tick);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+int WtaTree::comparatorNodes() const {
+  int nodes = 0;
+  std::size_t n = leaves_.size();
+  while (n > 1) {
+    nodes += static_cast<int>(n / 2);
+    n = (n + 1) / 2;
+  }
+  return nodes + 1;  // + the running-winner comparator
+}
+
+void WtaTree::trace(sc_core::sc_trace_file* tf) const {
+  const std::string p = name();
+  sc_core::sc_trace(tf, out_.disparity, p + ".running_disparity");
+  sc_core::sc_trace(tf, out_.cost, p + ".running_cost");
+}
+
+void WtaTree::tick() {
+  if (reset.read()) {
+    for (Slot& s : level_slot_) s = Slot{};
+    out_ = WinnerBeat{};
+    winner.write(out_);
+    return;
+  }
+  const CostBeat& in = costs.read();
+  const int base = in.slot.group * parallel_units_;
+  // The tree's root: the last level's register, or the input itself for a single unit.
+  const Candidate root = levels_ > 0 ? level_.back()[0] : Candidate{in.cost[0], static_cast<std::uint16_t>(base)};
+  const Slot& root_slot = levels_ > 0 ? level_slot_.back() : in.slot;
+  // Running-winner register: a pixel's first group loads it, later groups (higher disparities) compete.
+  if (root_slot.work) {
+    const Candidate running{out_.cost, out_.disparity};
+    const Candidate best = root_slot.group == 0 ? root : wtaNode(running, root);
+    out_.cost = best.cost;
+    out_.disparity = best.disparity;
+  }
+  out_.slot = root_slot;
+  // Tree levels, last first so each reads its predecessor's value from before this edge.
+  for (int l = levels_ - 1; l >= 1; --l) {
+    const std::vector<Candidate>& below = level_[static_cast<std::size_t>(l - 1)];
+    wtaReduceLevel(below.data(), static_cast<int>(below.size()), level_[static_cast<std::size_t>(l)].data());
+    level_slot_[static_cast<std::size_t>(l)] = level_slot_[static_cast<std::size_t>(l - 1)];
+  }
+  if (levels_ > 0) {
+    // Idle slots leave the tree's registers as they are (no toggling, and no work in the simulation).
+    if (in.slot.work) {
+      for (std::size_t u = 0; u < leaves_.size(); ++u)
+        leaves_[u] = Candidate{in.cost[u], static_cast<std::uint16_t>(base + static_cast<int>(u))};
+      wtaReduceLevel(leaves_.data(), static_cast<int>(leaves_.size()), level_[0].data());
+    }
+    level_slot_[0] = in.slot;
+  }
+  winner.write(out_);
+}
+
+}  // namespace rtl

@@ -1,0 +1,69 @@
+// WtaTree: winner-take-all over the P window costs of a slot, as a pipelined binary comparator tree.
+//
+// Level l (1 .. ceil(log2 P)) holds ceil(P / 2^l) nodes; node i compares the two nodes 2i (lower disparities)
+// and 2i + 1 (higher) of the level below and keeps the higher one when its cost is lower or equal: ties go to
+// the larger disparity at every node, so the tree returns the largest disparity among the minimum costs (the
+// cv::StereoBM rule). An odd node at the end of a level passes through. Every level is a register stage.
+// After the tree, the running-winner register folds the D / P groups of one pixel together with the same rule
+// (groups arrive in increasing disparity), so with P < D it keeps the winner across sweeps.
+//
+// Ports: costs (from SadArray), winner (best disparity so far for the slot's pixel, its cost, the slot).
+// Latency: ceil(log2 P) + 1 cycles. Cost per node: a costBits comparator and a (costBits + disparityBits) 2:1
+// mux plus its register; P - 1 nodes, plus the running-winner comparator and register.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <systemc>
+
+#include "stereo/config.hpp"
+#include "stream.hpp"
+
+namespace rtl {
+
+struct Candidate {
+  std::uint32_t cost = 0;
+  std::uint16_t disparity = 0;
+};
+
+// The comparator node: `high` is the candidate with the larger disparity.
+inline Candidate wtaNode(const Candidate& low, const Candidate& high) { return high.cost <= low.cost ? high : low; }
+
+// One tree level, combinational: out[i] = wtaNode(in[2i], in[2i + 1]) for n inputs, odd tail passed through;
+// returns the number of outputs, ceil(n / 2).
+inline int wtaReduceLevel(const Candidate* in, int n, Candidate* out) {
+  int i = 0;
+  for (; 2 * i + 1 < n; ++i) out[i] = wtaNode(in[2 * i], in[2 * i + 1]);
+  if (n % 2 != 0) out[i++] = in[n - 1];
+  return i;
+}
+// The whole tree without registers (for tests and reasoning): recursive halves, lower half first.
+Candidate wtaReduce(const Candidate* c, int n);
+
+class WtaTree : public sc_core::sc_module {
+ public:
+  static int latency(const stereo::PipelineConfig& config) { return config.wtaLevels() + 1; }
+
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<bool> reset{"reset"};
+  sc_core::sc_in<CostBeat> costs{"costs"};
+  sc_core::sc_out<WinnerBeat> winner{"winner"};
+
+  WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+
+  int comparatorNodes() const;
+  void trace(sc_core::sc_trace_file* tf) const;
+
+ private:
+  void tick();
+
+  int parallel_units_;
+  int levels_;
+  std::vector<std::vector<Candidate>> level_;  // level_[l - 1]: registers of level l
+  std::vector<Slot> level_slot_;
+  std::vector<Candidate> leaves_;              // wiring: the input costs as candidates
+  WinnerBeat out_;                             // running-winner register (drives winner)
+};
+
+}  // namespace rtl

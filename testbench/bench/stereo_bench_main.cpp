@@ -1,0 +1,168 @@
+// stereo_bench: the simulation-speed benchmark. In one process it times the golden model and cv::StereoBM on a
+// frame (medians over --repeats runs) and then streams the same frame once through the cycle-accurate SystemC
+// model, so the simulator's speed is reported beside two baselines measured under the same load.
+// It asserts nothing about speed: exit 0 when the simulation matched the golden model, 1 when it did not,
+// 2 for bad usage or a missing scene (one line on stderr).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <systemc>
+
+#include "generator/scene_generator.hpp"
+#include "golden/opencv_bm.hpp"
+#include "golden/sad.hpp"
+#include "stereo/cli.hpp"
+#include "stereo/errors.hpp"
+#include "stereo/image_io.hpp"
+#include "stereo/scenes.hpp"
+#include "testbench.hpp"
+
+namespace {
+
+struct Options {
+  std::string scene = "synthetic640";
+  int window = 9;
+  int disparities = 64;
+  int parallel_units = 64;
+  int repeats = 5;
+  std::string json;
+};
+
+struct BenchScene {
+  std::string name;
+  cv::Mat1b left, right;
+};
+
+// The 640 x 480 frame: the project's generator with fixed parameters, so every run sees the same pixels.
+BenchScene syntheticScene() {
+  scenegen::Params params;
+  params.width = 640;
+  params.height = 480;
+  params.seed = 1;
+  params.max_disparity = 40;
+  const scenegen::Scene scene = scenegen::generate(params);
+  return {"synthetic640", scene.left, scene.right};
+}
+
+BenchScene middleburyScene(const std::string& name) {
+  const std::optional<std::string> dir = stereo::findSharedMiddlebury();
+  if (!dir)
+    throw stereo::InputError("scene '" + name + "' needs ../shared/middlebury (or $STEREO_MIDDLEBURY_DIR): not found");
+  for (const stereo::Scene& s : stereo::readSceneIndex(*dir + "/scenes.tsv"))
+    if (s.name == name) return {name, stereo::loadGray(s.left), stereo::loadGray(s.right)};
+  throw stereo::InputError("scene '" + name + "' is not listed in " + *dir + "/scenes.tsv");
+}
+
+BenchScene loadScene(const std::string& scene) {
+  if (scene == "synthetic640") return syntheticScene();
+  if (scene == "teddy") return middleburyScene("teddy");
+  const stereo::Scene folder = stereo::openMiddleburyFolder(scene);
+  return {scene, stereo::loadGray(folder.left), stereo::loadGray(folder.right)};
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int run(const Options& o) {
+  if (o.repeats < 1) throw stereo::ConfigError("--repeats must be at least 1");
+  stereo::PipelineConfig config;
+  config.sad.window = o.window;
+  config.sad.disparities = o.disparities;
+  config.parallel_units = o.parallel_units;
+  config.validate();
+
+  const BenchScene scene = loadScene(o.scene);
+  if (scene.left.size() != scene.right.size())
+    throw stereo::InputError("scene '" + o.scene + "': left and right images differ in size");
+  config.max_width = std::max(config.max_width, scene.left.cols);
+  config.validateFrame(scene.left.cols, scene.left.rows);
+
+  // Check the JSON destination before the long part of the run.
+  std::optional<stereo::OutputStage> stage;
+  std::string json_tmp;
+  if (!o.json.empty()) {
+    stage.emplace(".");
+    json_tmp = stage->stage(o.json);
+  }
+
+  // Baselines first, each the median of o.repeats runs; the first golden map is the scoreboard's reference.
+  std::vector<double> golden_runs, bm_runs;
+  stereo::DisparityMap expected;
+  for (int i = 0; i < o.repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    stereo::DisparityMap map = golden::computeSad(scene.left, scene.right, config.sad);
+    golden_runs.push_back(secondsSince(t0));
+    if (i == 0) expected = std::move(map);
+  }
+  const golden::BmParams bm = golden::BmParams::fromSad(config.sad);
+  for (int i = 0; i < o.repeats; ++i) bm_runs.push_back(golden::runStereoBM(scene.left, scene.right, bm).seconds);
+  const double golden_s = median(golden_runs);
+  const double bm_s = median(bm_runs);
+
+  // One simulation: SystemC elaborates once per process.
+  tb::SimOptions sim_options;
+  sim_options.config = config;
+  sim_options.progress = false;
+  const auto s0 = std::chrono::steady_clock::now();
+  const tb::SimResult sim = tb::runSimulation(sim_options, {tb::Frame{scene.left, scene.right, expected}});
+  const double sim_total_s = secondsSince(s0);
+  const double cycles_per_s = sim.wall_seconds > 0.0 ? sim.simulated_cycles / sim.wall_seconds : 0.0;
+
+  nlohmann::json report;
+  report["scene"] = scene.name;
+  report["width"] = scene.left.cols;
+  report["height"] = scene.left.rows;
+  report["window"] = config.sad.window;
+  report["disparities"] = config.sad.disparities;
+  report["parallel_units"] = config.parallel_units;
+  report["repeats"] = o.repeats;
+  report["simulation"] = {{"passed", sim.passed()},
+                          {"simulated_cycles", sim.simulated_cycles},
+                          {"cycles_per_frame", sim.cyclesPerFrame()},
+                          {"wall_seconds", sim.wall_seconds},
+                          {"total_seconds", sim_total_s},
+                          {"cycles_per_second", cycles_per_s}};
+  report["golden"] = {{"median_seconds", golden_s}, {"runs_seconds", golden_runs}};
+  report["opencv_bm"] = {{"median_seconds", bm_s}, {"runs_seconds", bm_runs}, {"params", bm.describe()}};
+  report["ratios"] = {{"sim_over_golden", sim.wall_seconds / golden_s}, {"sim_over_opencv_bm", sim.wall_seconds / bm_s}};
+
+  std::printf("stereo_bench: %s %dx%d w=%d D=%d P=%d: sim %s, %lld cycles in %.3f s = %.0f cycles/s; "
+              "golden %.4f s, StereoBM %.4f s (medians of %d); sim/golden %.1fx, sim/StereoBM %.0fx\n",
+              scene.name.c_str(), scene.left.cols, scene.left.rows, config.sad.window, config.sad.disparities,
+              config.parallel_units, sim.passed() ? "PASS" : "FAIL", sim.simulated_cycles, sim.wall_seconds,
+              cycles_per_s, golden_s, bm_s, o.repeats, sim.wall_seconds / golden_s, sim.wall_seconds / bm_s);
+  if (stage) {
+    std::ofstream(json_tmp) << report.dump(2) << '\n';
+    stage->commit();
+  }
+  return sim.passed() ? stereo::kExitOk : stereo::kExitVerificationFailed;
+}
+
+}  // namespace
+
+int sc_main(int argc, char* argv[]) {
+  Options o;
+  CLI::App app{"Simulation-speed benchmark: SystemC model vs golden model vs cv::StereoBM on one frame.",
+               "stereo_bench"};
+  app.add_option("--scene", o.scene, "synthetic640, teddy, or a Middlebury-layout scene folder")
+      ->capture_default_str();
+  app.add_option("--window", o.window, "SAD window, odd, 3..31")->capture_default_str();
+  app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str();
+  app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities")->capture_default_str();
+  app.add_option("--repeats", o.repeats, "runs of each baseline (their median is reported)")->capture_default_str();
+  app.add_option("--json", o.json, "writes every figure to this JSON file");
+  return stereo::runTool("stereo_bench", app, argc, argv, [&] { return run(o); });
+}

@@ -1,0 +1,25 @@
+// DisparitySink: the consumer of the disparity stream (a frame writer on the FPGA board). Drives ready as a
+// register; with stall_probability > 0 it drops ready for random cycles (seeded back-pressure).
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include <systemc>
+
+namespace tb {
+
+class DisparitySink : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_out<bool> ready{"ready"};
+
+  DisparitySink(sc_core::sc_module_name name, double stall_probability, std::uint64_t seed);
+
+ private:
+  void tick();
+  double stall_probability_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace tb

@@ -1,0 +1,46 @@
+#include "pixel_source.hpp"
+
+namespace tb {
+
+PixelSource::PixelSource(sc_core::sc_module_name name, std::vector<SourceFrame> frames, double gap_probability,
+                         std::uint64_t seed)
+    : sc_module(name), frames_(std::move(frames)), gap_probability_(gap_probability), rng_(seed) {
+  SC_HAS_PROCESS(PixelSource);
+  SC_METHOD(tick);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+void PixelSource::present() {
+  const SourceFrame& f = frames_[frame_];
+  const long long last = static_cast<long long>(f.width) * f.height - 1;
+  data.write(f.pixels[index_]);
+  sop.write(index_ == 0);
+  eop.write(index_ == last);
+  cfg_width.write(static_cast<std::uint16_t>(f.width));
+  cfg_height.write(static_cast<std::uint16_t>(f.height));
+  valid.write(true);
+}
+
+void PixelSource::tick() {
+  const bool holding = valid.read();
+  if (holding && !ready.read()) return;  // rule 2: hold the beat until it moves
+  if (holding) {
+    const SourceFrame& f = frames_[frame_];
+    if (++index_ == static_cast<long long>(f.width) * f.height) {
+      index_ = 0;
+      ++frame_;
+    }
+  }
+  const bool gap = gap_probability_ > 0.0 &&
+                   std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < gap_probability_;
+  if (finished() || gap) {
+    valid.write(false);
+    sop.write(false);
+    eop.write(false);
+    return;
+  }
+  present();
+}
+
+}  // namespace tb

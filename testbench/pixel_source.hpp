@@ -1,0 +1,47 @@
+// PixelSource: drives one Avalon-ST pixel input of the DUT with a sequence of frames in raster order, as a
+// camera interface would. With gap_probability > 0 it idles (valid low) for a random cycle between beats,
+// seeded, so left and right sources gap independently. It never drops valid before a beat has moved.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <systemc>
+
+namespace tb {
+
+struct SourceFrame {
+  const std::uint8_t* pixels = nullptr;  // width x height, row-major
+  int width = 0;
+  int height = 0;
+};
+
+class PixelSource : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_out<std::uint8_t> data{"data"};
+  sc_core::sc_out<bool> valid{"valid"};
+  sc_core::sc_in<bool> ready{"ready"};
+  sc_core::sc_out<bool> sop{"sop"};
+  sc_core::sc_out<bool> eop{"eop"};
+  sc_core::sc_out<std::uint16_t> cfg_width{"cfg_width"};
+  sc_core::sc_out<std::uint16_t> cfg_height{"cfg_height"};
+
+  PixelSource(sc_core::sc_module_name name, std::vector<SourceFrame> frames, double gap_probability,
+              std::uint64_t seed);
+
+  bool finished() const { return frame_ >= frames_.size(); }
+
+ private:
+  void tick();
+  void present();
+
+  std::vector<SourceFrame> frames_;
+  std::size_t frame_ = 0;
+  long long index_ = 0;  // next pixel of the current frame
+  double gap_probability_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace tb

@@ -1,0 +1,88 @@
+#include "report.hpp"
+
+#include "timing.hpp"
+
+namespace tb {
+
+namespace {
+
+nlohmann::json metricsJson(const stereo::Metrics& m) {
+  return {{"bad05", m.bad05},         {"bad1", m.bad1},
+          {"bad2", m.bad2},           {"bad4", m.bad4},
+          {"avg_err", m.avg_err},     {"rms", m.rms},
+          {"coverage", m.coverage},   {"evaluated_pixels", m.evaluated_pixels},
+          {"region_pixels", m.region_pixels}};
+}
+
+}  // namespace
+
+double framesPerSecond(double clock_mhz, long long cycles_per_frame) {
+  return cycles_per_frame > 0 ? clock_mhz * 1e6 / static_cast<double>(cycles_per_frame) : 0.0;
+}
+
+nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, const std::optional<Accuracy>& accuracy) {
+  const stereo::PipelineConfig& c = run.options.config;
+  nlohmann::json j;
+  j["input"] = {{"left", run.left}, {"right", run.right}, {"width", run.width}, {"height", run.height}};
+  if (!run.gt.empty()) j["input"]["gt"] = run.gt;
+  j["config"] = {{"mode", "sad"},
+                 {"window", c.sad.window},
+                 {"disparities", c.sad.disparities},
+                 {"parallel_units", c.parallel_units},
+                 {"max_width", c.max_width},
+                 {"clock_mhz", run.options.clock_mhz},
+                 {"target_fps", run.target_fps},
+                 {"frames", run.frames},
+                 {"seed", run.options.seed}};
+
+  const long long steady = sim.steadyStateCyclesPerFrame();
+  const double fps = framesPerSecond(run.options.clock_mhz, steady);
+  const FrameTiming& t0 = sim.timing.front();
+  j["hardware"] = {
+      {"cycles_per_frame", sim.cyclesPerFrame()},
+      {"cycles_per_frame_formula", rtl::Timing::cyclesPerFrame(c, run.width, run.height)},
+      {"latency_cycles", t0.latency_max},
+      {"latency_cycles_min", t0.latency_min},
+      {"latency_formula", rtl::Timing::latencyCycles(c)},
+      {"steady_state_cycles_per_frame", steady},
+      {"steady_state_formula", rtl::Timing::steadyStateCyclesPerFrame(c, run.width, run.height)},
+      {"steady_state_method", sim.steadyStateMeasuredBackToBack() ? "back_to_back" : "single_frame"},
+      {"fps", fps},
+      {"meets_target", fps >= run.target_fps},
+      {"line_buffer_bits", sim.footprint.line_buffers.bits},
+      {"m4k_blocks", sim.footprint.line_buffers.m4k_blocks},
+      {"register_bits", sim.footprint.register_bits},
+      {"sad_units", sim.footprint.sad_units},
+      {"wta_comparators", sim.footprint.comparator_nodes}};
+
+  nlohmann::json violations = nlohmann::json::array();
+  for (const Violation& v : sim.violations)
+    violations.push_back({{"cycle", v.cycle}, {"interface", v.interface_name}, {"rule", v.rule}});
+  nlohmann::json mismatches = nlohmann::json::array();
+  for (const Mismatch& m : sim.first_mismatches)
+    mismatches.push_back({{"frame", m.frame}, {"x", m.x}, {"y", m.y}, {"expected", m.expected}, {"got", m.got}});
+  j["verification"] = {{"passed", sim.passed()},
+                       {"compared_pixels", sim.compared_pixels},
+                       {"golden_mismatches", sim.golden_mismatches},
+                       {"validity_mismatches", sim.validity_mismatches},
+                       {"missing_pixels", sim.missing_pixels},
+                       {"protocol_violations", violations},
+                       {"first_mismatches", mismatches},
+                       {"dut_status_error", sim.dut_error},
+                       {"dut_status_code", sim.dut_error_code},
+                       {"watchdog_fired", sim.watchdog_fired}};
+  if (accuracy) {
+    j["accuracy"] = metricsJson(accuracy->model);
+    if (accuracy->opencv_bm) {
+      j["accuracy"]["opencv_bm"] = metricsJson(*accuracy->opencv_bm);
+      j["accuracy"]["opencv_bm"]["params"] = accuracy->opencv_bm_params;
+    }
+  }
+  j["simulation"] = {{"simulated_cycles", sim.simulated_cycles},
+                     {"wall_seconds", sim.wall_seconds},
+                     {"cycles_per_second",
+                      sim.wall_seconds > 0 ? static_cast<double>(sim.simulated_cycles) / sim.wall_seconds : 0.0}};
+  return j;
+}
+
+}  // namespace tb

@@ -1,0 +1,36 @@
+// report.json: every figure of a stereo_tb run, measured, with the model's own formulas beside the measurements.
+// Keys are defined in docs/report.md.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "stereo/metrics.hpp"
+#include "testbench.hpp"
+
+namespace tb {
+
+struct RunDescription {
+  std::string left, right, gt;
+  int width = 0, height = 0;
+  SimOptions options;
+  double target_fps = 50.0;
+  int frames = 1;
+};
+
+struct Accuracy {
+  stereo::Metrics model;                    // the SystemC model's output (frame 0) against ground truth
+  std::optional<stereo::Metrics> opencv_bm; // cv::StereoBM on the same pair, scored the same way
+  std::string opencv_bm_params;
+  double opencv_bm_seconds = 0.0;
+  double golden_seconds = 0.0;
+};
+
+nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, const std::optional<Accuracy>& accuracy);
+
+// fps = clock / steady-state cycles per frame.
+double framesPerSecond(double clock_mhz, long long cycles_per_frame);
+
+}  // namespace tb

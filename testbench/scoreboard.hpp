@@ -1,0 +1,49 @@
+// Scoreboard: the expected output of every frame (the golden model's map, computed before the run) against the
+// disparity beats the output monitor sees, in order. It fails on a wrong beat (value or validity), and the run
+// fails when beats are missing at the end or extra beats arrive (the monitor reports those). It also keeps the
+// DUT's output as maps for the report and the cycle of every beat for the timing figures.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "stereo/disparity_map.hpp"
+
+namespace tb {
+
+struct Mismatch {
+  int frame;
+  int x, y;
+  int expected, got;            // disparity, -1 = invalid
+};
+
+class Scoreboard {
+ public:
+  explicit Scoreboard(const std::vector<stereo::DisparityMap>& expected);
+
+  void onOutput(long long cycle, int frame, long long index, std::uint16_t data, bool invalid);
+
+  bool complete() const { return received_ == total_; }
+  long long received() const { return received_; }
+  long long expectedBeats() const { return total_; }
+  long long valueMismatches() const { return value_mismatches_; }
+  long long validityMismatches() const { return validity_mismatches_; }
+  const std::vector<Mismatch>& firstMismatches() const { return first_; }
+  // The DUT's output of frame f (frac_bits 0).
+  const stereo::DisparityMap& output(int f) const { return outputs_[static_cast<std::size_t>(f)]; }
+  // Cycle at which output beat `index` of frame f moved (-1 if it never did).
+  const std::vector<long long>& outputCycles(int f) const { return cycles_[static_cast<std::size_t>(f)]; }
+
+ private:
+  const std::vector<stereo::DisparityMap>& expected_;
+  std::vector<stereo::DisparityMap> outputs_;
+  std::vector<std::vector<long long>> cycles_;
+  long long total_ = 0;
+  long long received_ = 0;
+  long long value_mismatches_ = 0;
+  long long validity_mismatches_ = 0;
+  std::vector<Mismatch> first_;
+};
+
+}  // namespace tb

@@ -1,0 +1,207 @@
+// stereo_tb: streams a stereo pair through the cycle-accurate SystemC model of the FPGA pipeline, proves the
+// output equals the golden model at every pixel, scores it against ground truth and cv::StereoBM, and reports
+// cycles, latency, frame rate at the FPGA clock and the memory the design occupies.
+// Exit status: 0 ran and matched; 1 verification failed; 2 bad usage or input (one line on stderr).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <systemc>
+
+#include "golden/opencv_bm.hpp"
+#include "golden/sad.hpp"
+#include "report.hpp"
+#include "stereo/cli.hpp"
+#include "stereo/errors.hpp"
+#include "stereo/ground_truth.hpp"
+#include "stereo/image_io.hpp"
+#include "stereo/metrics.hpp"
+#include "testbench.hpp"
+
+namespace {
+
+struct Options {
+  std::string left, right, gt, out_dir, report, vcd;
+  double gt_scale = 0.0;
+  int window = 9;
+  int disparities = 64;
+  int parallel_units = 0;  // 0 = disparities (fully parallel)
+  int max_width = 1024;
+  double clock_mhz = 50.0;
+  double target_fps = 50.0;
+  int frames = 2;
+  long long vcd_cycles = 20000;
+  std::uint64_t seed = 1;
+  bool quiet = false;
+};
+
+std::string defaultScene(const std::string& file) {
+  return (std::filesystem::path(STEREO_DEFAULT_SCENE_DIR) / file).string();
+}
+
+double defaultGtScale(const std::string& gt, double given) {
+  if (given > 0.0) return given;
+  const std::string ext = std::filesystem::path(gt).extension().string();
+  if (ext == ".pfm" || ext == ".PFM") return 1.0;
+  throw stereo::InputError("--gt-scale is required for ground truth '" + gt + "' (only PFM defaults to 1)");
+}
+
+void printSummary(const Options& o, const tb::RunDescription& run, const tb::SimResult& sim,
+                  const std::optional<tb::Accuracy>& acc, const nlohmann::json& report) {
+  const auto& hw = report["hardware"];
+  std::printf("stereo_tb: %s + %s, %dx%d, window %d, %d disparities, %d SAD units, %d frame(s)\n", run.left.c_str(),
+              run.right.c_str(), run.width, run.height, o.window, o.disparities, run.options.config.parallel_units,
+              run.frames);
+  std::printf("  verification : %s — %lld pixels compared with the golden model, %lld value and %lld validity "
+              "mismatches, %zu protocol violations%s\n",
+              sim.passed() ? "PASS" : "FAIL", sim.compared_pixels, sim.golden_mismatches, sim.validity_mismatches,
+              sim.violations.size(), sim.watchdog_fired ? ", WATCHDOG" : "");
+  for (const tb::Mismatch& m : sim.first_mismatches)
+    std::printf("    frame %d (%d, %d): expected %d, got %d (-1 = invalid)\n", m.frame, m.x, m.y, m.expected, m.got);
+  for (const tb::Violation& v : sim.violations)
+    std::printf("    cycle %lld %s: %s\n", v.cycle, v.interface_name.c_str(), v.rule.c_str());
+  std::printf("  timing       : %lld cycles/frame (first input to last output), latency %lld cycles, "
+              "steady state %lld cycles/frame\n",
+              hw["cycles_per_frame"].get<long long>(), hw["latency_cycles"].get<long long>(),
+              hw["steady_state_cycles_per_frame"].get<long long>());
+  std::printf("  frame rate   : %.1f fps at %.1f MHz (target %.1f fps: %s)\n", hw["fps"].get<double>(), o.clock_mhz,
+              o.target_fps, hw["meets_target"].get<bool>() ? "met" : "NOT met");
+  std::printf("  memory       : %lld line-buffer bits in %d M4K blocks, %lld register bits\n",
+              hw["line_buffer_bits"].get<long long>(), hw["m4k_blocks"].get<int>(),
+              hw["register_bits"].get<long long>());
+  if (acc) {
+    std::printf("  accuracy     : bad>1px %.2f %%, bad>2px %.2f %%, avg err %.2f px, coverage %.1f %% (model)\n",
+                100 * acc->model.bad1, 100 * acc->model.bad2, acc->model.avg_err, 100 * acc->model.coverage);
+    if (acc->opencv_bm)
+      std::printf("                 bad>1px %.2f %%, bad>2px %.2f %%, avg err %.2f px, coverage %.1f %% "
+                  "(cv::StereoBM %s)\n",
+                  100 * acc->opencv_bm->bad1, 100 * acc->opencv_bm->bad2, acc->opencv_bm->avg_err,
+                  100 * acc->opencv_bm->coverage, acc->opencv_bm_params.c_str());
+  }
+  std::printf("  simulation   : %lld cycles in %.2f s (%.0f cycles/s)\n", sim.simulated_cycles, sim.wall_seconds,
+              report["simulation"]["cycles_per_second"].get<double>());
+}
+
+int run(const Options& o) {
+  const bool default_scene = o.left.empty() && o.right.empty();
+  if (!default_scene && (o.left.empty() || o.right.empty()))
+    throw stereo::InputError(o.left.empty() ? "--left is missing (give both --left and --right, or neither)"
+                                            : "--right is missing (give both --left and --right, or neither)");
+  tb::RunDescription run;
+  run.left = default_scene ? defaultScene("im0.png") : o.left;
+  run.right = default_scene ? defaultScene("im1.png") : o.right;
+  run.gt = default_scene && o.gt.empty() ? defaultScene("disp0GT.pfm") : o.gt;
+  run.target_fps = o.target_fps;
+  run.frames = o.frames;
+  if (o.frames < 1) throw stereo::ConfigError("--frames must be at least 1");
+  if (!(o.clock_mhz > 0.0)) throw stereo::ConfigError("--clock-mhz must be positive");
+  if (!(o.target_fps > 0.0)) throw stereo::ConfigError("--target-fps must be positive");
+
+  stereo::PipelineConfig config;
+  config.sad.window = o.window;
+  config.sad.disparities = o.disparities;
+  config.parallel_units = o.parallel_units == 0 ? o.disparities : o.parallel_units;
+  config.max_width = o.max_width;
+  config.validate();
+
+  const cv::Mat1b left = stereo::loadGray(run.left);
+  const cv::Mat1b right = stereo::loadGray(run.right);
+  if (left.size() != right.size())
+    throw stereo::InputError("left " + run.left + " is " + std::to_string(left.cols) + "x" +
+                             std::to_string(left.rows) + " but right is " + std::to_string(right.cols) + "x" +
+                             std::to_string(right.rows));
+  config.validateFrame(left.cols, left.rows);
+  run.width = left.cols;
+  run.height = left.rows;
+
+  std::optional<stereo::GroundTruth> truth;
+  if (!run.gt.empty()) {
+    truth = stereo::loadGroundTruth(run.gt, defaultGtScale(run.gt, o.gt_scale));
+    if (truth->disparity.size() != left.size())
+      throw stereo::InputError("ground truth " + run.gt + " is not the size of the images");
+  }
+  // Check the output places before the run, so a bad folder costs nothing and leaves nothing.
+  std::optional<stereo::OutputStage> stage;
+  if (!o.out_dir.empty() || !o.report.empty()) stage.emplace(o.out_dir.empty() ? "." : o.out_dir);
+  std::string pfm_tmp, png_tmp, json_tmp;
+  if (stage) {
+    if (!o.out_dir.empty()) {
+      pfm_tmp = stage->stage("disparity.pfm");
+      png_tmp = stage->stage("disparity.png");
+    }
+    json_tmp = stage->stage(o.report.empty() ? "report.json" : o.report);
+  }
+
+  tb::Accuracy acc;
+  const auto g0 = std::chrono::steady_clock::now();
+  const stereo::DisparityMap expected = golden::computeSad(left, right, config.sad);
+  acc.golden_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
+
+  run.options.config = config;
+  run.options.clock_mhz = o.clock_mhz;
+  run.options.seed = o.seed;
+  run.options.vcd_path = o.vcd;
+  run.options.vcd_cycles = o.vcd_cycles;
+  run.options.progress = !o.quiet && ::isatty(2) != 0;
+  std::vector<tb::Frame> frames(static_cast<std::size_t>(o.frames), tb::Frame{left, right, expected});
+  if (!o.quiet) std::fprintf(stderr, "stereo_tb: seed %llu\n", static_cast<unsigned long long>(o.seed));
+  const tb::SimResult sim = tb::runSimulation(run.options, frames);
+
+  std::optional<tb::Accuracy> accuracy;
+  if (truth) {
+    const stereo::DisparityMap& out = sim.outputs.front();
+    acc.model = stereo::evaluate(out.toFloat(), out.valid, *truth);
+    const golden::BmParams bm = golden::BmParams::fromSad(config.sad);
+    const golden::BmResult bm_run = golden::runStereoBM(left, right, bm);
+    acc.opencv_bm = stereo::evaluate(bm_run.map.toFloat(), bm_run.map.valid, *truth);
+    acc.opencv_bm_params = bm.describe();
+    acc.opencv_bm_seconds = bm_run.seconds;
+    accuracy = acc;
+  }
+  nlohmann::json report = tb::buildReport(run, sim, accuracy);
+  report["simulation"]["golden_seconds"] = acc.golden_seconds;
+  if (accuracy) report["simulation"]["opencv_bm_seconds"] = acc.opencv_bm_seconds;
+
+  if (stage) {
+    if (!pfm_tmp.empty()) {
+      stereo::writeDisparityPfm(pfm_tmp, sim.outputs.front());
+      stereo::writeDisparityPng(png_tmp, sim.outputs.front(), config.sad.disparities - 1);
+    }
+    std::ofstream(json_tmp) << report.dump(2) << '\n';
+    stage->commit();
+  }
+  if (!o.quiet) printSummary(o, run, sim, accuracy, report);
+  return sim.passed() ? stereo::kExitOk : stereo::kExitVerificationFailed;
+}
+
+}  // namespace
+
+int sc_main(int argc, char* argv[]) {
+  Options o;
+  CLI::App app{"Cycle-accurate SystemC model of an FPGA SAD stereo pipeline: run, verify, report.", "stereo_tb"};
+  app.add_option("--left", o.left, "left image (default: the embedded scene)");
+  app.add_option("--right", o.right, "right image");
+  app.add_option("--gt", o.gt, "left ground truth (PFM, or 8/16-bit PNG/PGM with --gt-scale)");
+  app.add_option("--gt-scale", o.gt_scale, "ground-truth value / scale = disparity (PFM: 1)")->check(CLI::PositiveNumber);
+  app.add_option("--window", o.window, "SAD window, odd, 3..31")->capture_default_str();
+  app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str();
+  app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities (default: disparities)");
+  app.add_option("--max-width", o.max_width, "widest line the line buffers hold")->capture_default_str();
+  app.add_option("--clock-mhz", o.clock_mhz, "FPGA clock")->capture_default_str();
+  app.add_option("--target-fps", o.target_fps, "frame-rate target")->capture_default_str();
+  app.add_option("--frames", o.frames, "frames streamed back to back")->capture_default_str();
+  app.add_option("--out-dir", o.out_dir, "writes disparity.pfm, disparity.png, report.json");
+  app.add_option("--report", o.report, "report.json path (default: <out-dir>/report.json)");
+  app.add_option("--vcd", o.vcd, "VCD trace of ports and key internals");
+  app.add_option("--vcd-cycles", o.vcd_cycles, "trace only the first N cycles (0 = all)")->capture_default_str();
+  app.add_option("--seed", o.seed, "seed of the testbench's random choices")->capture_default_str();
+  app.add_flag("--quiet", o.quiet, "no summary on stdout");
+  return stereo::runTool("stereo_tb", app, argc, argv, [&] { return run(o); });
+}

@@ -1,0 +1,104 @@
+// StreamMonitor: watches one Avalon-ST interface at every rising edge and checks the transfer rules of
+// rtl_model/stream.hpp against the frame sizes the testbench expects:
+//  - once valid is high it stays high, with data, startofpacket and endofpacket unchanged, until the beat moves;
+//  - startofpacket exactly on each frame's first beat, endofpacket exactly on its last, W x H beats a frame;
+//  - no beat after the last expected frame.
+// Each moved beat is handed to a callback with its cycle; violations are recorded with cycle and rule.
+// `flag` is a payload bit beside data (disp_invalid on the disparity stream; tied low on the pixel inputs).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <systemc>
+
+namespace tb {
+
+struct Violation {
+  long long cycle;
+  std::string interface_name;
+  std::string rule;
+};
+
+template <typename Data>
+class StreamMonitor : public sc_core::sc_module {
+ public:
+  using BeatCallback =
+      std::function<void(long long cycle, int frame, long long index, const Data& data, bool flag)>;
+
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<Data> data{"data"};
+  sc_core::sc_in<bool> flag{"flag"};
+  sc_core::sc_in<bool> valid{"valid"};
+  sc_core::sc_in<bool> ready{"ready"};
+  sc_core::sc_in<bool> sop{"sop"};
+  sc_core::sc_in<bool> eop{"eop"};
+
+  StreamMonitor(sc_core::sc_module_name name, std::vector<long long> frame_beats, sc_core::sc_time period,
+                BeatCallback on_beat, std::vector<Violation>& violations)
+      : sc_module(name),
+        frame_beats_(std::move(frame_beats)),
+        period_(period),
+        on_beat_(std::move(on_beat)),
+        violations_(violations) {
+    SC_HAS_PROCESS(StreamMonitor);
+    SC_METHOD(tick);
+    sensitive << clk.pos();
+    dont_initialize();
+  }
+
+  long long beats() const { return beats_; }
+  bool complete() const { return frame_ >= frame_beats_.size(); }
+
+ private:
+  void violate(long long cycle, const std::string& rule) { violations_.push_back({cycle, name(), rule}); }
+
+  void tick() {
+    const long long cycle = static_cast<long long>(sc_core::sc_time_stamp() / period_);
+    const bool v = valid.read();
+    const bool r = ready.read();
+    const Data d = data.read();
+    const bool f = flag.read();
+    const bool s = sop.read();
+    const bool e = eop.read();
+    if (pending_ && !(v && d == held_data_ && f == held_flag_ && s == held_sop_ && e == held_eop_))
+      violate(cycle, "valid dropped or data/sop/eop changed before the beat moved");
+    pending_ = v && !r;
+    held_data_ = d;
+    held_flag_ = f;
+    held_sop_ = s;
+    held_eop_ = e;
+    if (!(v && r)) return;
+    ++beats_;
+    if (complete()) {
+      violate(cycle, "beat after the last expected frame");
+      return;
+    }
+    const long long last = frame_beats_[frame_] - 1;
+    if (s != (index_ == 0)) violate(cycle, s ? "startofpacket inside a frame" : "missing startofpacket");
+    if (e != (index_ == last)) violate(cycle, e ? "endofpacket before the frame's last beat" : "missing endofpacket");
+    on_beat_(cycle, static_cast<int>(frame_), index_, d, f);
+    if (++index_ > last) {
+      index_ = 0;
+      ++frame_;
+    }
+  }
+
+  std::vector<long long> frame_beats_;
+  sc_core::sc_time period_;
+  BeatCallback on_beat_;
+  std::vector<Violation>& violations_;
+  std::size_t frame_ = 0;
+  long long index_ = 0;
+  long long beats_ = 0;
+  bool pending_ = false;
+  Data held_data_{};
+  bool held_flag_ = false;
+  bool held_sop_ = false;
+  bool held_eop_ = false;
+};
+
+}  // namespace tb

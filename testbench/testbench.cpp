@@ -1,0 +1,271 @@
+#include "testbench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "disparity_sink.hpp"
+#include "pixel_source.hpp"
+#include "timing.hpp"
+
+namespace tb {
+
+namespace {
+
+// Every signal between the testbench and the DUT, named as the ports they join.
+struct Wires {
+  sc_core::sc_signal<bool> reset{"reset"};
+  sc_core::sc_signal<std::uint8_t> left_data{"left_data"}, right_data{"right_data"};
+  sc_core::sc_signal<bool> left_valid{"left_valid"}, left_ready{"left_ready"}, left_sop{"left_sop"},
+      left_eop{"left_eop"};
+  sc_core::sc_signal<bool> right_valid{"right_valid"}, right_ready{"right_ready"}, right_sop{"right_sop"},
+      right_eop{"right_eop"};
+  sc_core::sc_signal<std::uint16_t> cfg_width{"cfg_width"}, cfg_height{"cfg_height"};
+  sc_core::sc_signal<std::uint16_t> right_cfg_width{"right_cfg_width"}, right_cfg_height{"right_cfg_height"};
+  sc_core::sc_signal<std::uint16_t> disp_data{"disp_data"};
+  sc_core::sc_signal<bool> disp_invalid{"disp_invalid"}, disp_valid{"disp_valid"}, disp_ready{"disp_ready"},
+      disp_sop{"disp_sop"}, disp_eop{"disp_eop"};
+  sc_core::sc_signal<bool> status_error{"status_error"};
+  sc_core::sc_signal<std::uint8_t> status_code{"status_code"};
+  sc_core::sc_signal<bool> no_flag{"no_flag"};
+};
+
+std::vector<SourceFrame> sourceFrames(const std::vector<Frame>& frames, bool left) {
+  std::vector<SourceFrame> out;
+  for (const Frame& f : frames) {
+    const cv::Mat1b& img = left ? f.left : f.right;
+    out.push_back({img.ptr<std::uint8_t>(0), img.cols, img.rows});
+  }
+  return out;
+}
+
+}  // namespace
+
+long long SimResult::steadyStateCyclesPerFrame() const {
+  if (!steadyStateMeasuredBackToBack()) return cyclesPerFrame();
+  return (timing.back().last_output - timing.front().last_output) / static_cast<long long>(timing.size() - 1);
+}
+
+bool SimResult::steadyStateMeasuredBackToBack() const {
+  if (timing.size() < 2) return false;
+  for (const stereo::DisparityMap& m : outputs)
+    if (m.value.size() != outputs.front().value.size()) return false;
+  return true;
+}
+
+SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& frames) {
+  const stereo::PipelineConfig& config = options.config;
+  config.validate();
+  for (const Frame& f : frames) {
+    config.validateFrame(f.left.cols, f.left.rows);
+    if (f.left.size() != f.right.size() || !f.left.isContinuous() || !f.right.isContinuous())
+      throw stereo::ConfigError("left and right frames must have the same size");
+  }
+  const sc_core::sc_time period(1000.0 / options.clock_mhz, sc_core::SC_NS);
+
+  std::vector<stereo::DisparityMap> expected;
+  std::vector<long long> beats;
+  int max_width = 0;
+  for (const Frame& f : frames) {
+    expected.push_back(f.expected);
+    beats.push_back(static_cast<long long>(f.left.total()));
+    max_width = std::max(max_width, f.left.cols);
+  }
+
+  SimResult result;
+  Scoreboard scoreboard(expected);
+  // Cycle at which each input pixel of each frame moved, per side; a pixel pair counts from the later one.
+  std::vector<std::vector<long long>> left_cycles, right_cycles;
+  for (long long n : beats) {
+    left_cycles.emplace_back(static_cast<std::size_t>(n), -1);
+    right_cycles.emplace_back(static_cast<std::size_t>(n), -1);
+  }
+  long long last_activity = 0;
+
+  sc_core::sc_clock clk("clk", period, 0.5, sc_core::SC_ZERO_TIME, true);
+  Wires w;
+  rtl::StereoTop dut("dut", config);
+  PixelSource left_source("left_source", sourceFrames(frames, true), options.input_gap_probability,
+                          options.seed * 2 + 1);
+  PixelSource right_source("right_source", sourceFrames(frames, false), options.input_gap_probability,
+                           options.seed * 2 + 2);
+  DisparitySink sink("sink", options.output_stall_probability, options.seed * 2 + 3);
+  StreamMonitor<std::uint8_t> left_monitor(
+      "left_monitor", beats, period,
+      [&](long long cycle, int f, long long i, std::uint8_t, bool) {
+        left_cycles[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)] = cycle;
+        last_activity = cycle;
+      },
+      result.violations);
+  StreamMonitor<std::uint8_t> right_monitor(
+      "right_monitor", beats, period,
+      [&](long long cycle, int f, long long i, std::uint8_t, bool) {
+        right_cycles[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)] = cycle;
+        last_activity = cycle;
+      },
+      result.violations);
+  StreamMonitor<std::uint16_t> disp_monitor(
+      "disp_monitor", beats, period,
+      [&](long long cycle, int f, long long i, std::uint16_t data, bool invalid) {
+        scoreboard.onOutput(cycle, f, i, data, invalid);
+        last_activity = cycle;
+      },
+      result.violations);
+
+  dut.clk(clk);
+  dut.reset(w.reset);
+  dut.left_data(w.left_data);
+  dut.left_valid(w.left_valid);
+  dut.left_ready(w.left_ready);
+  dut.left_sop(w.left_sop);
+  dut.left_eop(w.left_eop);
+  dut.right_data(w.right_data);
+  dut.right_valid(w.right_valid);
+  dut.right_ready(w.right_ready);
+  dut.right_sop(w.right_sop);
+  dut.right_eop(w.right_eop);
+  dut.cfg_width(w.cfg_width);
+  dut.cfg_height(w.cfg_height);
+  dut.disp_data(w.disp_data);
+  dut.disp_invalid(w.disp_invalid);
+  dut.disp_valid(w.disp_valid);
+  dut.disp_ready(w.disp_ready);
+  dut.disp_sop(w.disp_sop);
+  dut.disp_eop(w.disp_eop);
+  dut.status_error(w.status_error);
+  dut.status_code(w.status_code);
+
+  left_source.clk(clk);
+  left_source.data(w.left_data);
+  left_source.valid(w.left_valid);
+  left_source.ready(w.left_ready);
+  left_source.sop(w.left_sop);
+  left_source.eop(w.left_eop);
+  left_source.cfg_width(w.cfg_width);
+  left_source.cfg_height(w.cfg_height);
+  right_source.clk(clk);
+  right_source.data(w.right_data);
+  right_source.valid(w.right_valid);
+  right_source.ready(w.right_ready);
+  right_source.sop(w.right_sop);
+  right_source.eop(w.right_eop);
+  right_source.cfg_width(w.right_cfg_width);
+  right_source.cfg_height(w.right_cfg_height);
+  sink.clk(clk);
+  sink.ready(w.disp_ready);
+
+  left_monitor.clk(clk);
+  left_monitor.data(w.left_data);
+  left_monitor.flag(w.no_flag);
+  left_monitor.valid(w.left_valid);
+  left_monitor.ready(w.left_ready);
+  left_monitor.sop(w.left_sop);
+  left_monitor.eop(w.left_eop);
+  right_monitor.clk(clk);
+  right_monitor.data(w.right_data);
+  right_monitor.flag(w.no_flag);
+  right_monitor.valid(w.right_valid);
+  right_monitor.ready(w.right_ready);
+  right_monitor.sop(w.right_sop);
+  right_monitor.eop(w.right_eop);
+  disp_monitor.clk(clk);
+  disp_monitor.data(w.disp_data);
+  disp_monitor.flag(w.disp_invalid);
+  disp_monitor.valid(w.disp_valid);
+  disp_monitor.ready(w.disp_ready);
+  disp_monitor.sop(w.disp_sop);
+  disp_monitor.eop(w.disp_eop);
+
+  sc_core::sc_trace_file* vcd = nullptr;
+  if (!options.vcd_path.empty()) {
+    std::string base = options.vcd_path;
+    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
+    vcd = sc_core::sc_create_vcd_trace_file(base.c_str());
+    vcd->set_time_unit(1.0, sc_core::SC_NS);
+    dut.trace(vcd);
+  }
+
+  // The watchdog: the longest silence a correct run can show is the first output's wait, about D / P slots for
+  // each of r + 1 lines plus the pipeline, stretched by gaps and stalls.
+  const double slowdown = 1.0 / std::max(0.05, (1.0 - options.input_gap_probability)) /
+                          std::max(0.05, (1.0 - options.output_stall_probability));
+  const long long watchdog =
+      options.watchdog_cycles > 0
+          ? options.watchdog_cycles
+          : static_cast<long long>(slowdown * 4.0 *
+                                   (static_cast<double>(config.sweeps()) * (config.sad.radius() + 2) * max_width +
+                                    rtl::Timing::pipelineLatency(config))) +
+                1000;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_progress = t0;
+  w.reset.write(true);
+  sc_core::sc_start(2 * period);  // two cycles of reset
+  w.reset.write(false);
+  const long long chunk = std::min<long long>(4096, std::max<long long>(64, watchdog / 4));
+  long long cycle = 2;
+  while (!scoreboard.complete()) {
+    long long step = chunk;
+    if (vcd != nullptr && options.vcd_cycles > 0) step = std::min(step, std::max(1LL, options.vcd_cycles - cycle));
+    sc_core::sc_start(static_cast<double>(step) * period);
+    cycle += step;
+    if (vcd != nullptr && options.vcd_cycles > 0 && cycle >= options.vcd_cycles) {
+      sc_core::sc_close_vcd_trace_file(vcd);
+      vcd = nullptr;
+    }
+    if (!scoreboard.complete() && cycle - last_activity > watchdog) {
+      result.watchdog_fired = true;
+      break;
+    }
+    if (options.progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_progress > std::chrono::milliseconds(500)) {
+        last_progress = now;
+        std::fprintf(stderr, "\rstereo_tb: %lld cycles, %lld / %lld output pixels", cycle, scoreboard.received(),
+                     scoreboard.expectedBeats());
+      }
+    }
+  }
+  // Run on long enough for an extra beat to show.
+  if (!result.watchdog_fired) {
+    sc_core::sc_start(static_cast<double>(2 * rtl::Timing::pipelineLatency(config) + 64) * period);
+    cycle += 2 * rtl::Timing::pipelineLatency(config) + 64;
+  }
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (options.progress) std::fprintf(stderr, "\r%70s\r", "");
+  if (vcd != nullptr) sc_core::sc_close_vcd_trace_file(vcd);
+  result.simulated_cycles = static_cast<long long>(sc_core::sc_time_stamp() / period);
+
+  result.golden_mismatches = scoreboard.valueMismatches();
+  result.validity_mismatches = scoreboard.validityMismatches();
+  result.compared_pixels = scoreboard.received();
+  result.missing_pixels = scoreboard.expectedBeats() - scoreboard.received();
+  result.first_mismatches = scoreboard.firstMismatches();
+  result.dut_error = w.status_error.read();
+  result.dut_error_code = w.status_code.read();
+  result.footprint = dut.footprint();
+
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    result.outputs.push_back(scoreboard.output(static_cast<int>(f)));
+    FrameTiming t;
+    const std::vector<long long>& out = scoreboard.outputCycles(static_cast<int>(f));
+    const std::size_t n = out.size();
+    auto pair_cycle = [&](std::size_t k) { return std::max(left_cycles[f][k], right_cycles[f][k]); };
+    t.first_input = pair_cycle(0);
+    t.last_input = pair_cycle(n - 1);
+    t.first_output = out.front();
+    t.last_output = out.back();
+    const std::size_t lag = static_cast<std::size_t>(rtl::Timing::windowLag(config, frames[f].left.cols));
+    for (std::size_t j = 0; j + lag < n; ++j) {
+      if (out[j] < 0 || pair_cycle(j + lag) < 0) continue;
+      const long long l = out[j] - pair_cycle(j + lag);
+      t.latency_min = t.latency_min < 0 ? l : std::min(t.latency_min, l);
+      t.latency_max = std::max(t.latency_max, l);
+    }
+    result.timing.push_back(t);
+  }
+  return result;
+}
+
+}  // namespace tb

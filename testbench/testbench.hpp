@@ -1,0 +1,77 @@
+// The simulation testbench: sources -> StereoTop -> sink, a monitor on every interface, the scoreboard, the
+// watchdog, and the timing figures measured from the monitors' cycle stamps.
+// One simulation per process (SystemC cannot elaborate twice): runSimulation() may be called once.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "scoreboard.hpp"
+#include "stereo/config.hpp"
+#include "stereo/disparity_map.hpp"
+#include "stereo_top.hpp"
+#include "stream_monitor.hpp"
+
+namespace tb {
+
+struct SimOptions {
+  stereo::PipelineConfig config;
+  double clock_mhz = 50.0;
+  std::uint64_t seed = 1;
+  double input_gap_probability = 0.0;    // per source and cycle, between beats
+  double output_stall_probability = 0.0; // per cycle, sink ready low
+  std::string vcd_path;                  // "" = no trace; SystemC appends nothing: give the full name
+  long long vcd_cycles = 20000;          // tracing stops after this many cycles (0 = whole run)
+  long long watchdog_cycles = 0;         // 0 = derived from the configuration and frame sizes
+  bool progress = false;                 // a progress line on stderr
+};
+
+struct Frame {
+  cv::Mat1b left, right;
+  stereo::DisparityMap expected;  // the golden model's map: the scoreboard's reference
+};
+
+struct FrameTiming {
+  long long first_input = -1;   // cycle the frame's first pixel pair was accepted (both inputs)
+  long long last_input = -1;
+  long long first_output = -1;
+  long long last_output = -1;
+  long long latency_min = -1;   // over output pixels: output cycle - completing input pixel's cycle
+  long long latency_max = -1;
+};
+
+struct SimResult {
+  std::vector<stereo::DisparityMap> outputs;
+  std::vector<FrameTiming> timing;
+  long long compared_pixels = 0;
+  long long golden_mismatches = 0;   // valid in both, different value
+  long long validity_mismatches = 0;
+  long long missing_pixels = 0;
+  std::vector<Mismatch> first_mismatches;
+  std::vector<Violation> violations;  // protocol rules broken on any interface (incl. extra beats)
+  bool dut_error = false;             // the DUT's status_error
+  int dut_error_code = 0;
+  bool watchdog_fired = false;
+  long long simulated_cycles = 0;
+  double wall_seconds = 0.0;
+  rtl::Footprint footprint;
+
+  bool passed() const {
+    return golden_mismatches == 0 && validity_mismatches == 0 && missing_pixels == 0 && violations.empty() &&
+           !dut_error && !watchdog_fired && compared_pixels > 0;
+  }
+  // Steady-state cycles per frame: distance between consecutive frames' last outputs (mean over the run) when
+  // there are several frames of the same size; else cycles per frame of the single frame (a conservative bound).
+  long long steadyStateCyclesPerFrame() const;
+  bool steadyStateMeasuredBackToBack() const;
+  long long cyclesPerFrame() const { return timing.empty() ? 0 : timing[0].last_output - timing[0].first_input; }
+};
+
+// Streams the frames back to back through a StereoTop elaborated from options.config and checks every output
+// pixel against Frame::expected. Throws stereo::ConfigError for a frame the configuration cannot take.
+SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& frames);
+
+}  // namespace tb

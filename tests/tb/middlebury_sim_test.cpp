@@ -1,0 +1,50 @@
+// The SystemC model on every Middlebury scene in ../shared/middlebury: bit-exact with the golden model at w = 9
+// with each scene's suggested disparity count (P = D), and on teddy time-multiplexed (P = 16). Skips cleanly when
+// the folder is absent.
+#include <gtest/gtest.h>
+
+#include "sim_support.hpp"
+#include "stereo/image_io.hpp"
+#include "stereo/scenes.hpp"
+
+namespace {
+
+std::optional<stereo::Scene> findScene(const std::string& name) {
+  const std::optional<std::string> dir = stereo::findSharedMiddlebury();
+  if (!dir) return std::nullopt;
+  for (const stereo::Scene& s : stereo::readSceneIndex(*dir + "/scenes.tsv"))
+    if (s.name == name) return s;
+  return std::nullopt;
+}
+
+void runScene(const std::string& name, int units) {
+  const std::optional<stereo::Scene> scene = findScene(name);
+  if (!scene) GTEST_SKIP() << "no ../shared/middlebury (or no scene " << name << ")";
+  tb::SimOptions options;
+  const int d = scene->num_disparities;
+  options.config = simtest::pipeline(9, d, units == 0 ? d : units, 1024);
+  const cv::Mat1b left = stereo::loadGray(scene->left), right = stereo::loadGray(scene->right);
+  std::vector<tb::Frame> frames{tb::Frame{left, right, golden::computeSad(left, right, options.config.sad)}};
+  const tb::SimResult r = tb::runSimulation(options, frames);
+  simtest::expectVerified(r);
+  simtest::expectTimingFormulas(r, options.config, left.cols, left.rows);
+  EXPECT_EQ(r.compared_pixels, static_cast<long long>(left.total()));
+}
+
+class MiddleburySim : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MiddleburySim, BitExactWithGolden) { runScene(GetParam(), 0); }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, MiddleburySim,
+                         ::testing::Values("tsukuba", "venus", "teddy", "cones", "Art", "Aloe", "Baby1",
+                                           "Adirondack-Q", "Motorcycle-Q"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';  // test names: letters, digits, underscores
+                           return n;
+                         });
+
+TEST(MiddleburySimMultiplexed, TeddyWithSixteenUnits) { runScene("teddy", 16); }
+
+}  // namespace

@@ -1,0 +1,176 @@
+// stereo_tb as users run it: the default scene with every output and report key, its PFM equal to
+// stereo_golden's, the timing keys equal to the formulas, and every bad input rejected with exit status 2, one line
+// on stderr and no output left behind.
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "stereo/pfm.hpp"
+#include "../support/tool_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class StereoTbCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    binary_ = tooltest::toolPath("stereo_tb");
+    ASSERT_TRUE(fs::exists(binary_)) << "stereo_tb not found through STEREO_BIN_DIR";
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::temp_directory_path() / ("stereo_tb_cli_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    out_ = dir_ / "out";
+    // A small pair: 97 x 41 random texture, right = left moved by 4 pixels.
+    cv::Mat1b left(41, 97);
+    cv::randu(left, 0, 255);
+    cv::Mat1b right(41, 97, std::uint8_t{0});
+    left.colRange(4, 97).copyTo(right.colRange(0, 93));
+    left_ = (dir_ / "l.png").string();
+    right_ = (dir_ / "r.png").string();
+    ASSERT_TRUE(cv::imwrite(left_, left));
+    ASSERT_TRUE(cv::imwrite(right_, right));
+    small_ = (dir_ / "small.png").string();
+    ASSERT_TRUE(cv::imwrite(small_, left.colRange(0, 90)));
+    gt_ = (dir_ / "gt.pfm").string();
+    stereo::writePfm(gt_, cv::Mat1f(41, 97, 4.0f));
+    bad_gt_ = (dir_ / "bad_gt.pfm").string();
+    stereo::writePfm(bad_gt_, cv::Mat1f(40, 97, 4.0f));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  tooltest::ToolRun run(const std::vector<std::string>& args) const { return tooltest::runTool(binary_, args, dir_); }
+
+  std::vector<std::string> pair() const {
+    return {"--left", left_, "--right", right_, "--window", "5", "--disparities", "16", "--out-dir", out_.string()};
+  }
+
+  void expectRejected(std::vector<std::string> args, const std::string& why) const {
+    const tooltest::ToolRun r = run(args);
+    EXPECT_EQ(r.status, 2) << why << "\nstderr: " << r.err;
+    EXPECT_EQ(tooltest::countLines(r.err), 1) << why << "\nstderr: " << r.err;
+    EXPECT_EQ(r.err.rfind("stereo_tb: ", 0), 0u) << why << "\nstderr: " << r.err;
+    if (fs::is_directory(out_)) {
+      EXPECT_TRUE(fs::is_empty(out_)) << why << ": output left behind";
+    }
+  }
+
+  fs::path binary_, dir_, out_;
+  std::string left_, right_, small_, gt_, bad_gt_;
+};
+
+TEST_F(StereoTbCli, DefaultSceneWritesEveryOutputAndReportKey) {
+  const tooltest::ToolRun r = run({"--out-dir", out_.string()});
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos);
+  for (const char* f : {"disparity.pfm", "disparity.png", "report.json"}) EXPECT_TRUE(fs::exists(out_ / f)) << f;
+  const nlohmann::json j = nlohmann::json::parse(tooltest::readText(out_ / "report.json"));
+  for (const char* k : {"left", "right", "width", "height"}) EXPECT_TRUE(j["input"].contains(k)) << k;
+  for (const char* k : {"window", "disparities", "parallel_units", "clock_mhz", "target_fps", "frames"})
+    EXPECT_TRUE(j["config"].contains(k)) << k;
+  for (const char* k : {"cycles_per_frame", "latency_cycles", "steady_state_cycles_per_frame", "fps", "meets_target",
+                        "line_buffer_bits", "m4k_blocks"})
+    EXPECT_TRUE(j["hardware"].contains(k)) << k;
+  for (const char* k : {"compared_pixels", "golden_mismatches", "validity_mismatches"})
+    EXPECT_TRUE(j["verification"].contains(k)) << k;
+  for (const char* k : {"bad1", "bad2", "avg_err", "rms", "coverage"}) {
+    ASSERT_TRUE(j["accuracy"].contains(k)) << k;
+    EXPECT_GE(j["accuracy"][k].get<double>(), 0.0);
+    if (std::string(k) != "avg_err" && std::string(k) != "rms") {
+      EXPECT_LE(j["accuracy"][k].get<double>(), 1.0);
+    }
+  }
+  for (const char* k : {"simulated_cycles", "wall_seconds", "cycles_per_second"})
+    EXPECT_TRUE(j["simulation"].contains(k)) << k;
+  const auto& hw = j["hardware"];
+  EXPECT_EQ(j["verification"]["golden_mismatches"], 0);
+  EXPECT_EQ(j["verification"]["validity_mismatches"], 0);
+  EXPECT_EQ(j["verification"]["compared_pixels"], 2 * 320 * 240);  // two frames by default
+  EXPECT_EQ(hw["cycles_per_frame"], hw["cycles_per_frame_formula"]);
+  EXPECT_EQ(hw["latency_cycles"], hw["latency_formula"]);
+  EXPECT_EQ(hw["steady_state_cycles_per_frame"], 320 * 240);
+  EXPECT_NEAR(hw["fps"].get<double>(), 50e6 / (320 * 240), 1e-6);
+  EXPECT_TRUE(hw["meets_target"].get<bool>());
+  EXPECT_GT(hw["m4k_blocks"].get<int>(), 0);
+}
+
+TEST_F(StereoTbCli, PfmEqualsStereoGoldensAtEveryPixel) {
+  ASSERT_EQ(run(pair()).status, 0);
+  const fs::path golden_out = dir_ / "golden";
+  const tooltest::ToolRun g = tooltest::runTool(
+      tooltest::toolPath("stereo_golden"),
+      {"--left", left_, "--right", right_, "--window", "5", "--disparities", "16", "--out-dir", golden_out.string()},
+      dir_);
+  ASSERT_EQ(g.status, 0) << g.err;
+  const cv::Mat1f model = stereo::readPfm((out_ / "disparity.pfm").string());
+  const cv::Mat1f golden = stereo::readPfm((golden_out / "disparity.pfm").string());
+  ASSERT_EQ(model.size(), golden.size());
+  long long valid = 0;
+  for (int y = 0; y < model.rows; ++y)
+    for (int x = 0; x < model.cols; ++x) {
+      ASSERT_EQ(std::isinf(model(y, x)), std::isinf(golden(y, x))) << x << "," << y;
+      if (!std::isinf(model(y, x))) {
+        ASSERT_EQ(model(y, x), golden(y, x)) << x << "," << y;
+        ++valid;
+      }
+    }
+  EXPECT_EQ(valid, (95 - (15 + 2)) * (41 - 4));  // columns [15 + 2, 97 - 2), rows [2, 41 - 2)
+}
+
+TEST_F(StereoTbCli, ReportFollowsTimeMultiplexingAndGroundTruth) {
+  std::vector<std::string> args = pair();
+  for (const char* a : {"--parallel-units", "4", "--frames", "3", "--gt", "", "--clock-mhz", "100",
+                        "--target-fps", "20000"})
+    args.emplace_back(a);
+  args[args.size() - 5] = gt_;
+  const tooltest::ToolRun r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(tooltest::readText(out_ / "report.json"));
+  EXPECT_EQ(j["hardware"]["steady_state_cycles_per_frame"], 4 * 97 * 41);
+  EXPECT_EQ(j["hardware"]["steady_state_method"], "back_to_back");
+  EXPECT_NEAR(j["hardware"]["fps"].get<double>(), 100e6 / (4 * 97 * 41), 1e-6);
+  EXPECT_FALSE(j["hardware"]["meets_target"].get<bool>());  // 6,287 fps < 20,000
+  EXPECT_EQ(j["verification"]["compared_pixels"], 3 * 97 * 41);
+  EXPECT_EQ(j["accuracy"]["bad1"], 0.0);  // the shift is exact inside the valid region
+  EXPECT_GT(j["accuracy"]["coverage"].get<double>(), 0.5);
+}
+
+TEST_F(StereoTbCli, BadInputIsRejectedWithOneLineAndNoOutput) {
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = pair();
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  expectRejected({"--left", left_, "--out-dir", out_.string()}, "missing --right");
+  expectRejected({"--left", (dir_ / "nope.png").string(), "--right", right_, "--out-dir", out_.string()},
+                 "missing file");
+  const std::string corrupt = (dir_ / "corrupt.png").string();
+  { std::ofstream(corrupt) << "not a png"; }
+  expectRejected({"--left", corrupt, "--right", right_, "--out-dir", out_.string()}, "corrupt image");
+  expectRejected({"--left", left_, "--right", small_, "--out-dir", out_.string()}, "sizes differ");
+  expectRejected(with({"--window", "8"}), "even window");
+  expectRejected(with({"--window", "33"}), "window too large");
+  expectRejected(with({"--window", "nine"}), "non-numeric window");
+  expectRejected(with({"--disparities", "90"}), "image narrower than D + w");
+  expectRejected(with({"--disparities", "0"}), "no disparities");
+  expectRejected(with({"--parallel-units", "5"}), "P does not divide D");
+  expectRejected(with({"--parallel-units", "-4"}), "negative P");
+  expectRejected(with({"--max-width", "80"}), "wider than the line buffers");
+  expectRejected(with({"--frames", "0"}), "no frames");
+  expectRejected(with({"--gt", bad_gt_}), "ground truth of the wrong size");
+  expectRejected(with({"--gt", (dir_ / "l.png").string()}), "PNG ground truth without a scale");
+  expectRejected(with({"--bogus"}), "unknown flag");
+  const fs::path blocker = dir_ / "file";
+  { std::ofstream(blocker) << "x"; }
+  expectRejected({"--left", left_, "--right", right_, "--out-dir", (blocker / "sub").string()},
+                 "unwritable output folder");
+}
+
+}  // namespace
