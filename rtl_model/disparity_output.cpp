@@ -15,16 +15,15 @@ void DisparityOutput::trace(sc_core::sc_trace_file* tf) const {
 }
 
 void DisparityOutput::drive() {
-  if (count_ == 0) {
-    disp_valid.write(false);
-    return;
-  }
+  // The port registers load only when their value changes (a write costs the simulation kernel even when equal).
+  const bool valid = count_ > 0;
+  if (disp_valid.read() != valid) disp_valid.write(valid);
+  if (!valid) return;
   const Pixel& p = fifo_[static_cast<std::size_t>(head_)];
-  disp_valid.write(true);
   disp_data.write(p.data);
-  disp_invalid.write(p.invalid);
-  disp_sop.write(p.sop);
-  disp_eop.write(p.eop);
+  if (disp_invalid.read() != p.invalid) disp_invalid.write(p.invalid);
+  if (disp_sop.read() != p.sop) disp_sop.write(p.sop);
+  if (disp_eop.read() != p.eop) disp_eop.write(p.eop);
 }
 
 void DisparityOutput::tick() {
@@ -43,7 +42,7 @@ void DisparityOutput::tick() {
     head_ = head_ + 1 == depth ? 0 : head_ + 1;
     --count_;
   }
-  credit_return.write(popped);
+  if (credit_return.read() != popped) credit_return.write(popped);
   const WinnerBeat& w = winner.read();
   if (w.slot.emit) {
     if (count_ == depth) {
@@ -57,7 +56,7 @@ void DisparityOutput::tick() {
       ++count_;
     }
   }
-  overflow.write(overflow_);
+  if (overflow.read() != overflow_) overflow.write(overflow_);
   drive();
 }
 

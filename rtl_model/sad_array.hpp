@@ -43,6 +43,8 @@ class SadArray : public sc_core::sc_module {
   stereo::PipelineConfig config_;
   Slot stage1_slot_;
   Slot stage2_slot_;
+  std::vector<int> history_address_;  // per group: the units' shared column-cost history address
+  std::vector<SadUnit*> unit_;        // the units, for the per-cycle loops
   CostBeat out_;  // stage-3 register (drives costs)
 };
 

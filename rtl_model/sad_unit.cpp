@@ -9,15 +9,12 @@ SadUnit::SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& con
       index_(index),
       window_(config.sad.window),
       cost_mask_(config.costBits() >= 32 ? 0xFFFFFFFFu : ((1u << config.costBits()) - 1u)),
-      history_(static_cast<std::size_t>(config.sweeps()) * config.sad.window, 0),
-      head_(static_cast<std::size_t>(config.sweeps()), 0),
-      window_sum_(static_cast<std::size_t>(config.sweeps()), 0) {}
+      stride_(config.sad.window + 1),
+      state_(static_cast<std::size_t>(config.sweeps()) * (config.sad.window + 1), 0) {}
 
 void SadUnit::clear() {
   column_cost_ = 0;
-  std::fill(history_.begin(), history_.end(), 0);
-  std::fill(head_.begin(), head_.end(), 0);
-  std::fill(window_sum_.begin(), window_sum_.end(), 0);
+  std::fill(state_.begin(), state_.end(), 0);
 }
 
 long long SadUnit::registerBits(const stereo::PipelineConfig& config) const {
@@ -27,7 +24,7 @@ long long SadUnit::registerBits(const stereo::PipelineConfig& config) const {
 void SadUnit::trace(sc_core::sc_trace_file* tf) const {
   const std::string p = name();
   sc_core::sc_trace(tf, column_cost_, p + ".column_cost");
-  sc_core::sc_trace(tf, window_sum_[0], p + ".window_sum_g0");
+  sc_core::sc_trace(tf, state_[0], p + ".window_sum_g0");
 }
 
 }  // namespace rtl

@@ -6,7 +6,8 @@
 // its last w column costs, so with D / P groups the unit serves D / P disparities time-multiplexed.
 // The running sums wrap at costBits like the hardware's registers: the sum of the last w column costs is exact
 // once the window holds w real columns, whatever came before.
-// Registers: column-cost register, window-sum register per group, w column costs per group.
+// Registers: column-cost register, window-sum register per group, w column costs per group (a shift register
+// on the FPGA, a ring with a shared address counter here).
 // Latency: 2 cycles (column cost register, then window sum register), driven by SadArray's process.
 // Cost: w 8-bit absolute differences, a w-input adder tree (columnCostBits wide), one add and one subtract of
 // costBits; (D / P) x (w + 1) x costBits bits of storage.
@@ -39,14 +40,14 @@ class SadUnit : public sc_core::sc_module {
     column_cost_ = sum;
   }
   // Clock edge, stage 2: fold the registered column cost into group g's window sum; returns the new sum.
-  std::uint32_t accumulate(int group) {
-    std::uint32_t* history = &history_[static_cast<std::size_t>(group) * window_];
-    int& head = head_[static_cast<std::size_t>(group)];
-    std::uint32_t& sum = window_sum_[static_cast<std::size_t>(group)];
-    sum = (sum + column_cost_ - history[head]) & cost_mask_;
-    history[head] = column_cost_;
-    head = head + 1 == window_ ? 0 : head + 1;
-    return sum;
+  // `oldest` is the history address of the column cost leaving the window: every unit's history of group g is
+  // written in the same slots, so SadArray keeps the one address counter they share.
+  std::uint32_t accumulate(int group, int oldest) {
+    std::uint32_t* state = &state_[static_cast<std::size_t>(group) * stride_];  // [sum, history 0 .. w - 1]
+    std::uint32_t& history = state[1 + oldest];
+    state[0] = (state[0] + column_cost_ - history) & cost_mask_;
+    history = column_cost_;
+    return state[0];
   }
   void clear();
 
@@ -59,9 +60,8 @@ class SadUnit : public sc_core::sc_module {
   int window_;
   std::uint32_t cost_mask_;
   std::uint32_t column_cost_ = 0;
-  std::vector<std::uint32_t> history_;     // [group][w] ring of column costs
-  std::vector<int> head_;                  // [group] oldest entry
-  std::vector<std::uint32_t> window_sum_;  // [group]
+  int stride_;                          // window + 1
+  std::vector<std::uint32_t> state_;    // per group: the window-sum register, then the w column costs (a ring)
 };
 
 }  // namespace rtl

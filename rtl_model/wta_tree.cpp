@@ -52,7 +52,8 @@ void WtaTree::tick() {
   const CostBeat& in = costs.read();
   const int base = in.slot.group * parallel_units_;
   // The tree's root: the last level's register, or the input itself for a single unit.
-  const Candidate root = levels_ > 0 ? level_.back()[0] : Candidate{in.cost[0], static_cast<std::uint16_t>(base)};
+  const Candidate root =
+      levels_ > 0 ? wtaCandidate(level_.back()[0]) : Candidate{in.cost[0], static_cast<std::uint16_t>(base)};
   const Slot& root_slot = levels_ > 0 ? level_slot_.back() : in.slot;
   // Running-winner register: a pixel's first group loads it, later groups (higher disparities) compete.
   if (root_slot.work) {
@@ -64,16 +65,16 @@ void WtaTree::tick() {
   out_.slot = root_slot;
   // Tree levels, last first so each reads its predecessor's value from before this edge.
   for (int l = levels_ - 1; l >= 1; --l) {
-    const std::vector<Candidate>& below = level_[static_cast<std::size_t>(l - 1)];
-    wtaReduceLevel(below.data(), static_cast<int>(below.size()), level_[static_cast<std::size_t>(l)].data());
+    const std::vector<std::uint64_t>& below = level_[static_cast<std::size_t>(l - 1)];
+    wtaReduceKeys(below.data(), static_cast<int>(below.size()), level_[static_cast<std::size_t>(l)].data());
     level_slot_[static_cast<std::size_t>(l)] = level_slot_[static_cast<std::size_t>(l - 1)];
   }
   if (levels_ > 0) {
     // Idle slots leave the tree's registers as they are (no toggling, and no work in the simulation).
     if (in.slot.work) {
-      for (std::size_t u = 0; u < leaves_.size(); ++u)
-        leaves_[u] = Candidate{in.cost[u], static_cast<std::uint16_t>(base + static_cast<int>(u))};
-      wtaReduceLevel(leaves_.data(), static_cast<int>(leaves_.size()), level_[0].data());
+      const std::uint32_t* cost = in.cost.data();
+      for (std::size_t u = 0; u < leaves_.size(); ++u) leaves_[u] = wtaKey(cost[u], base + static_cast<int>(u));
+      wtaReduceKeys(leaves_.data(), static_cast<int>(leaves_.size()), level_[0].data());
     }
     level_slot_[0] = in.slot;
   }

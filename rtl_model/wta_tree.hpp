@@ -41,6 +41,23 @@ inline int wtaReduceLevel(const Candidate* in, int n, Candidate* out) {
 // The whole tree without registers (for tests and reasoning): recursive halves, lower half first.
 Candidate wtaReduce(const Candidate* c, int n);
 
+// The simulation's encoding of a candidate in the tree registers: cost in the high bits, 65535 - disparity in the
+// low 16, so the node's rule (lower cost wins, the higher disparity on a tie) is the minimum of two keys — the
+// same choice wtaNode makes, in one instruction instead of a compare and a select.
+inline std::uint64_t wtaKey(std::uint32_t cost, int disparity) {
+  return (static_cast<std::uint64_t>(cost) << 16) | static_cast<std::uint64_t>(0xFFFF - disparity);
+}
+inline Candidate wtaCandidate(std::uint64_t key) {
+  return Candidate{static_cast<std::uint32_t>(key >> 16), static_cast<std::uint16_t>(0xFFFF - (key & 0xFFFF))};
+}
+// One tree level over keys (as wtaReduceLevel); returns ceil(n / 2).
+inline int wtaReduceKeys(const std::uint64_t* in, int n, std::uint64_t* out) {
+  int i = 0;
+  for (; 2 * i + 1 < n; ++i) out[i] = in[2 * i + 1] <= in[2 * i] ? in[2 * i + 1] : in[2 * i];
+  if (n % 2 != 0) out[i++] = in[n - 1];
+  return i;
+}
+
 class WtaTree : public sc_core::sc_module {
  public:
   static int latency(const stereo::PipelineConfig& config) { return config.wtaLevels() + 1; }
@@ -60,9 +77,9 @@ class WtaTree : public sc_core::sc_module {
 
   int parallel_units_;
   int levels_;
-  std::vector<std::vector<Candidate>> level_;  // level_[l - 1]: registers of level l
+  std::vector<std::vector<std::uint64_t>> level_;  // level_[l - 1]: registers of level l (wtaKey encoding)
   std::vector<Slot> level_slot_;
-  std::vector<Candidate> leaves_;              // wiring: the input costs as candidates
+  std::vector<std::uint64_t> leaves_;              // wiring: the input costs as keys
   WinnerBeat out_;                             // running-winner register (drives winner)
 };
 

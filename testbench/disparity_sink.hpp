@@ -1,5 +1,5 @@
 // DisparitySink: the consumer of the disparity stream (a frame writer on the FPGA board). Drives ready as a
-// register; with stall_probability > 0 it drops ready for random cycles (seeded back-pressure).
+// register; with stall_probability > 0 it drops ready for random cycles (seeded back-pressure), else holds it high.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +17,7 @@ class DisparitySink : public sc_core::sc_module {
   DisparitySink(sc_core::sc_module_name name, double stall_probability, std::uint64_t seed);
 
  private:
+  void start_of_simulation() override;
   void tick();
   double stall_probability_;
   std::mt19937_64 rng_;

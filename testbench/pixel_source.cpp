@@ -15,11 +15,14 @@ void PixelSource::present() {
   const SourceFrame& f = frames_[frame_];
   const long long last = static_cast<long long>(f.width) * f.height - 1;
   data.write(f.pixels[index_]);
-  sop.write(index_ == 0);
-  eop.write(index_ == last);
-  cfg_width.write(static_cast<std::uint16_t>(f.width));
-  cfg_height.write(static_cast<std::uint16_t>(f.height));
-  valid.write(true);
+  // The framing and size signals change rarely: write them only then (a write costs the kernel even when equal).
+  if (sop.read() != (index_ == 0)) sop.write(index_ == 0);
+  if (eop.read() != (index_ == last)) eop.write(index_ == last);
+  if (index_ == 0) {
+    cfg_width.write(static_cast<std::uint16_t>(f.width));
+    cfg_height.write(static_cast<std::uint16_t>(f.height));
+  }
+  if (!valid.read()) valid.write(true);
 }
 
 void PixelSource::tick() {

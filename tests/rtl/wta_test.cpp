@@ -57,6 +57,16 @@ TEST(WtaTreeFunction, EqualsReferenceOnRandomCostsWithManyTies) {
         std::swap(level, next);
       }
       ASSERT_EQ(level[0].disparity, expect.disparity) << "n=" << n;
+      // The key encoding the pipelined tree stores makes the same choice at every node.
+      std::vector<std::uint64_t> keys, next_keys(c.size());
+      for (const rtl::Candidate& x : c) keys.push_back(rtl::wtaKey(x.cost, x.disparity));
+      m = n;
+      while (m > 1) {
+        m = rtl::wtaReduceKeys(keys.data(), m, next_keys.data());
+        std::swap(keys, next_keys);
+      }
+      ASSERT_EQ(rtl::wtaCandidate(keys[0]).disparity, expect.disparity) << "n=" << n;
+      ASSERT_EQ(rtl::wtaCandidate(keys[0]).cost, expect.cost);
     }
   }
 }
