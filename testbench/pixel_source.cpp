@@ -26,6 +26,10 @@ void PixelSource::present() {
 }
 
 void PixelSource::tick() {
+  if (reset.read()) {
+    if (valid.read()) valid.write(false);
+    return;
+  }
   const bool holding = valid.read();
   if (holding && !ready.read()) return;  // rule 2: hold the beat until it moves
   if (holding) {

@@ -1,6 +1,8 @@
 // PixelSource: drives one Avalon-ST pixel input of the DUT with a sequence of frames in raster order, as a
 // camera interface would. With gap_probability > 0 it idles (valid low) for a random cycle between beats,
-// seeded, so left and right sources gap independently. It never drops valid before a beat has moved.
+// seeded, so left and right sources gap independently. It never drops valid before a beat has moved, except under
+// reset, which it obeys like the camera interface it stands for: valid low, and a frame cut by the reset is
+// abandoned (the testbench then restarts every source at a common frame, see restartAt()).
 #pragma once
 
 #include <cstdint>
@@ -20,6 +22,7 @@ struct SourceFrame {
 class PixelSource : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<bool> reset{"reset"};
   sc_core::sc_out<std::uint8_t> data{"data"};
   sc_core::sc_out<bool> valid{"valid"};
   sc_core::sc_in<bool> ready{"ready"};
@@ -32,6 +35,13 @@ class PixelSource : public sc_core::sc_module {
               std::uint64_t seed);
 
   bool finished() const { return frame_ >= frames_.size(); }
+  // The first frame not yet begun: the current one if none of its beats has moved, else the next.
+  std::size_t nextWholeFrame() const { return index_ > 0 ? frame_ + 1 : frame_; }
+  // Continue with frame f from its first beat (called between simulation steps, while reset is asserted).
+  void restartAt(std::size_t f) {
+    frame_ = f;
+    index_ = 0;
+  }
 
  private:
   void tick();

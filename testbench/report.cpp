@@ -1,5 +1,7 @@
 #include "report.hpp"
 
+#include <algorithm>
+
 #include "timing.hpp"
 
 namespace tb {
@@ -33,11 +35,14 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                  {"clock_mhz", run.options.clock_mhz},
                  {"target_fps", run.target_fps},
                  {"frames", run.frames},
-                 {"seed", run.options.seed}};
+                 {"seed", run.options.seed},
+                 {"input_gap_prob", run.options.input_gap_probability},
+                 {"output_stall_prob", run.options.output_stall_probability},
+                 {"reset_at_cycle", run.options.reset_at_cycle}};
 
   const long long steady = sim.steadyStateCyclesPerFrame();
   const double fps = framesPerSecond(run.options.clock_mhz, steady);
-  const FrameTiming& t0 = sim.timing.front();
+  const FrameTiming& t0 = sim.timing.at(std::min(sim.firstCompleteFrame(), sim.timing.size() - 1));
   j["hardware"] = {
       {"cycles_per_frame", sim.cyclesPerFrame()},
       {"cycles_per_frame_formula", rtl::Timing::cyclesPerFrame(c, run.width, run.height)},
@@ -66,6 +71,7 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                        {"golden_mismatches", sim.golden_mismatches},
                        {"validity_mismatches", sim.validity_mismatches},
                        {"missing_pixels", sim.missing_pixels},
+                       {"abandoned_frames", sim.abandonedFrames()},
                        {"protocol_violations", violations},
                        {"first_mismatches", mismatches},
                        {"dut_status_error", sim.dut_error},

@@ -15,6 +15,21 @@ Scoreboard::Scoreboard(const std::vector<stereo::DisparityMap>& expected) : expe
     cycles_.emplace_back(static_cast<std::size_t>(e.value.total()), -1);
     total_ += static_cast<long long>(e.value.total());
   }
+  abandoned_.assign(expected.size(), false);
+  received_per_frame_.assign(expected.size(), 0);
+}
+
+void Scoreboard::abandon(int frame) {
+  const std::size_t f = static_cast<std::size_t>(frame);
+  if (abandoned_[f]) return;
+  abandoned_[f] = true;
+  total_ -= static_cast<long long>(expected_[f].value.total()) - received_per_frame_[f];
+}
+
+int Scoreboard::abandonedFrames() const {
+  int n = 0;
+  for (bool a : abandoned_) n += a ? 1 : 0;
+  return n;
 }
 
 void Scoreboard::onOutput(long long cycle, int frame, long long index, std::uint16_t data, bool invalid) {
@@ -23,6 +38,7 @@ void Scoreboard::onOutput(long long cycle, int frame, long long index, std::uint
   const int x = static_cast<int>(index % width);
   const int y = static_cast<int>(index / width);
   ++received_;
+  ++received_per_frame_[static_cast<std::size_t>(frame)];
   cycles_[static_cast<std::size_t>(frame)][static_cast<std::size_t>(index)] = cycle;
   stereo::DisparityMap& out = outputs_[static_cast<std::size_t>(frame)];
   out.valid(y, x) = invalid ? 0 : 255;

@@ -23,8 +23,12 @@ class Scoreboard {
   explicit Scoreboard(const std::vector<stereo::DisparityMap>& expected);
 
   void onOutput(long long cycle, int frame, long long index, std::uint16_t data, bool invalid);
+  // A reset cut frame f: its beats still to come are no longer expected (those received were checked).
+  void abandon(int frame);
 
   bool complete() const { return received_ == total_; }
+  bool abandoned(int frame) const { return abandoned_[static_cast<std::size_t>(frame)]; }
+  int abandonedFrames() const;
   long long received() const { return received_; }
   long long expectedBeats() const { return total_; }
   long long valueMismatches() const { return value_mismatches_; }
@@ -39,6 +43,8 @@ class Scoreboard {
   const std::vector<stereo::DisparityMap>& expected_;
   std::vector<stereo::DisparityMap> outputs_;
   std::vector<std::vector<long long>> cycles_;
+  std::vector<bool> abandoned_;
+  std::vector<long long> received_per_frame_;
   long long total_ = 0;
   long long received_ = 0;
   long long value_mismatches_ = 0;

@@ -39,6 +39,9 @@ struct Options {
   int frames = 2;
   long long vcd_cycles = 20000;
   std::uint64_t seed = 1;
+  double input_gap_prob = 0.0;
+  double output_stall_prob = 0.0;
+  long long reset_at_cycle = -1;
   bool quiet = false;
 };
 
@@ -60,9 +63,12 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
               run.right.c_str(), run.width, run.height, o.window, o.disparities, run.options.config.parallel_units,
               run.frames);
   std::printf("  verification : %s — %lld pixels compared with the golden model, %lld value and %lld validity "
-              "mismatches, %zu protocol violations%s\n",
+              "mismatches, %lld missing, %zu protocol violations%s\n",
               sim.passed() ? "PASS" : "FAIL", sim.compared_pixels, sim.golden_mismatches, sim.validity_mismatches,
-              sim.violations.size(), sim.watchdog_fired ? ", WATCHDOG" : "");
+              sim.missing_pixels, sim.violations.size(), sim.watchdog_fired ? ", WATCHDOG" : "");
+  if (sim.abandonedFrames() > 0)
+    std::printf("                 reset at cycle %lld cut %d frame(s); the frames after it were checked in full\n",
+                run.options.reset_at_cycle, sim.abandonedFrames());
   for (const tb::Mismatch& m : sim.first_mismatches)
     std::printf("    frame %d (%d, %d): expected %d, got %d (-1 = invalid)\n", m.frame, m.x, m.y, m.expected, m.got);
   for (const tb::Violation& v : sim.violations)
@@ -103,6 +109,9 @@ int run(const Options& o) {
   if (o.frames < 1) throw stereo::ConfigError("--frames must be at least 1");
   if (!(o.clock_mhz > 0.0)) throw stereo::ConfigError("--clock-mhz must be positive");
   if (!(o.target_fps > 0.0)) throw stereo::ConfigError("--target-fps must be positive");
+  if (!(o.input_gap_prob >= 0.0 && o.input_gap_prob < 1.0) || !(o.output_stall_prob >= 0.0 && o.output_stall_prob < 1.0))
+    throw stereo::ConfigError("--input-gap-prob and --output-stall-prob must be in [0, 1)");
+  if (o.reset_at_cycle < -1) throw stereo::ConfigError("--reset-at-cycle must be a cycle number (>= 0)");
 
   stereo::PipelineConfig config;
   config.sad.window = o.window;
@@ -150,13 +159,19 @@ int run(const Options& o) {
   run.options.vcd_path = o.vcd;
   run.options.vcd_cycles = o.vcd_cycles;
   run.options.progress = !o.quiet && ::isatty(2) != 0;
+  run.options.input_gap_probability = o.input_gap_prob;
+  run.options.output_stall_probability = o.output_stall_prob;
+  run.options.reset_at_cycle = o.reset_at_cycle;
   std::vector<tb::Frame> frames(static_cast<std::size_t>(o.frames), tb::Frame{left, right, expected});
   if (!o.quiet) std::fprintf(stderr, "stereo_tb: seed %llu\n", static_cast<unsigned long long>(o.seed));
   const tb::SimResult sim = tb::runSimulation(run.options, frames);
 
   std::optional<tb::Accuracy> accuracy;
+  if (sim.firstCompleteFrame() >= sim.outputs.size())
+    throw stereo::ConfigError("--reset-at-cycle " + std::to_string(o.reset_at_cycle) +
+                              " cut every frame: stream more --frames or reset later");
   if (truth) {
-    const stereo::DisparityMap& out = sim.outputs.front();
+    const stereo::DisparityMap& out = sim.outputs[sim.firstCompleteFrame()];
     acc.model = stereo::evaluate(out.toFloat(), out.valid, *truth);
     const golden::BmParams bm = golden::BmParams::fromSad(config.sad);
     const golden::BmResult bm_run = golden::runStereoBM(left, right, bm);
@@ -171,8 +186,9 @@ int run(const Options& o) {
 
   if (stage) {
     if (!pfm_tmp.empty()) {
-      stereo::writeDisparityPfm(pfm_tmp, sim.outputs.front());
-      stereo::writeDisparityPng(png_tmp, sim.outputs.front(), config.sad.disparities - 1);
+      const stereo::DisparityMap& out = sim.outputs[sim.firstCompleteFrame()];
+      stereo::writeDisparityPfm(pfm_tmp, out);
+      stereo::writeDisparityPng(png_tmp, out, config.sad.disparities - 1);
     }
     std::ofstream(json_tmp) << report.dump(2) << '\n';
     stage->commit();
@@ -202,6 +218,11 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--vcd", o.vcd, "VCD trace of ports and key internals");
   app.add_option("--vcd-cycles", o.vcd_cycles, "trace only the first N cycles (0 = all)")->capture_default_str();
   app.add_option("--seed", o.seed, "seed of the testbench's random choices")->capture_default_str();
+  app.add_option("--input-gap-prob", o.input_gap_prob, "sources idle between beats with this probability")
+      ->capture_default_str();
+  app.add_option("--output-stall-prob", o.output_stall_prob, "the sink drops ready with this probability")
+      ->capture_default_str();
+  app.add_option("--reset-at-cycle", o.reset_at_cycle, "assert reset at this cycle (frames it cuts are dropped)");
   app.add_flag("--quiet", o.quiet, "no summary on stdout");
   return stereo::runTool("stereo_tb", app, argc, argv, [&] { return run(o); });
 }

@@ -5,6 +5,7 @@
 //  - no beat after the last expected frame.
 // Each moved beat is handed to a callback with its cycle; violations are recorded with cycle and rule.
 // `flag` is a payload bit beside data (disp_invalid on the disparity stream; tied low on the pixel inputs).
+// Under reset the rules are suspended; resyncTo() makes the monitor expect a given frame's first beat next.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +31,7 @@ class StreamMonitor : public sc_core::sc_module {
       std::function<void(long long cycle, int frame, long long index, const Data& data, bool flag)>;
 
   sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<bool> reset{"reset"};
   sc_core::sc_in<Data> data{"data"};
   sc_core::sc_in<bool> flag{"flag"};
   sc_core::sc_in<bool> valid{"valid"};
@@ -52,12 +54,22 @@ class StreamMonitor : public sc_core::sc_module {
 
   long long beats() const { return beats_; }
   bool complete() const { return frame_ >= frame_beats_.size(); }
+  std::size_t frame() const { return frame_; }
+  void resyncTo(std::size_t f) {
+    frame_ = f;
+    index_ = 0;
+    pending_ = false;
+  }
 
  private:
   void violate(long long cycle, const std::string& rule) { violations_.push_back({cycle, name(), rule}); }
 
   void tick() {
     const long long cycle = static_cast<long long>(sc_core::sc_time_stamp() / period_);
+    if (reset.read()) {
+      pending_ = false;
+      return;
+    }
     const bool v = valid.read();
     const bool r = ready.read();
     const Data d = data.read();

@@ -42,13 +42,30 @@ std::vector<SourceFrame> sourceFrames(const std::vector<Frame>& frames, bool lef
 
 }  // namespace
 
+std::size_t SimResult::firstCompleteFrame() const {
+  std::size_t f = 0;
+  while (f < abandoned.size() && abandoned[f]) ++f;
+  return f;
+}
+
+long long SimResult::cyclesPerFrame() const {
+  const std::size_t f = firstCompleteFrame();
+  return f < timing.size() ? timing[f].last_output - timing[f].first_input : 0;
+}
+
+int SimResult::abandonedFrames() const {
+  int n = 0;
+  for (bool a : abandoned) n += a ? 1 : 0;
+  return n;
+}
+
 long long SimResult::steadyStateCyclesPerFrame() const {
   if (!steadyStateMeasuredBackToBack()) return cyclesPerFrame();
   return (timing.back().last_output - timing.front().last_output) / static_cast<long long>(timing.size() - 1);
 }
 
 bool SimResult::steadyStateMeasuredBackToBack() const {
-  if (timing.size() < 2) return false;
+  if (timing.size() < 2 || abandonedFrames() > 0) return false;
   for (const stereo::DisparityMap& m : outputs)
     if (m.value.size() != outputs.front().value.size()) return false;
   return true;
@@ -137,6 +154,7 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
   dut.status_code(w.status_code);
 
   left_source.clk(clk);
+  left_source.reset(w.reset);
   left_source.data(w.left_data);
   left_source.valid(w.left_valid);
   left_source.ready(w.left_ready);
@@ -145,6 +163,7 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
   left_source.cfg_width(w.cfg_width);
   left_source.cfg_height(w.cfg_height);
   right_source.clk(clk);
+  right_source.reset(w.reset);
   right_source.data(w.right_data);
   right_source.valid(w.right_valid);
   right_source.ready(w.right_ready);
@@ -156,6 +175,7 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
   sink.ready(w.disp_ready);
 
   left_monitor.clk(clk);
+  left_monitor.reset(w.reset);
   left_monitor.data(w.left_data);
   left_monitor.flag(w.no_flag);
   left_monitor.valid(w.left_valid);
@@ -163,6 +183,7 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
   left_monitor.sop(w.left_sop);
   left_monitor.eop(w.left_eop);
   right_monitor.clk(clk);
+  right_monitor.reset(w.reset);
   right_monitor.data(w.right_data);
   right_monitor.flag(w.no_flag);
   right_monitor.valid(w.right_valid);
@@ -170,6 +191,7 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
   right_monitor.sop(w.right_sop);
   right_monitor.eop(w.right_eop);
   disp_monitor.clk(clk);
+  disp_monitor.reset(w.reset);
   disp_monitor.data(w.disp_data);
   disp_monitor.flag(w.disp_invalid);
   disp_monitor.valid(w.disp_valid);
@@ -205,8 +227,29 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
   w.reset.write(false);
   const long long chunk = std::min<long long>(4096, std::max<long long>(64, watchdog / 4));
   long long cycle = 2;
+  bool reset_done = options.reset_at_cycle < 0;
   while (!scoreboard.complete()) {
+    if (!reset_done && cycle >= options.reset_at_cycle) {
+      // Reset mid-run: every frame whose output is not complete is lost; the sources restart together at the first
+      // frame neither had begun, and the monitors expect that frame next.
+      reset_done = true;
+      const std::size_t resume = std::max(left_source.nextWholeFrame(), right_source.nextWholeFrame());
+      for (std::size_t f = disp_monitor.frame(); f < std::min(resume, frames.size()); ++f)
+        scoreboard.abandon(static_cast<int>(f));
+      left_source.restartAt(resume);
+      right_source.restartAt(resume);
+      left_monitor.resyncTo(resume);
+      right_monitor.resyncTo(resume);
+      disp_monitor.resyncTo(resume);
+      w.reset.write(true);
+      sc_core::sc_start(static_cast<double>(options.reset_cycles) * period);
+      cycle += options.reset_cycles;
+      w.reset.write(false);
+      last_activity = cycle;
+      continue;
+    }
     long long step = chunk;
+    if (!reset_done) step = std::min(step, std::max(1LL, options.reset_at_cycle - cycle));
     if (vcd != nullptr && options.vcd_cycles > 0) step = std::min(step, std::max(1LL, options.vcd_cycles - cycle));
     sc_core::sc_start(static_cast<double>(step) * period);
     cycle += step;
@@ -248,7 +291,12 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
 
   for (std::size_t f = 0; f < frames.size(); ++f) {
     result.outputs.push_back(scoreboard.output(static_cast<int>(f)));
+    result.abandoned.push_back(scoreboard.abandoned(static_cast<int>(f)));
     FrameTiming t;
+    if (result.abandoned.back()) {
+      result.timing.push_back(t);
+      continue;
+    }
     const std::vector<long long>& out = scoreboard.outputCycles(static_cast<int>(f));
     const std::size_t n = out.size();
     auto pair_cycle = [&](std::size_t k) { return std::max(left_cycles[f][k], right_cycles[f][k]); };

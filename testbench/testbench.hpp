@@ -26,6 +26,8 @@ struct SimOptions {
   std::string vcd_path;                  // "" = no trace; SystemC appends nothing: give the full name
   long long vcd_cycles = 20000;          // tracing stops after this many cycles (0 = whole run)
   long long watchdog_cycles = 0;         // 0 = derived from the configuration and frame sizes
+  long long reset_at_cycle = -1;         // assert reset for reset_cycles at this cycle (-1 = never)
+  int reset_cycles = 2;
   bool progress = false;                 // a progress line on stderr
 };
 
@@ -46,6 +48,7 @@ struct FrameTiming {
 struct SimResult {
   std::vector<stereo::DisparityMap> outputs;
   std::vector<FrameTiming> timing;
+  std::vector<bool> abandoned;        // frames cut by the reset (their outputs stop there and are not expected)
   long long compared_pixels = 0;
   long long golden_mismatches = 0;   // valid in both, different value
   long long validity_mismatches = 0;
@@ -61,13 +64,17 @@ struct SimResult {
 
   bool passed() const {
     return golden_mismatches == 0 && validity_mismatches == 0 && missing_pixels == 0 && violations.empty() &&
-           !dut_error && !watchdog_fired && compared_pixels > 0;
+           !dut_error && !watchdog_fired && compared_pixels > 0 && firstCompleteFrame() < outputs.size();
   }
   // Steady-state cycles per frame: distance between consecutive frames' last outputs (mean over the run) when
-  // there are several frames of the same size; else cycles per frame of the single frame (a conservative bound).
+  // there are several frames of the same size and none was cut by a reset; else cycles per frame of the first
+  // complete frame (a conservative bound).
   long long steadyStateCyclesPerFrame() const;
   bool steadyStateMeasuredBackToBack() const;
-  long long cyclesPerFrame() const { return timing.empty() ? 0 : timing[0].last_output - timing[0].first_input; }
+  // The first frame the run completed (not cut by a reset).
+  std::size_t firstCompleteFrame() const;
+  long long cyclesPerFrame() const;
+  int abandonedFrames() const;
 };
 
 // Streams the frames back to back through a StereoTop elaborated from options.config and checks every output

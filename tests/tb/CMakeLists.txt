@@ -21,3 +21,8 @@ stereo_add_gtest(test_tb_middlebury
   LIBS ${TB_TEST_LIBS}
   LABELS middlebury
   TIMEOUT 600)
+stereo_add_gtest(test_tb_faults
+  SOURCES fault_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 300)

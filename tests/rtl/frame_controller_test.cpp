@@ -1,0 +1,151 @@
+// FrameController's protocol checks, driving StereoTop's inputs with scripted beats: a pixel outside a frame, an
+// endofpacket in the wrong place and an unsupported frame size each raise status_error with their own code.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "block_harness.hpp"
+#include "stereo_top.hpp"
+
+namespace {
+
+struct Beat {
+  std::uint8_t px = 0;
+  bool valid = false, sop = false, eop = false;
+  std::uint16_t width = 0, height = 0;
+};
+
+// Presents one scripted beat per cycle on both inputs, holding a beat until it moves.
+class ScriptedPair : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_out<std::uint8_t> data{"data"};
+  sc_core::sc_out<bool> valid{"valid"}, sop{"sop"}, eop{"eop"};
+  sc_core::sc_in<bool> left_ready{"left_ready"}, right_ready{"right_ready"};
+  sc_core::sc_out<std::uint16_t> width{"width"}, height{"height"};
+  ScriptedPair(sc_core::sc_module_name n, std::vector<Beat> script) : sc_module(n), script_(std::move(script)) {
+    SC_HAS_PROCESS(ScriptedPair);
+    SC_METHOD(tick);
+    sensitive << clk.pos();
+    dont_initialize();
+  }
+
+ private:
+  void tick() {
+    if (valid.read() && !(left_ready.read() && right_ready.read())) return;
+    if (valid.read()) ++next_;
+    const Beat b = next_ < script_.size() ? script_[next_] : Beat{};
+    data.write(b.px);
+    valid.write(b.valid);
+    sop.write(b.sop);
+    eop.write(b.eop);
+    width.write(b.width);
+    height.write(b.height);
+  }
+  std::vector<Beat> script_;
+  std::size_t next_ = 0;
+};
+
+// A w = 3, D = 4 frame of width x height beats; eop_at = index of the beat flagged endofpacket.
+std::vector<Beat> frame(int width, int height, long long eop_at, bool with_sop = true) {
+  std::vector<Beat> beats;
+  for (long long i = 0; i < static_cast<long long>(width) * height; ++i)
+    beats.push_back(Beat{static_cast<std::uint8_t>(i), true, with_sop && i == 0, i == eop_at,
+                         static_cast<std::uint16_t>(width), static_cast<std::uint16_t>(height)});
+  return beats;
+}
+
+// Runs the script through a StereoTop (both inputs carry the same beats) and returns status_code at the end.
+int statusAfter(const std::vector<Beat>& script, bool* error) {
+  stereo::PipelineConfig config;
+  config.sad.window = 3;
+  config.sad.disparities = 4;
+  config.parallel_units = 4;
+  config.max_width = 64;
+  sc_core::sc_clock clk("clk", harness::period());
+  sc_core::sc_signal<bool> reset("reset"), valid("valid"), sop("sop"), eop("eop"), left_ready("left_ready"),
+      right_ready("right_ready"), disp_invalid("disp_invalid"), disp_valid("disp_valid"), disp_sop("disp_sop"),
+      disp_eop("disp_eop"), status_error("status_error");
+  sc_core::sc_signal<bool> disp_ready("disp_ready");
+  sc_core::sc_signal<std::uint8_t> data("data"), status_code("status_code");
+  sc_core::sc_signal<std::uint16_t> width("width"), height("height"), disp_data("disp_data");
+  ScriptedPair source("source", script);
+  rtl::StereoTop dut("dut", config);
+  source.clk(clk);
+  source.data(data);
+  source.valid(valid);
+  source.sop(sop);
+  source.eop(eop);
+  source.left_ready(left_ready);
+  source.right_ready(right_ready);
+  source.width(width);
+  source.height(height);
+  dut.clk(clk);
+  dut.reset(reset);
+  dut.left_data(data);
+  dut.left_valid(valid);
+  dut.left_ready(left_ready);
+  dut.left_sop(sop);
+  dut.left_eop(eop);
+  dut.right_data(data);
+  dut.right_valid(valid);
+  dut.right_ready(right_ready);
+  dut.right_sop(sop);
+  dut.right_eop(eop);
+  dut.cfg_width(width);
+  dut.cfg_height(height);
+  dut.disp_data(disp_data);
+  dut.disp_invalid(disp_invalid);
+  dut.disp_valid(disp_valid);
+  dut.disp_ready(disp_ready);
+  dut.disp_sop(disp_sop);
+  dut.disp_eop(disp_eop);
+  dut.status_error(status_error);
+  dut.status_code(status_code);
+  disp_ready.write(true);
+  sc_core::sc_start(harness::period() * static_cast<double>(script.size() * 2 + 100));
+  *error = status_error.read();
+  return status_code.read();
+}
+
+TEST(FrameControllerProtocol, CleanFrameRaisesNothing) {
+  bool error = true;
+  EXPECT_EQ(statusAfter(frame(16, 5, 16 * 5 - 1), &error), 0);
+  EXPECT_FALSE(error);
+}
+
+TEST(FrameControllerProtocol, PixelOutsideAFrame) {
+  bool error = false;
+  EXPECT_EQ(statusAfter(frame(16, 5, 16 * 5 - 1, false), &error),
+            static_cast<int>(rtl::ProtocolError::kMissingStartOfPacket));
+  EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, EndOfPacketEarly) {
+  bool error = false;
+  EXPECT_EQ(statusAfter(frame(16, 5, 40), &error), static_cast<int>(rtl::ProtocolError::kEndOfPacketMismatch));
+  EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, EndOfPacketMissing) {
+  bool error = false;
+  EXPECT_EQ(statusAfter(frame(16, 5, -1), &error), static_cast<int>(rtl::ProtocolError::kEndOfPacketMismatch));
+  EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, UnsupportedFrameSize) {
+  bool error = false;
+  // Narrower than disparities + window = 7.
+  EXPECT_EQ(statusAfter(frame(6, 5, 29), &error), static_cast<int>(rtl::ProtocolError::kUnsupportedFrameSize));
+  EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, StartOfPacketInsideAFrame) {
+  bool error = false;
+  std::vector<Beat> beats = frame(16, 5, 16 * 5 - 1);
+  beats[20].sop = true;
+  EXPECT_EQ(statusAfter(beats, &error), static_cast<int>(rtl::ProtocolError::kUnexpectedStartOfPacket));
+  EXPECT_TRUE(error);
+}
+
+}  // namespace
