@@ -31,6 +31,15 @@ void SadConfig::validateFrame(int width, int height) const {
 
 void PipelineConfig::validate() const {
   sad.validate();
+  if (openCvMode()) {
+    const BmConfig b = bmConfig();
+    b.validate();
+    if (b.prefilter != BmPrefilter::kXSobel)
+      throw ConfigError("the hardware implements the xsobel prefilter only (normalized runs in stereo_golden)");
+    if (b.leftRightCheck())
+      throw ConfigError("disp12-max-diff (the left-right check) is a software step the hardware model does not run "
+                        "(use stereo_golden)");
+  }
   if (parallel_units < 1 || parallel_units > sad.disparities || sad.disparities % parallel_units != 0)
     throw ConfigError("parallel-units must divide disparities (" + str(sad.disparities) + "), got " +
                       str(parallel_units));
@@ -41,7 +50,10 @@ void PipelineConfig::validate() const {
 
 void PipelineConfig::validateFrame(int width, int height) const {
   validate();
-  sad.validateFrame(width, height);
+  if (openCvMode())
+    bmConfig().validateFrame(width, height);
+  else
+    sad.validateFrame(width, height);
   if (width > max_width)
     throw ConfigError("image width " + str(width) + " exceeds the line buffers' maximum width " + str(max_width));
 }

@@ -1,6 +1,8 @@
-// stereo_golden: runs the golden SAD model on one rectified pair, writes its disparity map as a Middlebury PFM,
-// and, given ground truth, prints Middlebury metrics (optionally beside cv::StereoBM's). Bad input of any kind
-// gives a one-line reason on stderr and exit status 2, and leaves no output file behind.
+// stereo_golden: runs a golden model on one rectified pair, writes its disparity map as a Middlebury PFM, and,
+// given ground truth, prints Middlebury metrics (optionally beside cv::StereoBM's). Two models: --mode sad (plain
+// SAD on raw grey, golden/sad.hpp) and --mode opencv-bm (the cv::StereoBM-compatible model, golden/bm.hpp, whose
+// PFM carries the CV_16S code / 16 exactly). Bad input of any kind gives a one-line reason on stderr and exit
+// status 2, and leaves no output file behind.
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -14,30 +16,24 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "golden/bm.hpp"
 #include "golden/opencv_bm.hpp"
 #include "golden/sad.hpp"
+#include "golden/tool_options.hpp"
+#include "stereo/bm_config.hpp"
 #include "stereo/cli.hpp"
 #include "stereo/config.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/ground_truth.hpp"
 #include "stereo/image_io.hpp"
 #include "stereo/metrics.hpp"
+#include "stereo/mode_options.hpp"
 
 namespace {
 
 constexpr const char* kTool = "stereo_golden";
 
-struct Options {
-  std::string left, right;
-  std::string gt;
-  std::optional<double> gt_scale;
-  stereo::SadConfig sad;
-  std::string out_dir = ".";
-  std::string mask;
-  std::string mask_kind;
-  bool with_opencv = false;
-  std::string json;
-};
+using Options = golden::ToolOptions;
 
 const std::map<std::string, stereo::MaskKind>& maskKinds() {
   static const std::map<std::string, stereo::MaskKind> kinds = {
@@ -108,7 +104,16 @@ int run(const Options& opt) {
   const cv::Mat1b left = stereo::loadGray(opt.left);
   const cv::Mat1b right = stereo::loadGray(opt.right);
   requireSameSize(right, left, "right image", opt.right);
-  opt.sad.validateFrame(left.cols, left.rows);
+  const bool bm_mode = opt.matching.openCv();
+  opt.matching.checkGiven();
+  stereo::SadConfig bm_sad = opt.sad;
+  if (bm_mode && !opt.window_given) bm_sad.window = stereo::kOpenCvDefaultWindow;
+  const stereo::BmConfig bm_config = opt.matching.resolve(bm_sad);
+  if (bm_mode)
+    bm_config.validateFrame(left.cols, left.rows);
+  else
+    opt.sad.validateFrame(left.cols, left.rows);
+  const stereo::SadConfig& matching = bm_mode ? bm_config.sad : opt.sad;
 
   std::optional<stereo::GroundTruth> truth;
   cv::Mat1b mask;
@@ -128,16 +133,21 @@ int run(const Options& opt) {
       requireSameSize(mask, left, "mask", opt.mask);
     }
   }
-  const golden::BmParams bm_params = golden::BmParams::fromSad(opt.sad);
+  // Beside the BM model, cv::StereoBM runs with exactly its parameters; beside plain SAD, with the nearest legal ones.
+  const golden::BmParams bm_params = bm_mode ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(opt.sad);
 
   stereo::OutputStage output(opt.out_dir);  // checks the folder before the long part
 
   const auto start = std::chrono::steady_clock::now();
-  const stereo::DisparityMap golden_map = golden::computeSad(left, right, opt.sad);
+  const stereo::DisparityMap golden_map =
+      bm_mode ? golden::computeBm(left, right, bm_config) : golden::computeSad(left, right, opt.sad);
   const double golden_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::optional<golden::BmResult> bm;
   if (opt.with_opencv) bm = golden::runStereoBM(left, right, bm_params);
+  // In opencv-bm mode the two maps should be equal pixel for pixel (see golden/bm.hpp for OpenCV's bug 1).
+  std::optional<long long> bm_mismatches;
+  if (bm && bm_mode) bm_mismatches = stereo::DisparityMap::mismatches(golden_map, bm->map);
 
   std::optional<Scores> golden_scores, bm_scores;
   if (truth) {
@@ -162,8 +172,10 @@ int run(const Options& opt) {
     j["right"] = opt.right;
     j["width"] = left.cols;
     j["height"] = left.rows;
-    j["window"] = opt.sad.window;
-    j["disparities"] = opt.sad.disparities;
+    j["mode"] = opt.matching.mode;
+    j["window"] = matching.window;
+    j["disparities"] = matching.disparities;
+    if (bm_mode) j["bm"] = bm_config.describe();
     if (truth) {
       j["gt"] = opt.gt;
       if (!opt.mask.empty()) j["mask"] = {{"path", opt.mask}, {"kind", opt.mask_kind}};
@@ -175,6 +187,7 @@ int run(const Options& opt) {
                      {"seconds", bm->seconds},
                      {"valid_pixels", validPixels(bm->map)},
                      {"output", bm_pfm_path}};
+      if (bm_mismatches) j["opencv"]["mismatches"] = *bm_mismatches;
       if (bm_scores) j["opencv"]["metrics"] = toJson(*bm_scores);
     }
     const std::string json_temp = output.stage(opt.json);
@@ -186,13 +199,19 @@ int run(const Options& opt) {
   output.commit();
 
   const double pixels = static_cast<double>(left.total());
-  std::printf("%s: %dx%d, window %d, disparities %d\n", kTool, left.cols, left.rows, opt.sad.window,
-              opt.sad.disparities);
+  std::printf("%s: %dx%d, mode %s, window %d, disparities %d\n", kTool, left.cols, left.rows, opt.matching.mode.c_str(),
+              matching.window, matching.disparities);
+  if (bm_mode) std::printf("model:    %s\n", bm_config.describe().c_str());
   std::printf("golden:   %lld valid pixels (%.1f%%), compute %.3f s\n", validPixels(golden_map),
               100.0 * validPixels(golden_map) / pixels, golden_seconds);
   if (bm)
     std::printf("opencv:   %lld valid pixels (%.1f%%), compute %.4f s, %s\n", validPixels(bm->map),
                 100.0 * validPixels(bm->map) / pixels, bm->seconds, bm_params.describe().c_str());
+  if (bm_mismatches) {
+    std::printf("opencv:   %lld pixels differ from the golden model\n", *bm_mismatches);
+    if (bm_config.leftRightCheck() && !bm_config.openCvShortPath())
+      std::printf("note:     OpenCV 4.6's left-right check is wrong with prefilter-cap > 31 or window > 21 (bug 1)\n");
+  }
   if (golden_scores) {
     printMetricsHeader();
     printMetricsRow("golden, all GT pixels", golden_scores->all);
@@ -212,22 +231,6 @@ int run(const Options& opt) {
 int main(int argc, char** argv) {
   Options opt;
   CLI::App app{"Golden SAD block matching on a rectified pair; writes DIR/disparity.pfm (+inf = invalid)."};
-  app.add_option("--left", opt.left, "left image (converted to grey)")->required();
-  app.add_option("--right", opt.right, "right image (converted to grey)")->required();
-  auto* gt = app.add_option("--gt", opt.gt, "left-view ground truth (PGM/PNG with 0 = unknown, or PFM)");
-  app.add_option("--gt-scale", opt.gt_scale, "ground-truth value / scale = disparity in pixels (PFM: 1)")
-      ->needs(gt);
-  app.add_option("--window", opt.sad.window, "SAD window size (odd)")->capture_default_str();
-  app.add_option("--disparities", opt.sad.disparities, "disparities searched: 0 .. N-1")->capture_default_str();
-  app.add_option("--out-dir", opt.out_dir, "output folder (created when missing)")->capture_default_str();
-  auto* mask = app.add_option("--mask", opt.mask, "evaluation mask (metrics also over the mask)")->needs(gt);
-  auto* kind = app.add_option("--mask-kind", opt.mask_kind, "how to read --mask")
-                   ->check(CLI::IsMember({"nonocc", "all", "disc", "mask0nocc"}))
-                   ->needs(mask);
-  mask->needs(kind);
-  app.add_flag("--with-opencv", opt.with_opencv,
-               "also run cv::StereoBM (window raised to 5, disparities rounded up to 16) and write "
-               "DIR/disparity_opencv.pfm");
-  app.add_option("--json", opt.json, "write the numbers as JSON (a bare file name goes into --out-dir)");
+  golden::addToolOptions(app, opt);
   return stereo::runTool(kTool, app, argc, argv, [&] { return run(opt); });
 }

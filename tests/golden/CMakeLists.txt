@@ -25,3 +25,25 @@ stereo_add_gtest(test_golden_middlebury
   LIBS stereo_golden_lib GTest::gtest_main
   LABELS middlebury
   TIMEOUT 120)
+
+# The StereoBM-compatible golden model: each stage, then the whole model against cv::StereoBM on a parameter grid.
+stereo_add_gtest(test_golden_bm
+  SOURCES bm_test.cpp
+  LIBS stereo_golden_lib stereo_scenegen GTest::gtest_main
+  LABELS unit
+  TIMEOUT 120)
+
+stereo_add_gtest(test_golden_bm_cli
+  SOURCES bm_cli_test.cpp
+  LIBS stereo_golden_lib stereo_scenegen nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+add_dependencies(test_golden_bm_cli stereo_golden)
+
+# computeBm == cv::StereoBM on every shared Middlebury scene, with the accuracy of SAD and BM recorded.
+stereo_add_gtest(test_golden_bm_middlebury
+  SOURCES bm_middlebury_test.cpp
+  LIBS stereo_golden_lib GTest::gtest_main
+  LABELS middlebury
+  TIMEOUT 300)
+

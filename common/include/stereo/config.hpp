@@ -5,61 +5,39 @@
 #pragma once
 
 #include <cstdint>
-#include <stdexcept>
-#include <string>
+
+#include "stereo/bm_config.hpp"
+#include "stereo/sad_config.hpp"
 
 namespace stereo {
 
-// Raised for a parameter or input outside what the design supports; what() is one line.
-class ConfigError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
-// Limits of the design, shared by checks and documentation.
-struct Limits {
-  static constexpr int kMinWindow = 3;
-  static constexpr int kMaxWindow = 31;
-  static constexpr int kMinDisparities = 1;
-  static constexpr int kMaxDisparities = 256;
-  static constexpr int kMaxLineWidth = 8192;  // the column counter is 13 bits wide
-  static constexpr int kMaxHeight = 8192;     // the row counter is 13 bits wide
-};
-
-// SAD block matching as both models define it: cost(x, y, d) = sum over the w x w window of
-// |L(x + i, y + j) - R(x + i - d, y + j)|, d in [0, disparities), winner-take-all, ties to the
-// larger disparity (cv::StereoBM's rule). Valid output region: rows [r, H - r) and columns
-// [disparities - 1 + r, W - r), r = window / 2 (cv::StereoBM's region with minDisparity 0).
-struct SadConfig {
-  int window = 9;
-  int disparities = 64;
-
-  int radius() const { return window / 2; }
-  int firstValidColumn() const { return disparities - 1 + radius(); }
-  // Smallest frame the definition accepts: at least one valid column (and row) plus one column of margin,
-  // i.e. width >= disparities + window, height >= window.
-  int minWidth() const { return disparities + window; }
-  int minHeight() const { return window; }
-  // Largest window SAD: window^2 * 255.
-  std::uint32_t maxCost() const { return static_cast<std::uint32_t>(window) * window * 255u; }
-
-  // Throws ConfigError with a one-line reason.
-  void validate() const;
-  // Throws ConfigError when a width x height frame cannot be processed with this definition.
-  void validateFrame(int width, int height) const;
-};
+// What the pipeline computes: the reference design's plain SAD on raw grey levels, or cv::StereoBM's
+// algorithm (XSOBEL prefilter, texture and uniqueness checks, sub-pixel output), bit-exact with OpenCV.
+enum class Mode { kSad, kOpenCvBm };
 
 // Structural parameters of the FPGA pipeline, fixed at elaboration.
 struct PipelineConfig {
   SadConfig sad;
   int parallel_units = 64;  // P: physical SAD units; must divide sad.disparities
   int max_width = 1024;     // line-buffer depth: widest line the elaborated design accepts
+  Mode mode = Mode::kSad;
+  // The OpenCV mode's parameters; bm.sad is not read: window and disparities are always `sad`'s (bmConfig()).
+  BmConfig bm;
+
+  BmConfig bmConfig() const {
+    BmConfig b = bm;
+    b.sad = sad;
+    return b;
+  }
+  bool openCvMode() const { return mode == Mode::kOpenCvBm; }
+  // Pixels entering the SAD datapath: 8-bit grey, or prefiltered values in [0, 2 cap].
+  std::uint32_t maxPixel() const { return openCvMode() ? bmConfig().maxPrefiltered() : 255u; }
 
   // The SAD array evaluates P disparities per cycle, so each pixel takes D / P cycles.
   int sweeps() const { return sad.disparities / parallel_units; }
   // Bits of one window cost (ceil(log2(maxCost + 1))), one column cost and one disparity index.
-  int costBits() const { return bitsFor(sad.maxCost()); }
-  int columnCostBits() const { return bitsFor(static_cast<std::uint32_t>(sad.window) * 255u); }
+  int costBits() const { return bitsFor(static_cast<std::uint32_t>(sad.window) * sad.window * maxPixel()); }
+  int columnCostBits() const { return bitsFor(static_cast<std::uint32_t>(sad.window) * maxPixel()); }
   int disparityBits() const { return bitsFor(static_cast<std::uint32_t>(sad.disparities - 1)); }
   int columnBits() const { return bitsFor(static_cast<std::uint32_t>(max_width - 1)); }
   // Register levels of the winner-take-all comparator tree over P costs: ceil(log2 P) (none for one unit).
@@ -68,11 +46,7 @@ struct PipelineConfig {
   void validate() const;
   void validateFrame(int width, int height) const;
 
-  static int bitsFor(std::uint32_t max_value) {
-    int bits = 1;
-    while (bits < 32 && (max_value >> bits) != 0u) ++bits;
-    return bits;
-  }
+  static int bitsFor(std::uint32_t max_value) { return stereo::bitsFor(max_value); }
 };
 
 }  // namespace stereo

@@ -1,0 +1,35 @@
+// stereo_golden's command line: what it holds once parsed, and the declaration of every option on a CLI::App.
+// Apart from the tool's main so that a fuzz target (tests/fuzz/fuzz_golden_cli.cpp) parses exactly the tool's
+// option set without loading images or running a model.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "stereo/config.hpp"
+#include "stereo/mode_options.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace golden {
+
+struct ToolOptions {
+  std::string left, right;
+  std::string gt;
+  std::optional<double> gt_scale;
+  stereo::ModeOptions matching;  // --mode and cv::StereoBM's parameters
+  stereo::SadConfig sad;
+  bool window_given = false;     // --window was on the command line (set when parsing completes)
+  std::string out_dir = ".";
+  std::string mask;
+  std::string mask_kind;         // one of nonocc, all, disc, mask0nocc when mask is given
+  bool with_opencv = false;
+  std::string json;
+};
+
+// Declares stereo_golden's options on app, bound to options (which must outlive app's parse).
+void addToolOptions(CLI::App& app, ToolOptions& options);
+
+}  // namespace golden
