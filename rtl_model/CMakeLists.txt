@@ -9,7 +9,14 @@ add_library(stereo_rtl STATIC
   wta_tree.cpp
   frame_controller.cpp
   disparity_output.cpp
+  prefilter_xsobel.cpp
+  texture_accumulator.cpp
+  cost_vector_store.cpp
+  uniqueness_checker.cpp
+  subpixel_unit.cpp
   stereo_top.cpp
-  timing.cpp)
+  timing.cpp
+  resources.cpp
+  cyclone2.cpp)
 target_include_directories(stereo_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stereo_rtl PUBLIC stereo_config stereo_systemc)

@@ -10,6 +10,26 @@ DisparityOutput::DisparityOutput(sc_core::sc_module_name name, int fifo_depth)
   dont_initialize();
 }
 
+Resources DisparityOutput::estimate(int disparity_bits) const {
+  using stereo::PipelineConfig;
+  const int depth = fifoDepth();
+  const int entry_bits = disparity_bits + 3;  // data, invalid, startofpacket, endofpacket
+  const int pointer_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(depth - 1));
+  Resources r;
+  // Entries with a write enable each (the tail pointer decoded), read through a depth:1 mux into the port
+  // registers; valid beside them.
+  r += cost::registerBits(static_cast<long long>(depth) * entry_bits);
+  r += cost::equality(pointer_bits, true) * depth;
+  r += cost::mux(depth, entry_bits, true) + cost::registerBits(1);
+  // Head and tail pointers (counters wrapping at depth), the occupancy (up/down) and its full flag.
+  r += (cost::counter(pointer_bits) + cost::equality(pointer_bits, true)) * 2;
+  r += cost::counter(PipelineConfig::bitsFor(static_cast<std::uint32_t>(depth)));
+  r += cost::equality(PipelineConfig::bitsFor(static_cast<std::uint32_t>(depth)), true);
+  // credit_return and the sticky overflow.
+  r += cost::registerBits(2);
+  return r;
+}
+
 void DisparityOutput::trace(sc_core::sc_trace_file* tf) const {
   sc_core::sc_trace(tf, count_, std::string(name()) + ".fifo_count");
 }

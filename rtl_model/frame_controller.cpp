@@ -25,6 +25,55 @@ void FrameController::trace(sc_core::sc_trace_file* tf) const {
   sc_core::sc_trace(tf, in_flight_, p + ".in_flight");
 }
 
+Resources FrameController::estimate() const {
+  using stereo::PipelineConfig;
+  const int width_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(config_.max_width));
+  const int height_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(stereo::Limits::kMaxHeight));
+  const int x_bits = config_.columnBits();
+  const int y_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(stereo::Limits::kMaxHeight - 1));
+  // The output lag r W + r, also the flush count: computed once per frame on an embedded multiplier.
+  const int lag_bits =
+      PipelineConfig::bitsFor(static_cast<std::uint32_t>(radius_) * (config_.max_width + 1u));
+  // Pixel index k = y W + x, kept as a counter beside x and y, compared with the lag.
+  const int pixel_bits = PipelineConfig::bitsFor(
+      static_cast<std::uint32_t>(config_.max_width) * static_cast<std::uint32_t>(stereo::Limits::kMaxHeight) - 1u);
+  const int group_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(sweeps_));
+  const int credit_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(output_fifo_depth_));
+  const int left_beat = 8 + 2 + width_bits + height_bits;  // pixel, sop, eop, the frame size
+  const int right_beat = 8 + 2;
+  const int slot_bits = 16 + x_bits + cost::slotControlBits(config_);
+
+  Resources r;
+  // Input FIFOs: two entries each, head and count, the head read through a 2:1 mux (the two pixels straight
+  // into the swept pixel's register).
+  r += cost::registerBits(kInputFifoDepth * (left_beat + right_beat));
+  r += cost::counter(1) * 2 + cost::counter(2) * 2;
+  r += cost::mux(kInputFifoDepth, 16, true) + cost::mux(kInputFifoDepth, left_beat + right_beat - 16, false);
+  // Frame registers and position counters; the last pixel of the frame.
+  r += cost::registerBits(width_bits + height_bits);
+  r += cost::counter(x_bits) + cost::counter(y_bits) + cost::counter(pixel_bits);
+  r += cost::equality(x_bits, false) + cost::equality(y_bits, false);
+  // Frame-size checks at startofpacket: W against D + w and max_width, H against w and the row counter.
+  r += cost::comparator(width_bits) * 2 + cost::comparator(height_bits) * 2;
+  // Output tag: emit (k >= lag), startofpacket (k == lag), validity (y >= 2r, x >= D - 1 + 2r).
+  r += cost::multiplier() + cost::adder(lag_bits, true);
+  r += cost::comparator(pixel_bits) + cost::equality(pixel_bits, false);
+  r += cost::comparator(y_bits) + cost::comparator(x_bits);
+  // The pixel being swept (column, tag, end of frame; its pixels above), its group counter, the flush counter.
+  r += cost::registerBits(x_bits + 3 + 1);
+  r += cost::counter(group_bits) + cost::equality(group_bits, true);
+  r += cost::counter(lag_bits) + cost::equality(lag_bits, true) * 2;
+  // Credits: an up/down counter of output pixels in flight and its limit.
+  r += cost::counter(credit_bits) + cost::comparator(credit_bits);
+  // The slot register, loaded from the swept pixel or cleared: one LUT per bit.
+  r += cost::mux(2, slot_bits, true);
+  // Ready, state, sticky error and its code.
+  r += cost::registerBits(2 + 1 + 1 + 3);
+  // Next-state, issue and handshake decisions: an allowance of 24 LUTs (a guess, not derived).
+  r += cost::glue(24);
+  return r;
+}
+
 void FrameController::clear() {
   left_fifo_ = Fifo{};
   right_fifo_ = Fifo{};
@@ -112,6 +161,7 @@ void FrameController::tick() {
   }
   if (credit_return.read()) --in_flight_;
   if (output_overflow.read()) raise(ProtocolError::kOutputOverflow);
+  if (upstream_error.read()) raise(ProtocolError::kUpstreamError);
 
   // The next (pixel, group) to process, if any: the current pixel's next group, else a new pair.
   bool have_work = pixel_active_ && next_group_ < sweeps_;

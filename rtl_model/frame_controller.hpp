@@ -17,8 +17,8 @@
 //
 // Ports: left_*/right_* (Avalon-ST in), cfg_width/cfg_height (sampled with the left startofpacket beat),
 // slot (to the datapath), credit_return (from DisparityOutput), status_error, status_code.
-// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs of 10 + 26 bits, 13-bit column
-// and row counters, the flush counter, a credit counter, the sweep counter, a few comparators.
+// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs of 10 + 28 bits (pixel, sop,
+// eop, 14-bit frame size fields on the left), 13-bit column and row counters, the flush counter, a credit counter, the sweep counter, a few comparators.
 #pragma once
 
 #include <array>
@@ -26,6 +26,7 @@
 
 #include <systemc>
 
+#include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
 
@@ -40,6 +41,7 @@ enum class ProtocolError : std::uint8_t {
   kEndOfPacketMismatch = 3,   // endofpacket missing at pixel W x H, or present elsewhere
   kUnsupportedFrameSize = 4,  // cfg_width/cfg_height outside what the elaborated design accepts
   kOutputOverflow = 5,        // output FIFO overflow (a design bug; never expected)
+  kUpstreamError = 6,         // a block before the controller (OpenCV mode: a prefilter) saw a bad stream
 };
 
 class FrameController : public sc_core::sc_module {
@@ -64,12 +66,15 @@ class FrameController : public sc_core::sc_module {
   sc_core::sc_out<Slot> slot{"slot"};
   sc_core::sc_in<bool> credit_return{"credit_return"};
   sc_core::sc_in<bool> output_overflow{"output_overflow"};
+  sc_core::sc_in<bool> upstream_error{"upstream_error"};
   sc_core::sc_out<bool> status_error{"status_error"};
   sc_core::sc_out<std::uint8_t> status_code{"status_code"};
 
   FrameController(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int output_fifo_depth);
 
   void trace(sc_core::sc_trace_file* tf) const;
+  // Estimated cost on a Cyclone II (resources.hpp); formula in frame_controller.cpp.
+  Resources estimate() const;
 
  private:
   struct Beat {

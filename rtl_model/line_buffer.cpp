@@ -5,7 +5,12 @@
 namespace rtl {
 
 LineBuffer::LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfig& config, Image image)
-    : sc_module(name), window_(config.sad.window), image_(image), ram_(config.max_width, config.sad.window - 1) {
+    : sc_module(name),
+      window_(config.sad.window),
+      image_(image),
+      slot_control_bits_(cost::slotControlBits(config)),
+      column_bits_(config.columnBits()),
+      ram_(config.max_width, config.sad.window - 1) {
   SC_HAS_PROCESS(LineBuffer);
   SC_METHOD(tick);
   sensitive << clk.pos();
@@ -13,6 +18,14 @@ LineBuffer::LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfi
 }
 
 MemoryFootprint LineBuffer::footprint() const { return packIntoM4k(ram_.depth(), ram_.wordBytes() * 8); }
+
+Resources LineBuffer::estimate() const {
+  // The RAM's address and write-data registers are the M4K's own input registers. Stage 1 holds the slot's
+  // control bits, the write-back address (the column) and the pixel; stage 2 the w-pixel column and the slot.
+  return cost::memory(ram_.depth(), ram_.wordBytes() * 8) +
+         cost::registerBits(slot_control_bits_ + column_bits_ + 8) +
+         cost::registerBits(8LL * window_ + slot_control_bits_);
+}
 
 void LineBuffer::trace(sc_core::sc_trace_file* tf) const {
   const std::string p = name();

@@ -15,6 +15,7 @@
 #include <systemc>
 
 #include "m4k_ram.hpp"
+#include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
 
@@ -34,6 +35,8 @@ class LineBuffer : public sc_core::sc_module {
   LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfig& config, Image image);
 
   MemoryFootprint footprint() const;
+  // Estimated cost on a Cyclone II (resources.hpp): the M4K RAM and the registers around it.
+  Resources estimate() const;
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:
@@ -41,6 +44,8 @@ class LineBuffer : public sc_core::sc_module {
 
   const int window_;
   const Image image_;
+  const int slot_control_bits_;  // for estimate()
+  const int column_bits_;
   M4kRam ram_;
   // Stage-1 registers: the slot and its pixel, waiting for the RAM word.
   Slot stage1_slot_;

@@ -27,6 +27,12 @@ long long SadArray::registerBits() const {
   return bits;
 }
 
+Resources SadArray::estimate() const {
+  Resources r = window.estimate() + cost::registerBits(3LL * cost::slotControlBits(config_));
+  for (const SadUnit& u : units) r += u.estimate();
+  return r;
+}
+
 void SadArray::trace(sc_core::sc_trace_file* tf) const {
   for (const SadUnit& u : units) u.trace(tf);
 }

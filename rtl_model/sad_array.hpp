@@ -12,6 +12,7 @@
 
 #include <systemc>
 
+#include "resources.hpp"
 #include "sad_unit.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -35,6 +36,8 @@ class SadArray : public sc_core::sc_module {
   SadArray(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
 
   long long registerBits() const;
+  // Estimated cost on a Cyclone II: the window registers, the P units and the slot's three pipeline stages.
+  Resources estimate() const;
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:

@@ -10,7 +10,8 @@ SadUnit::SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& con
       window_(config.sad.window),
       cost_mask_(config.costBits() >= 32 ? 0xFFFFFFFFu : ((1u << config.costBits()) - 1u)),
       stride_(config.sad.window + 1),
-      state_(static_cast<std::size_t>(config.sweeps()) * (config.sad.window + 1), 0) {}
+      state_(static_cast<std::size_t>(config.sweeps()) * (config.sad.window + 1), 0),
+      config_(config) {}
 
 void SadUnit::clear() {
   column_cost_ = 0;
@@ -19,6 +20,27 @@ void SadUnit::clear() {
 
 long long SadUnit::registerBits(const stereo::PipelineConfig& config) const {
   return config.columnCostBits() + static_cast<long long>(config.sweeps()) * (config.sad.window + 1) * config.costBits();
+}
+
+Resources SadUnit::estimate() const {
+  const int groups = config_.sweeps();
+  const int w = config_.sad.window;
+  const int cost_bits = config_.costBits();
+  const int pixel_bits = stereo::PipelineConfig::bitsFor(config_.maxPixel());  // 8, fewer when prefiltered
+  Resources r;
+  // With D / P groups the unit reads right column x - (g P + u): a G:1 select of w pixels (none when G = 1).
+  r += cost::mux(groups, pixel_bits * w, false);
+  // Stage 2: w absolute differences and their adder tree into the column-cost register.
+  r += cost::absoluteDifference(pixel_bits) * w;
+  r += cost::adderTree(w, pixel_bits, true);
+  // Stage 3: S + C(x) - C(x - w) into the window-sum register.
+  r += cost::adder(cost_bits, false) + cost::adder(cost_bits, true);
+  // The rest of the state: groups are served in turn, so all groups' window sums and column-cost histories
+  // form one shift chain that advances with each work slot, its output always the current group's oldest
+  // word: no read multiplexers, one register-only LE per bit.
+  const long long packed = config_.columnCostBits() + cost_bits;  // the two registers counted above
+  r += cost::registerBits(registerBits(config_) - packed);
+  return r;
 }
 
 void SadUnit::trace(sc_core::sc_trace_file* tf) const {

@@ -18,6 +18,7 @@
 
 #include <systemc>
 
+#include "resources.hpp"
 #include "stereo/config.hpp"
 #include "window_registers.hpp"
 
@@ -53,6 +54,8 @@ class SadUnit : public sc_core::sc_module {
 
   int index() const { return index_; }
   long long registerBits(const stereo::PipelineConfig& config) const;
+  // Estimated cost on a Cyclone II (resources.hpp); formula in sad_unit.cpp.
+  Resources estimate() const;
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:
@@ -62,6 +65,7 @@ class SadUnit : public sc_core::sc_module {
   std::uint32_t column_cost_ = 0;
   int stride_;                          // window + 1
   std::vector<std::uint32_t> state_;    // per group: the window-sum register, then the w column costs (a ring)
+  stereo::PipelineConfig config_;       // for estimate()
 };
 
 }  // namespace rtl

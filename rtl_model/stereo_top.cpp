@@ -1,5 +1,7 @@
 #include "stereo_top.hpp"
 
+#include <initializer_list>
+
 #include "timing.hpp"
 
 namespace rtl {
@@ -9,9 +11,30 @@ const stereo::PipelineConfig& StereoTop::validated(const stereo::PipelineConfig&
   return config;
 }
 
+StereoTop::PixelStream::PixelStream(const std::string& prefix)
+    : data((prefix + "_data").c_str()),
+      valid((prefix + "_valid").c_str()),
+      ready((prefix + "_ready").c_str()),
+      sop((prefix + "_sop").c_str()),
+      eop((prefix + "_eop").c_str()),
+      cfg_width((prefix + "_cfg_width").c_str()),
+      cfg_height((prefix + "_cfg_height").c_str()),
+      error((prefix + "_error").c_str()) {}
+
+StereoTop::OpenCvBlocks::OpenCvBlocks(const stereo::PipelineConfig& config)
+    : left_prefilter("left_prefilter", config),
+      right_prefilter("right_prefilter", config),
+      texture("texture", config),
+      store("cost_store", config),
+      checker("uniqueness", config),
+      subpixel("subpixel", config),
+      left("left_prefiltered"),
+      right("right_prefiltered") {}
+
 StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
     : sc_module(name),
       config_(validated(config)),
+      opencv(config_.openCvMode() ? std::make_unique<OpenCvBlocks>(config_) : nullptr),
       controller("controller", config_, Timing::outputFifoDepth(config_)),
       left_lines("left_lines", config_, Image::kLeft),
       right_lines("right_lines", config_, Image::kRight),
@@ -20,18 +43,64 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
       output("output", Timing::outputFifoDepth(config_)) {
   controller.clk(clk);
   controller.reset(reset);
-  controller.left_data(left_data);
-  controller.left_valid(left_valid);
-  controller.left_ready(left_ready);
-  controller.left_sop(left_sop);
-  controller.left_eop(left_eop);
-  controller.right_data(right_data);
-  controller.right_valid(right_valid);
-  controller.right_ready(right_ready);
-  controller.right_sop(right_sop);
-  controller.right_eop(right_eop);
-  controller.cfg_width(cfg_width);
-  controller.cfg_height(cfg_height);
+  if (opencv) {
+    // Each input passes its prefilter; the controller sees prefiltered pixels and the left prefilter's frame size.
+    const auto bind = [this](PrefilterXSobel& pf, PixelStream& out, sc_core::sc_in<std::uint8_t>& data,
+                             sc_core::sc_in<bool>& valid, sc_core::sc_out<bool>& ready, sc_core::sc_in<bool>& sop,
+                             sc_core::sc_in<bool>& eop) {
+      pf.clk(clk);
+      pf.reset(reset);
+      pf.in_data(data);
+      pf.in_valid(valid);
+      pf.in_ready(ready);
+      pf.in_sop(sop);
+      pf.in_eop(eop);
+      pf.in_cfg_width(cfg_width);
+      pf.in_cfg_height(cfg_height);
+      pf.out_data(out.data);
+      pf.out_valid(out.valid);
+      pf.out_ready(out.ready);
+      pf.out_sop(out.sop);
+      pf.out_eop(out.eop);
+      pf.out_cfg_width(out.cfg_width);
+      pf.out_cfg_height(out.cfg_height);
+      pf.status_error(out.error);
+    };
+    bind(opencv->left_prefilter, opencv->left, left_data, left_valid, left_ready, left_sop, left_eop);
+    bind(opencv->right_prefilter, opencv->right, right_data, right_valid, right_ready, right_sop, right_eop);
+    controller.left_data(opencv->left.data);
+    controller.left_valid(opencv->left.valid);
+    controller.left_ready(opencv->left.ready);
+    controller.left_sop(opencv->left.sop);
+    controller.left_eop(opencv->left.eop);
+    controller.right_data(opencv->right.data);
+    controller.right_valid(opencv->right.valid);
+    controller.right_ready(opencv->right.ready);
+    controller.right_sop(opencv->right.sop);
+    controller.right_eop(opencv->right.eop);
+    controller.cfg_width(opencv->left.cfg_width);
+    controller.cfg_height(opencv->left.cfg_height);
+    controller.upstream_error(upstream_error_);
+    // The two prefilters' error flags meet in an OR gate (a process that runs only when a flag changes).
+    SC_HAS_PROCESS(StereoTop);
+    SC_METHOD(combineUpstreamErrors);
+    sensitive << opencv->left.error << opencv->right.error;
+    dont_initialize();
+  } else {
+    controller.left_data(left_data);
+    controller.left_valid(left_valid);
+    controller.left_ready(left_ready);
+    controller.left_sop(left_sop);
+    controller.left_eop(left_eop);
+    controller.right_data(right_data);
+    controller.right_valid(right_valid);
+    controller.right_ready(right_ready);
+    controller.right_sop(right_sop);
+    controller.right_eop(right_eop);
+    controller.cfg_width(cfg_width);
+    controller.cfg_height(cfg_height);
+    controller.upstream_error(no_error_);
+  }
   controller.slot(slot_);
   controller.credit_return(credit_return_);
   controller.output_overflow(output_overflow_);
@@ -60,9 +129,34 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
   wta.costs(costs_);
   wta.winner(winner_);
 
+  if (opencv) {
+    OpenCvBlocks& o = *opencv;
+    o.texture.clk(clk);
+    o.texture.reset(reset);
+    o.texture.left_column(left_column_);
+    o.texture.texture(o.texture_bus);
+    o.store.clk(clk);
+    o.store.reset(reset);
+    o.store.costs(costs_);
+    o.store.texture(o.texture_bus);
+    o.store.pixel_costs(o.pixel_costs);
+    o.checker.clk(clk);
+    o.checker.reset(reset);
+    o.checker.winner(winner_);
+    o.checker.pixel_costs(o.pixel_costs);
+    o.checker.checked(o.checked);
+    o.subpixel.clk(clk);
+    o.subpixel.reset(reset);
+    o.subpixel.checked(o.checked);
+    o.subpixel.winner(o.coded);
+    PixelCostsBeat idle;
+    idle.cost.assign(static_cast<std::size_t>(config_.sad.disparities), 0);
+    o.pixel_costs.write(idle);
+  }
+
   output.clk(clk);
   output.reset(reset);
-  output.winner(winner_);
+  output.winner(opencv ? opencv->coded : winner_);
   output.disp_data(disp_data);
   output.disp_invalid(disp_invalid);
   output.disp_valid(disp_valid);
@@ -73,6 +167,14 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
   output.overflow(output_overflow_);
 }
 
+int StereoTop::outputDataBits() const {
+  return config_.openCvMode() ? config_.bmConfig().outputBits() : config_.disparityBits();
+}
+
+void StereoTop::combineUpstreamErrors() {
+  upstream_error_.write(opencv->left.error.read() || opencv->right.error.read());
+}
+
 Footprint StereoTop::footprint() const {
   Footprint f;
   f.line_buffers = left_lines.footprint();
@@ -81,8 +183,45 @@ Footprint StereoTop::footprint() const {
   f.comparator_nodes = wta.comparatorNodes();
   const long long node_bits = config_.costBits() + config_.disparityBits();
   f.register_bits = sad_array.registerBits() + static_cast<long long>(f.comparator_nodes) * node_bits +
-                    static_cast<long long>(output.fifoDepth()) * (config_.disparityBits() + 3);
+                    static_cast<long long>(output.fifoDepth()) * (outputDataBits() + 3);
+  if (opencv) {
+    // The prefilters' three-line buffers, and the cost vectors kept for the uniqueness and sub-pixel steps.
+    f.line_buffers += opencv->left_prefilter.footprint();
+    f.line_buffers += opencv->right_prefilter.footprint();
+    f.register_bits += opencv->store.registerBits(config_);
+  }
+  f.resources = estimate();
   return f;
+}
+
+ResourceEstimate StereoTop::estimate() const {
+  ResourceEstimate e;
+  const auto add = [&e](const sc_core::sc_object& block, const Resources& r, int instances = 1) {
+    e.blocks.push_back(BlockResources{block.name(), instances, r, false});
+    e.total += r;
+  };
+  const auto detail = [&e](const std::string& block, const Resources& r, int instances) {
+    e.blocks.push_back(BlockResources{block, instances, r, true});
+  };
+  add(controller, controller.estimate());
+  add(left_lines, left_lines.estimate());
+  add(right_lines, right_lines.estimate());
+  add(sad_array, sad_array.estimate());
+  detail(sad_array.window.name(), sad_array.window.estimate(), 1);
+  Resources units;
+  for (const SadUnit& u : sad_array.units) units += u.estimate();
+  detail(std::string(sad_array.name()) + ".unit", units, static_cast<int>(sad_array.units.size()));
+  add(wta, wta.estimate());
+  add(output, output.estimate(outputDataBits()));
+  if (opencv) {
+    add(opencv->left_prefilter, opencv->left_prefilter.estimate());
+    add(opencv->right_prefilter, opencv->right_prefilter.estimate());
+    add(opencv->texture, opencv->texture.estimate());
+    add(opencv->store, opencv->store.estimate(config_));
+    add(opencv->checker, opencv->checker.estimate());
+    add(opencv->subpixel, opencv->subpixel.estimate());
+  }
+  return e;
 }
 
 void StereoTop::trace(sc_core::sc_trace_file* tf) const {
@@ -108,13 +247,21 @@ void StereoTop::trace(sc_core::sc_trace_file* tf) const {
   sc_core::sc_trace(tf, disp_sop, p + ".disp_sop");
   sc_core::sc_trace(tf, disp_eop, p + ".disp_eop");
   sc_core::sc_trace(tf, status_error, p + ".status_error");
+  sc_core::sc_trace(tf, status_code, p + ".status_code");
   sc_trace(tf, slot_.read(), p + ".slot");
   sc_trace(tf, winner_.read(), p + ".winner");
   controller.trace(tf);
   left_lines.trace(tf);
   right_lines.trace(tf);
+  sad_array.trace(tf);
   wta.trace(tf);
   output.trace(tf);
+  if (opencv) {
+    opencv->left_prefilter.trace(tf);
+    opencv->right_prefilter.trace(tf);
+    sc_trace(tf, opencv->checked.read(), p + ".checked");
+    sc_trace(tf, opencv->coded.read(), p + ".coded");
+  }
 }
 
 }  // namespace rtl

@@ -5,18 +5,31 @@
 //   disparity Avalon-ST <- DisparityOutput <-winner------------------------------------------------------/
 //                              \-credit_return-> FrameController
 //
-// Structural parameters (window, disparities, parallel units, maximum line width) come from one validated
+// In the OpenCV mode (stereo::Mode::kOpenCvBm) a PrefilterXSobel sits on each input before the FrameController,
+// the SAD datapath runs on the prefiltered pixels, and the winner goes on through the UniquenessChecker (with the
+// CostVectorStore beside the tree and the TextureAccumulator beside the SadArray) and the SubpixelUnit before
+// DisparityOutput, which then carries cv::StereoBM's CV_16S code (4 fractional bits) on disp_data.
+//
+// Structural parameters (mode, window, disparities, parallel units, maximum line width) come from one validated
 // stereo::PipelineConfig, fixed at elaboration. Timing formulas: timing.hpp; block latencies in each header.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include <systemc>
+
+#include "cost_vector_store.hpp"
+#include "prefilter_xsobel.hpp"
+#include "subpixel_unit.hpp"
+#include "texture_accumulator.hpp"
+#include "uniqueness_checker.hpp"
 
 #include "disparity_output.hpp"
 #include "frame_controller.hpp"
 #include "line_buffer.hpp"
 #include "m4k_ram.hpp"
+#include "resources.hpp"
 #include "sad_array.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -30,6 +43,7 @@ struct Footprint {
   long long register_bits = 0;   // window registers, SAD unit state, tree and FIFO registers
   int sad_units = 0;
   int comparator_nodes = 0;
+  ResourceEstimate resources;    // StereoTop::estimate(), carried along so a finished run can report it
 };
 
 class StereoTop : public sc_core::sc_module {
@@ -62,15 +76,45 @@ class StereoTop : public sc_core::sc_module {
 
   const stereo::PipelineConfig& config() const { return config_; }
   Footprint footprint() const;
+  // Estimated Cyclone II resources, block by block, each block from its own elaborated parameters
+  // (resources.hpp states the formulas' assumptions).
+  ResourceEstimate estimate() const;
   // Adds the ports, the internal buses and each block's key registers to a trace file.
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:
   static const stereo::PipelineConfig& validated(const stereo::PipelineConfig& config);
+  void combineUpstreamErrors();
+  // Bits of disp_data's value: the disparity, or the CV_16S code in the OpenCV mode.
+  int outputDataBits() const;
 
   stereo::PipelineConfig config_;
 
  public:
+  // The pixel stream between a prefilter and the FrameController.
+  struct PixelStream {
+    explicit PixelStream(const std::string& prefix);
+    sc_core::sc_signal<std::uint8_t> data;
+    sc_core::sc_signal<bool> valid, ready, sop, eop;
+    sc_core::sc_signal<std::uint16_t> cfg_width, cfg_height;
+    sc_core::sc_signal<bool> error;
+  };
+  // The OpenCV mode's blocks and buses; absent in SAD mode.
+  struct OpenCvBlocks {
+    explicit OpenCvBlocks(const stereo::PipelineConfig& config);
+    PrefilterXSobel left_prefilter, right_prefilter;
+    TextureAccumulator texture;
+    CostVectorStore store;
+    UniquenessChecker checker;
+    SubpixelUnit subpixel;
+    PixelStream left, right;
+    sc_core::sc_signal<TextureBeat> texture_bus{"texture_bus"};
+    sc_core::sc_signal<PixelCostsBeat> pixel_costs{"pixel_costs"};
+    sc_core::sc_signal<CheckedBeat> checked{"checked"};
+    sc_core::sc_signal<WinnerBeat> coded{"coded"};
+  };
+  std::unique_ptr<OpenCvBlocks> opencv;  // set in the OpenCV mode
+
   FrameController controller;
   LineBuffer left_lines;
   LineBuffer right_lines;
@@ -86,6 +130,8 @@ class StereoTop : public sc_core::sc_module {
   sc_core::sc_signal<WinnerBeat> winner_{"winner"};
   sc_core::sc_signal<bool> credit_return_{"credit_return"};
   sc_core::sc_signal<bool> output_overflow_{"output_overflow"};
+  sc_core::sc_signal<bool> upstream_error_{"upstream_error"};
+  sc_core::sc_signal<bool> no_error_{"no_error"};
 };
 
 }  // namespace rtl

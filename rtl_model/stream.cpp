@@ -18,6 +18,14 @@ std::ostream& operator<<(std::ostream& os, const WinnerBeat& b) {
   return os << b.slot << " d=" << b.disparity << " cost=" << b.cost;
 }
 
+std::ostream& operator<<(std::ostream& os, const TextureBeat& b) { return os << b.slot << " texture=" << b.texture; }
+std::ostream& operator<<(std::ostream& os, const PixelCostsBeat& b) {
+  return os << b.slot << " costs=" << b.cost.size() << " texture=" << b.texture;
+}
+std::ostream& operator<<(std::ostream& os, const CheckedBeat& b) {
+  return os << b.slot << " d=" << b.disparity << " best=" << b.best;
+}
+
 void sc_trace(sc_core::sc_trace_file* tf, const Slot& s, const std::string& name) {
   sc_core::sc_trace(tf, s.work, name + ".work");
   sc_core::sc_trace(tf, s.new_column, name + ".new_column");
@@ -36,6 +44,24 @@ void sc_trace(sc_core::sc_trace_file* tf, const WinnerBeat& b, const std::string
   sc_trace(tf, b.slot, name + ".slot");
   sc_core::sc_trace(tf, b.disparity, name + ".disparity");
   sc_core::sc_trace(tf, b.cost, name + ".cost");
+}
+
+}  // namespace rtl
+
+namespace rtl {
+
+void sc_trace(sc_core::sc_trace_file* tf, const TextureBeat& b, const std::string& name) {
+  sc_trace(tf, b.slot, name + ".slot");
+  sc_core::sc_trace(tf, b.texture, name + ".texture");
+}
+void sc_trace(sc_core::sc_trace_file* tf, const PixelCostsBeat& b, const std::string& name) {
+  sc_trace(tf, b.slot, name + ".slot");
+  sc_core::sc_trace(tf, b.texture, name + ".texture");
+}
+void sc_trace(sc_core::sc_trace_file* tf, const CheckedBeat& b, const std::string& name) {
+  sc_trace(tf, b.slot, name + ".slot");
+  sc_core::sc_trace(tf, b.disparity, name + ".disparity");
+  sc_core::sc_trace(tf, b.best, name + ".best");
 }
 
 }  // namespace rtl

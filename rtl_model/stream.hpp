@@ -24,6 +24,8 @@
 
 #include <systemc>
 
+#include "stereo/sad_config.hpp"
+
 namespace rtl {
 
 // The controller's per-cycle instruction to the datapath ("slot"): which pixel and disparity group is
@@ -44,9 +46,9 @@ struct Slot {
   bool operator==(const Slot& o) const;
 };
 
-constexpr int kMaxWindow = 31;
 // A column bus is kColumnLanes pixels wide; lanes beyond the window are tied to 0 (they add nothing to a SAD).
 constexpr int kColumnLanes = 32;
+static_assert(kColumnLanes >= stereo::Limits::kMaxWindow, "the column bus must carry the largest window");
 
 // Line-buffer output: one image column of `window` pixels, oldest row first, current row last.
 struct ColumnBeat {
@@ -72,7 +74,37 @@ struct WinnerBeat {
   }
 };
 
+// OpenCV mode. TextureAccumulator output: the window's texture sum sum |P_L - cap| of the slot's pixel.
+struct TextureBeat {
+  Slot slot;
+  std::uint32_t texture = 0;
+  bool operator==(const TextureBeat& o) const { return slot == o.slot && texture == o.texture; }
+};
+
+// CostVectorStore output, aligned with the WtaTree's winner: all D costs of the slot's pixel (complete on its
+// last group) and its texture sum.
+struct PixelCostsBeat {
+  Slot slot;
+  std::vector<std::uint32_t> cost;
+  std::uint32_t texture = 0;
+  bool operator==(const PixelCostsBeat& o) const { return slot == o.slot && cost == o.cost && texture == o.texture; }
+};
+
+// UniquenessChecker output: the winner with the costs the sub-pixel step needs; rejections are folded into
+// slot.out_invalid.
+struct CheckedBeat {
+  Slot slot;
+  std::uint16_t disparity = 0;
+  std::uint32_t best = 0, prev = 0, next = 0;  // costs at d, d - 1, d + 1
+  bool operator==(const CheckedBeat& o) const {
+    return slot == o.slot && disparity == o.disparity && best == o.best && prev == o.prev && next == o.next;
+  }
+};
+
 std::ostream& operator<<(std::ostream& os, const Slot& s);
+std::ostream& operator<<(std::ostream& os, const TextureBeat& b);
+std::ostream& operator<<(std::ostream& os, const PixelCostsBeat& b);
+std::ostream& operator<<(std::ostream& os, const CheckedBeat& b);
 std::ostream& operator<<(std::ostream& os, const ColumnBeat& b);
 std::ostream& operator<<(std::ostream& os, const CostBeat& b);
 std::ostream& operator<<(std::ostream& os, const WinnerBeat& b);
@@ -82,5 +114,8 @@ void sc_trace(sc_core::sc_trace_file* tf, const Slot& s, const std::string& name
 void sc_trace(sc_core::sc_trace_file* tf, const ColumnBeat& b, const std::string& name);
 void sc_trace(sc_core::sc_trace_file* tf, const CostBeat& b, const std::string& name);
 void sc_trace(sc_core::sc_trace_file* tf, const WinnerBeat& b, const std::string& name);
+void sc_trace(sc_core::sc_trace_file* tf, const TextureBeat& b, const std::string& name);
+void sc_trace(sc_core::sc_trace_file* tf, const PixelCostsBeat& b, const std::string& name);
+void sc_trace(sc_core::sc_trace_file* tf, const CheckedBeat& b, const std::string& name);
 
 }  // namespace rtl

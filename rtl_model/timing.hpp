@@ -18,16 +18,17 @@ namespace rtl {
 
 struct Timing {
   // Sum of the block latencies along the datapath: FrameController + LineBuffer + SadArray + WtaTree +
-  // DisparityOutput (the last one ends at the sink's acceptance edge). The latency when P = D.
+  // DisparityOutput (the last one ends at the sink's acceptance edge), and in the OpenCV mode PrefilterXSobel +
+  // UniquenessChecker + SubpixelUnit. The latency when P = D.
   static int pipelineLatency(const stereo::PipelineConfig& config);
-  // pipelineLatency + (input FIFO depth + 1) (D / P - 1).
+  // pipelineLatency + (input FIFO depth + 1 [+ prefilter FIFO depth - 1]) (D / P - 1).
   static int latencyCycles(const stereo::PipelineConfig& config);
   // Output FIFO depth: enough credits for a full pipeline at one pixel per cycle, plus margin.
   static int outputFifoDepth(const stereo::PipelineConfig& config);
   // Per pixel: D / P slots; per frame: W x H pixels.
   static long long steadyStateCyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
   static long long cyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
-  // Input pixels between a frame's start and its first output: r W + r.
+  // Input pixels between a frame's start and its first output: r W + r (+ W + 1 for the OpenCV mode's prefilter).
   static long long windowLag(const stereo::PipelineConfig& config, int width);
 };
 

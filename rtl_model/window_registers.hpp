@@ -10,6 +10,7 @@
 
 #include <systemc>
 
+#include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
 
@@ -32,6 +33,8 @@ class WindowRegisters : public sc_core::sc_module {
   }
   int window() const { return window_; }
   long long registerBits() const { return 8LL * window_ * (depth_ + 1); }
+  // Estimated cost on a Cyclone II: registers only (the shift enable is the LE's clock enable).
+  Resources estimate() const { return cost::registerBits(registerBits()); }
 
  private:
   int window_;

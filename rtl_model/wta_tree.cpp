@@ -14,7 +14,8 @@ WtaTree::WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& con
       levels_(config.wtaLevels()),
       level_(static_cast<std::size_t>(levels_)),
       level_slot_(static_cast<std::size_t>(levels_)),
-      leaves_(static_cast<std::size_t>(config.parallel_units)) {
+      leaves_(static_cast<std::size_t>(config.parallel_units)),
+      config_(config) {
   std::size_t n = leaves_.size();
   for (auto& level : level_) {
     n = (n + 1) / 2;
@@ -34,6 +35,33 @@ int WtaTree::comparatorNodes() const {
     n = (n + 1) / 2;
   }
   return nodes + 1;  // + the running-winner comparator
+}
+
+Resources WtaTree::estimate() const {
+  const int cost_bits = config_.costBits();
+  const int node_bits = cost_bits + config_.disparityBits();  // a candidate: its cost and its disparity
+  const int control_bits = cost::slotControlBits(config_);
+  const Resources node = cost::comparator(cost_bits) + cost::mux(2, node_bits, true);
+  Resources r;
+  // Each level: floor(n / 2) comparator-and-mux nodes into their registers, an odd candidate's register, and
+  // the slot's control bits.
+  for (std::size_t n = leaves_.size(); n > 1; n = (n + 1) / 2) {
+    r += node * static_cast<long long>(n / 2);
+    if (n % 2 != 0) r += cost::registerBits(node_bits);
+    r += cost::registerBits(control_bits);
+  }
+  // Running winner: with one group it just loads the root; with several a node folds the groups (its select
+  // also loads group 0: one more LUT), and the group's offset g P joins the root's in-group index: wires when
+  // P is a power of two, an adder otherwise.
+  r += cost::registerBits(control_bits);
+  if (config_.sweeps() == 1) {
+    r += cost::registerBits(node_bits);
+  } else {
+    r += node + cost::glue(1);
+    const bool power_of_two = (parallel_units_ & (parallel_units_ - 1)) == 0;
+    if (!power_of_two) r += cost::adder(config_.disparityBits(), false);
+  }
+  return r;
 }
 
 void WtaTree::trace(sc_core::sc_trace_file* tf) const {

@@ -17,6 +17,7 @@
 
 #include <systemc>
 
+#include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
 
@@ -70,6 +71,8 @@ class WtaTree : public sc_core::sc_module {
   WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
 
   int comparatorNodes() const;
+  // Estimated cost on a Cyclone II (resources.hpp); formula in wta_tree.cpp.
+  Resources estimate() const;
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:
@@ -81,6 +84,7 @@ class WtaTree : public sc_core::sc_module {
   std::vector<Slot> level_slot_;
   std::vector<std::uint64_t> leaves_;              // wiring: the input costs as keys
   WinnerBeat out_;                             // running-winner register (drives winner)
+  stereo::PipelineConfig config_;              // for estimate()
 };
 
 }  // namespace rtl

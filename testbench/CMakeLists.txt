@@ -13,3 +13,4 @@ target_link_libraries(stereo_tb PRIVATE stereo_tb_lib stereo_cli)
 target_compile_definitions(stereo_tb PRIVATE STEREO_DEFAULT_SCENE_DIR="${CMAKE_SOURCE_DIR}/data/scenes/default")
 
 add_subdirectory(bench)
+add_subdirectory(dse)

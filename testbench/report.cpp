@@ -16,6 +16,27 @@ nlohmann::json metricsJson(const stereo::Metrics& m) {
           {"region_pixels", m.region_pixels}};
 }
 
+// The Cyclone II estimate (rtl_model/resources.hpp): the totals, then the per-block lines.
+nlohmann::json resourcesJson(const rtl::ResourceEstimate& e) {
+  const auto figures = [](const rtl::Resources& r) {
+    return nlohmann::json{{"logic_elements", r.logic_elements}, {"luts", r.luts},
+                          {"registers", r.registers},           {"m4k_blocks", r.m4k_blocks},
+                          {"memory_bits", r.memory_bits},       {"multipliers", r.multipliers}};
+  };
+  nlohmann::json j = figures(e.total);
+  j["logic_elements_packed_min"] = e.total.packedLowerBound();
+  j["blocks"] = nlohmann::json::array();
+  for (const rtl::BlockResources& b : e.blocks) {
+    nlohmann::json line = figures(b.resources);
+    line["block"] = b.block;
+    line["instances"] = b.instances;
+    line["detail"] = b.detail;
+    j["blocks"].push_back(line);
+  }
+  j["not_estimated"] = e.not_estimated;
+  return j;
+}
+
 }  // namespace
 
 double framesPerSecond(double clock_mhz, long long cycles_per_frame) {
@@ -27,7 +48,7 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
   nlohmann::json j;
   j["input"] = {{"left", run.left}, {"right", run.right}, {"width", run.width}, {"height", run.height}};
   if (!run.gt.empty()) j["input"]["gt"] = run.gt;
-  j["config"] = {{"mode", "sad"},
+  j["config"] = {{"mode", c.openCvMode() ? "opencv-bm" : "sad"},
                  {"window", c.sad.window},
                  {"disparities", c.sad.disparities},
                  {"parallel_units", c.parallel_units},
@@ -39,6 +60,7 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                  {"input_gap_prob", run.options.input_gap_probability},
                  {"output_stall_prob", run.options.output_stall_probability},
                  {"reset_at_cycle", run.options.reset_at_cycle}};
+  if (c.openCvMode()) j["config"]["opencv_bm"] = c.bmConfig().describe();
 
   const long long steady = sim.steadyStateCyclesPerFrame();
   const double fps = framesPerSecond(run.options.clock_mhz, steady);
@@ -59,6 +81,7 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
       {"register_bits", sim.footprint.register_bits},
       {"sad_units", sim.footprint.sad_units},
       {"wta_comparators", sim.footprint.comparator_nodes}};
+  j["hardware"]["resources"] = resourcesJson(sim.footprint.resources);
 
   nlohmann::json violations = nlohmann::json::array();
   for (const Violation& v : sim.violations)

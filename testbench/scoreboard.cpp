@@ -9,6 +9,7 @@ constexpr std::size_t kKeptMismatches = 10;
 Scoreboard::Scoreboard(const std::vector<stereo::DisparityMap>& expected) : expected_(expected) {
   for (const stereo::DisparityMap& e : expected) {
     stereo::DisparityMap out;
+    out.frac_bits = e.frac_bits;
     out.value = cv::Mat1s::zeros(e.value.size());
     out.valid = cv::Mat1b::zeros(e.value.size());
     outputs_.push_back(out);

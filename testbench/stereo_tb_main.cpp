@@ -15,6 +15,8 @@
 #include <CLI/CLI.hpp>
 #include <systemc>
 
+#include "cyclone2.hpp"
+#include "golden/bm.hpp"
 #include "golden/opencv_bm.hpp"
 #include "golden/sad.hpp"
 #include "report.hpp"
@@ -23,6 +25,7 @@
 #include "stereo/ground_truth.hpp"
 #include "stereo/image_io.hpp"
 #include "stereo/metrics.hpp"
+#include "stereo/mode_options.hpp"
 #include "testbench.hpp"
 
 namespace {
@@ -43,6 +46,9 @@ struct Options {
   double output_stall_prob = 0.0;
   long long reset_at_cycle = -1;
   bool quiet = false;
+  std::string device = rtl::Cyclone2::kDefaultDevice;
+  stereo::ModeOptions matching;
+  bool window_given = false;
 };
 
 std::string defaultScene(const std::string& file) {
@@ -59,8 +65,10 @@ double defaultGtScale(const std::string& gt, double given) {
 void printSummary(const Options& o, const tb::RunDescription& run, const tb::SimResult& sim,
                   const std::optional<tb::Accuracy>& acc, const nlohmann::json& report) {
   const auto& hw = report["hardware"];
-  std::printf("stereo_tb: %s + %s, %dx%d, window %d, %d disparities, %d SAD units, %d frame(s)\n", run.left.c_str(),
-              run.right.c_str(), run.width, run.height, o.window, o.disparities, run.options.config.parallel_units,
+  std::printf("stereo_tb: %s + %s, %dx%d, %s, window %d, %d disparities, %d SAD units, %d frame(s)\n",
+              run.left.c_str(), run.right.c_str(), run.width, run.height,
+              run.options.config.openCvMode() ? "mode opencv-bm" : "mode sad", run.options.config.sad.window, o.disparities,
+              run.options.config.parallel_units,
               run.frames);
   std::printf("  verification : %s — %lld pixels compared with the golden model, %lld value and %lld validity "
               "mismatches, %lld missing, %zu protocol violations%s\n",
@@ -113,12 +121,18 @@ int run(const Options& o) {
     throw stereo::ConfigError("--input-gap-prob and --output-stall-prob must be in [0, 1)");
   if (o.reset_at_cycle < -1) throw stereo::ConfigError("--reset-at-cycle must be a cycle number (>= 0)");
 
+  o.matching.checkGiven();
   stereo::PipelineConfig config;
-  config.sad.window = o.window;
+  config.sad.window = o.matching.openCv() && !o.window_given ? stereo::kOpenCvDefaultWindow : o.window;
   config.sad.disparities = o.disparities;
   config.parallel_units = o.parallel_units == 0 ? o.disparities : o.parallel_units;
   config.max_width = o.max_width;
+  if (o.matching.openCv()) {
+    config.mode = stereo::Mode::kOpenCvBm;
+    config.bm = o.matching.resolve(config.sad);
+  }
   config.validate();
+  const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
 
   const cv::Mat1b left = stereo::loadGray(run.left);
   const cv::Mat1b right = stereo::loadGray(run.right);
@@ -150,7 +164,12 @@ int run(const Options& o) {
 
   tb::Accuracy acc;
   const auto g0 = std::chrono::steady_clock::now();
-  const stereo::DisparityMap expected = golden::computeSad(left, right, config.sad);
+  // The scoreboard's reference is the hardware's own output: in the OpenCV mode that is cv::StereoBM's algorithm
+  // before the speckle filter, a software step applied to the hardware's map afterwards.
+  stereo::BmConfig hardware_bm = config.bmConfig();
+  hardware_bm.speckle_window_size = 0;
+  const stereo::DisparityMap expected = config.openCvMode() ? golden::computeBm(left, right, hardware_bm)
+                                                            : golden::computeSad(left, right, config.sad);
   acc.golden_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
 
   run.options.config = config;
@@ -170,43 +189,77 @@ int run(const Options& o) {
   if (sim.firstCompleteFrame() >= sim.outputs.size())
     throw stereo::ConfigError("--reset-at-cycle " + std::to_string(o.reset_at_cycle) +
                               " cut every frame: stream more --frames or reset later");
+  // The map the tool delivers: the hardware's, with the speckle filter after it when asked for.
+  stereo::DisparityMap out = sim.outputs[sim.firstCompleteFrame()];
+  const stereo::BmConfig bm_config = config.bmConfig();
+  if (config.openCvMode() && bm_config.speckleFilter()) {
+    const cv::Mat1b speckles =
+        golden::speckleRejects(out.value, out.valid, bm_config.speckle_window_size, bm_config.speckle_range);
+    out.valid.setTo(0, speckles);
+    out.value.setTo(stereo::BmConfig::kFiltered, speckles);
+  }
+  // In the OpenCV mode the delivered map must equal cv::StereoBM's at every pixel.
+  std::optional<golden::BmResult> opencv_run;
+  long long opencv_mismatches = 0;
+  if (config.openCvMode()) {
+    opencv_run = golden::runStereoBM(left, right, golden::toBmParams(bm_config));
+    opencv_mismatches = stereo::DisparityMap::mismatches(out, opencv_run->map);
+  }
   if (truth) {
-    const stereo::DisparityMap& out = sim.outputs[sim.firstCompleteFrame()];
     acc.model = stereo::evaluate(out.toFloat(), out.valid, *truth);
-    const golden::BmParams bm = golden::BmParams::fromSad(config.sad);
-    const golden::BmResult bm_run = golden::runStereoBM(left, right, bm);
+    const golden::BmParams bm =
+        config.openCvMode() ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(config.sad);
+    const golden::BmResult bm_run = opencv_run ? *opencv_run : golden::runStereoBM(left, right, bm);
     acc.opencv_bm = stereo::evaluate(bm_run.map.toFloat(), bm_run.map.valid, *truth);
     acc.opencv_bm_params = bm.describe();
     acc.opencv_bm_seconds = bm_run.seconds;
     accuracy = acc;
   }
   nlohmann::json report = tb::buildReport(run, sim, accuracy);
+  const bool passed = sim.passed() && opencv_mismatches == 0;
+  if (config.openCvMode()) {
+    report["verification"]["opencv_compared_pixels"] = static_cast<long long>(out.value.total());
+    report["verification"]["opencv_mismatches"] = opencv_mismatches;
+    report["verification"]["passed"] = passed;
+  }
   report["simulation"]["golden_seconds"] = acc.golden_seconds;
+  const rtl::DeviceFit fit = rtl::Cyclone2::fit(sim.footprint.resources.total, device);
+  report["hardware"]["device"] = {{"name", device.name},
+                                  {"le_utilisation", fit.le_utilisation},
+                                  {"m4k_utilisation", fit.m4k_utilisation},
+                                  {"fits", fit.fits}};
   if (accuracy) report["simulation"]["opencv_bm_seconds"] = acc.opencv_bm_seconds;
 
   if (stage) {
     if (!pfm_tmp.empty()) {
-      const stereo::DisparityMap& out = sim.outputs[sim.firstCompleteFrame()];
       stereo::writeDisparityPfm(pfm_tmp, out);
       stereo::writeDisparityPng(png_tmp, out, config.sad.disparities - 1);
     }
     std::ofstream(json_tmp) << report.dump(2) << '\n';
     stage->commit();
   }
-  if (!o.quiet) printSummary(o, run, sim, accuracy, report);
-  return sim.passed() ? stereo::kExitOk : stereo::kExitVerificationFailed;
+  if (!o.quiet) {
+    printSummary(o, run, sim, accuracy, report);
+    if (config.openCvMode())
+      std::printf("  opencv       : %lld of %lld pixels differ from cv::StereoBM (%s)\n", opencv_mismatches,
+                  static_cast<long long>(out.value.total()), bm_config.describe().c_str());
+  }
+  return passed ? stereo::kExitOk : stereo::kExitVerificationFailed;
 }
 
 }  // namespace
 
 int sc_main(int argc, char* argv[]) {
+  // SystemC's informational messages (e.g. the trace time unit) are not the tool's output.
+  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   Options o;
   CLI::App app{"Cycle-accurate SystemC model of an FPGA SAD stereo pipeline: run, verify, report.", "stereo_tb"};
   app.add_option("--left", o.left, "left image (default: the embedded scene)");
   app.add_option("--right", o.right, "right image");
   app.add_option("--gt", o.gt, "left ground truth (PFM, or 8/16-bit PNG/PGM with --gt-scale)");
   app.add_option("--gt-scale", o.gt_scale, "ground-truth value / scale = disparity (PFM: 1)")->check(CLI::PositiveNumber);
-  app.add_option("--window", o.window, "SAD window, odd, 3..31")->capture_default_str();
+  CLI::Option* window = app.add_option("--window", o.window, "SAD window, odd, 3..31 (opencv-bm: 5..31, default 21)")
+                            ->capture_default_str();
   app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str();
   app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities (default: disparities)");
   app.add_option("--max-width", o.max_width, "widest line the line buffers hold")->capture_default_str();
@@ -224,5 +277,11 @@ int sc_main(int argc, char* argv[]) {
       ->capture_default_str();
   app.add_option("--reset-at-cycle", o.reset_at_cycle, "assert reset at this cycle (frames it cuts are dropped)");
   app.add_flag("--quiet", o.quiet, "no summary on stdout");
-  return stereo::runTool("stereo_tb", app, argc, argv, [&] { return run(o); });
+  app.add_option("--device", o.device, "Cyclone II part the resource estimate is checked against")
+      ->capture_default_str();
+  stereo::addModeOptions(app, o.matching);
+  return stereo::runTool("stereo_tb", app, argc, argv, [&] {
+    o.window_given = window->count() > 0;
+    return run(o);
+  });
 }

@@ -23,7 +23,7 @@ struct SimOptions {
   std::uint64_t seed = 1;
   double input_gap_probability = 0.0;    // per source and cycle, between beats
   double output_stall_probability = 0.0; // per cycle, sink ready low
-  std::string vcd_path;                  // "" = no trace; SystemC appends nothing: give the full name
+  std::string vcd_path;                  // "" = no trace; a missing ".vcd" is appended
   long long vcd_cycles = 20000;          // tracing stops after this many cycles (0 = whole run)
   long long watchdog_cycles = 0;         // 0 = derived from the configuration and frame sizes
   long long reset_at_cycle = -1;         // assert reset for reset_cycles at this cycle (-1 = never)

@@ -9,3 +9,5 @@ add_subdirectory(golden)
 add_subdirectory(data)
 add_subdirectory(rtl)
 add_subdirectory(tb)
+
+add_subdirectory(resources)

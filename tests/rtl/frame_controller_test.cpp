@@ -56,12 +56,14 @@ std::vector<Beat> frame(int width, int height, long long eop_at, bool with_sop =
 }
 
 // Runs the script through a StereoTop (both inputs carry the same beats) and returns status_code at the end.
-int statusAfter(const std::vector<Beat>& script, bool* error) {
+// The OpenCV mode (window 5, 16 disparities) puts the prefilters in front of the controller.
+int statusAfter(const std::vector<Beat>& script, bool* error, bool opencv = false) {
   stereo::PipelineConfig config;
-  config.sad.window = 3;
-  config.sad.disparities = 4;
+  config.sad.window = opencv ? 5 : 3;
+  config.sad.disparities = opencv ? 16 : 4;
   config.parallel_units = 4;
   config.max_width = 64;
+  if (opencv) config.mode = stereo::Mode::kOpenCvBm;
   sc_core::sc_clock clk("clk", harness::period());
   sc_core::sc_signal<bool> reset("reset"), valid("valid"), sop("sop"), eop("eop"), left_ready("left_ready"),
       right_ready("right_ready"), disp_invalid("disp_invalid"), disp_valid("disp_valid"), disp_sop("disp_sop"),
@@ -145,6 +147,34 @@ TEST(FrameControllerProtocol, StartOfPacketInsideAFrame) {
   std::vector<Beat> beats = frame(16, 5, 16 * 5 - 1);
   beats[20].sop = true;
   EXPECT_EQ(statusAfter(beats, &error), static_cast<int>(rtl::ProtocolError::kUnexpectedStartOfPacket));
+  EXPECT_TRUE(error);
+}
+
+// The OpenCV mode's prefilters check the stream before the controller sees it (code 6, kUpstreamError), and a
+// frame wider than the line buffers is dropped, never written past them.
+TEST(FrameControllerProtocol, OpenCvModeCleanFrame) {
+  bool error = true;
+  EXPECT_EQ(statusAfter(frame(30, 8, 30 * 8 - 1), &error, true), 0);
+  EXPECT_FALSE(error);
+}
+
+TEST(FrameControllerProtocol, OpenCvModeFrameWiderThanTheLineBuffers) {
+  bool error = false;
+  EXPECT_EQ(statusAfter(frame(100, 6, 100 * 6 - 1), &error, true),
+            static_cast<int>(rtl::ProtocolError::kUpstreamError));
+  EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, OpenCvModeEndOfPacketEarly) {
+  bool error = false;
+  EXPECT_EQ(statusAfter(frame(30, 8, 50), &error, true), static_cast<int>(rtl::ProtocolError::kUpstreamError));
+  EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, OpenCvModePixelOutsideAFrame) {
+  bool error = false;
+  EXPECT_EQ(statusAfter(frame(30, 8, 30 * 8 - 1, false), &error, true),
+            static_cast<int>(rtl::ProtocolError::kUpstreamError));
   EXPECT_TRUE(error);
 }
 

@@ -26,3 +26,8 @@ stereo_add_gtest(test_tb_faults
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+stereo_add_gtest(test_tb_opencv_mode
+  SOURCES opencv_mode_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 300)

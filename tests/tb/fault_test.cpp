@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "golden/bm.hpp"
 #include "sim_support.hpp"
 
 namespace {
@@ -97,5 +98,30 @@ INSTANTIATE_TEST_SUITE_P(Points, ResetMidRun,
                                            ResetPoint{"multiplexed_mid_frame", 9000, 8, 0.0, 0.0},
                                            ResetPoint{"under_gaps_and_stalls", 3000, 16, 0.3, 0.3}),
                          [](const ::testing::TestParamInfo<ResetPoint>& info) { return std::string(info.param.name); });
+
+}  // namespace
+
+namespace {
+
+// The OpenCV mode's prefilters sit in front of the controller: they too must keep every pixel under gaps, stalls
+// and a reset (the frame after the reset is exact, its codes FILTERED included).
+TEST(OpenCvModeFaults, GapsStallsAndResetStayBitExact) {
+  tb::SimOptions options;
+  options.config = simtest::pipeline(7, 16, 4, 256);
+  options.config.mode = stereo::Mode::kOpenCvBm;
+  options.input_gap_probability = 0.3;
+  options.output_stall_probability = 0.3;
+  options.reset_at_cycle = 2500;
+  options.seed = 9;
+  std::vector<tb::Frame> frames;
+  for (std::uint32_t f = 0; f < 3; ++f) {
+    auto [l, r] = simtest::makePair(simtest::SceneKind::kSynthetic, 60, 21, 30 + f, 16);
+    frames.push_back(tb::Frame{l, r, golden::computeBm(l, r, options.config.bmConfig())});
+  }
+  const tb::SimResult result = tb::runSimulation(options, frames);
+  simtest::expectVerified(result);
+  EXPECT_GE(result.abandonedFrames(), 1);
+  EXPECT_LT(result.firstCompleteFrame(), frames.size());
+}
 
 }  // namespace

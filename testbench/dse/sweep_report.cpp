@@ -1,0 +1,284 @@
+// sweep.csv, sweep.md and sweep.png from a finished sweep.
+#include "sweep_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "stereo/errors.hpp"
+
+namespace dse {
+
+namespace {
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// 68416 -> "68,416"
+std::string grouped(long long v) {
+  std::string digits = std::to_string(v < 0 ? -v : v);
+  std::string out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return v < 0 ? "-" + out : out;
+}
+
+std::ofstream openText(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw stereo::InputError("cannot write '" + path + "'");
+  return out;
+}
+
+}  // namespace
+
+void writeCsv(const std::string& path, const Sweep& sweep) {
+  std::ofstream out = openText(path);
+  out << "window,disparities,parallel_units,max_width,width,height,cycles_per_frame,steady_state_cycles,fps,"
+         "meets_target,logic_elements,logic_elements_packed_min,registers,m4k_blocks,memory_bits,multipliers,"
+         "le_utilisation,m4k_utilisation,fits,pareto,bad1,simulated_cycles_per_frame,"
+         "simulated_steady_state_cycles\n";
+  const Grid& g = sweep.grid();
+  for (const Point& p : sweep.points()) {
+    const rtl::Resources& r = p.resources;
+    out << p.config.sad.window << ',' << p.config.sad.disparities << ',' << p.config.parallel_units << ','
+        << p.config.max_width << ',' << g.width << ',' << g.height << ',' << p.cycles_per_frame << ','
+        << p.steady_state_cycles << ',' << fixed(p.fps, 3) << ',' << p.meetsTarget(g.target_fps) << ','
+        << r.logic_elements << ',' << r.packedLowerBound() << ',' << r.registers << ',' << r.m4k_blocks << ','
+        << r.memory_bits << ',' << r.multipliers << ',' << fixed(p.fit.le_utilisation, 4) << ','
+        << fixed(p.fit.m4k_utilisation, 4) << ',' << p.fit.fits << ',' << p.pareto << ','
+        << (p.bad1 ? fixed(*p.bad1, 5) : "") << ','
+        << (p.simulated_cycles_per_frame ? std::to_string(*p.simulated_cycles_per_frame) : "") << ','
+        << (p.simulated_steady_state_cycles ? std::to_string(*p.simulated_steady_state_cycles) : "") << '\n';
+  }
+}
+
+void writeMarkdown(const std::string& path, const Sweep& sweep, const ReportContext& context) {
+  const Grid& g = sweep.grid();
+  const rtl::Cyclone2Device& dev = sweep.device();
+  std::ostringstream md;
+  md << "# Design-space sweep\n\n";
+  md << g.width << " x " << g.height << " frames, line buffers for " << sweep.points().front().config.max_width
+     << " pixels, " << fixed(g.clock_mhz, 1) << " MHz clock, target " << fixed(g.target_fps, 1) << " fps, device "
+     << dev.name << " (" << grouped(dev.logic_elements) << " LEs, " << dev.m4k_blocks << " M4K, "
+     << grouped(dev.ram_bits) << " RAM bits, " << dev.multipliers << " multipliers).";
+  if (!context.scene.empty()) md << " bad1 measured by the golden model on `" << context.scene << "`.";
+  md << "\n\n";
+  if (!context.command.empty()) md << "Command: `" << context.command << "`\n\n";
+
+  md << "| w | D | P | cycles/frame | fps | target | LEs | LE % | registers | M4K | mult | fits | bad1 | Pareto "
+        "| simulated |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Point& p : sweep.points()) {
+    const rtl::Resources& r = p.resources;
+    std::string sim;
+    if (p.simulated_cycles_per_frame)
+      sim = *p.simulated_cycles_per_frame == p.cycles_per_frame &&
+                    p.simulated_steady_state_cycles == p.steady_state_cycles
+                ? "= formula"
+                : "**differs: " + grouped(*p.simulated_cycles_per_frame) + "**";
+    md << "| " << p.config.sad.window << " | " << p.config.sad.disparities << " | " << p.config.parallel_units
+       << " | " << grouped(p.cycles_per_frame) << " | " << fixed(p.fps, 1) << " | "
+       << (p.meetsTarget(g.target_fps) ? "met" : "missed") << " | " << grouped(r.logic_elements) << " | "
+       << fixed(100.0 * p.fit.le_utilisation, 1) << " | " << grouped(r.registers) << " | " << r.m4k_blocks
+       << " | " << r.multipliers << " | " << (p.fit.fits ? "yes" : "no") << " | "
+       << (p.bad1 ? fixed(100.0 * *p.bad1, 2) + " %" : "-") << " | " << (p.pareto ? "yes" : "") << " | " << sim
+       << " |\n";
+  }
+  md << "\n";
+  if (const auto best = sweep.cheapestMeetingTarget()) {
+    const Point& p = sweep.points()[*best];
+    md << "**Cheapest point meeting " << fixed(g.target_fps, 1) << " fps on " << dev.name
+       << (g.max_bad1 ? " with bad1 <= " + fixed(100.0 * *g.max_bad1, 2) + " %" : "") << ":** w = "
+       << p.config.sad.window << ", D = " << p.config.sad.disparities << ", P = " << p.config.parallel_units
+       << ": " << grouped(p.resources.logic_elements) << " LEs (" << fixed(100.0 * p.fit.le_utilisation, 1)
+       << " % of the device), " << p.resources.m4k_blocks << " M4K, " << fixed(p.fps, 1) << " fps";
+    if (p.bad1) md << ", bad1 " << fixed(100.0 * *p.bad1, 2) << " %";
+    md << ".\n\n";
+  } else {
+    md << "**No point meets " << fixed(g.target_fps, 1) << " fps and fits " << dev.name
+       << (g.max_bad1 ? " with bad1 <= " + fixed(100.0 * *g.max_bad1, 2) + " %" : "") << ".**\n\n";
+  }
+  md << "- cycles/frame: one frame on an idle pipeline, first input to last output (`rtl::Timing::cyclesPerFrame`);"
+        " fps = clock / steady-state cycles per frame (D / P cycles per pixel, frames back to back).\n";
+  md << "- LEs, registers, M4K, multipliers: `StereoTop::estimate()` of the point's elaborated model "
+        "(docs/architecture.md, \"Resource estimate\"). Estimates, not a Quartus fit: LEs count every "
+        "register-only LE unpacked (an upper estimate; sweep.csv's logic_elements_packed_min is the bound with "
+        "perfect register packing); fits = every resource within the device's capacity.\n";
+  md << "- Pareto: no other point has at most its LEs, at least its fps"
+     << (sweep.points().front().bad1 ? " and at most its bad1" : "") << ", and is better in one of them.\n";
+  md << "- simulated: a `stereo_tb` run of that point at the same frame size (two frames back to back); "
+        "\"= formula\" when its measured cycles per frame and steady-state cycles equal the formulas'.\n";
+  if (!sweep.skipped().empty()) {
+    md << "\nSkipped (not a valid design):\n\n";
+    for (const std::string& s : sweep.skipped()) md << "- " << s << "\n";
+  }
+  std::ofstream out = openText(path);
+  out << md.str();
+}
+
+namespace {
+
+// The smallest 1, 2 or 5 x 10^k step giving at most `ticks` intervals over [0, max].
+double niceStep(double max, int ticks) {
+  const double raw = max / ticks;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * magnitude >= raw) return m * magnitude;
+  return 10.0 * magnitude;
+}
+
+void dashedLine(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& colour) {
+  const double length = std::hypot(b.x - a.x, b.y - a.y);
+  constexpr double kDash = 8.0;
+  for (double s = 0.0; s < length; s += 2 * kDash) {
+    const auto along = [&](double t) {
+      return cv::Point(a.x + static_cast<int>((b.x - a.x) * t / length),
+                       a.y + static_cast<int>((b.y - a.y) * t / length));
+    };
+    cv::line(img, along(s), along(std::min(s + kDash, length)), colour, 2, cv::LINE_AA);
+  }
+}
+
+// Green (best bad1) through yellow to red (worst), BGR.
+cv::Scalar accuracyColour(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t < 0.5 ? cv::Scalar(0, 190, 2 * t * 230) : cv::Scalar(0, 190 * (2 - 2 * t), 230);
+}
+
+void text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
+          const cv::Scalar& colour = cv::Scalar(30, 30, 30)) {
+  cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
+}
+
+std::string shortCount(double v) {
+  if (v >= 1000.0) return fixed(v / 1000.0, v >= 10000.0 || std::fmod(v, 1000.0) == 0.0 ? 0 : 1) + "k";
+  return fixed(v, 0);
+}
+
+}  // namespace
+
+void writePlot(const std::string& path, const Sweep& sweep) {
+  const Grid& g = sweep.grid();
+  const rtl::Cyclone2Device& dev = sweep.device();
+  const std::vector<Point>& pts = sweep.points();
+  const int width = 960, height = 620;
+  const int left = 80, right = 200, top = 50, bottom = 70;
+  cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+
+  double max_le = static_cast<double>(dev.logic_elements), max_fps = g.target_fps;
+  double min_bad = 1.0, max_bad = 0.0;
+  for (const Point& p : pts) {
+    max_le = std::max(max_le, static_cast<double>(p.resources.logic_elements));
+    max_fps = std::max(max_fps, p.fps);
+    if (p.bad1) {
+      min_bad = std::min(min_bad, *p.bad1);
+      max_bad = std::max(max_bad, *p.bad1);
+    }
+  }
+  const bool by_accuracy = max_bad >= min_bad;
+  const double x_step = niceStep(max_le * 1.05, 6), y_step = niceStep(max_fps * 1.1, 6);
+  const double x_max = std::ceil(max_le * 1.05 / x_step) * x_step, y_max = std::ceil(max_fps * 1.1 / y_step) * y_step;
+  const int plot_w = width - left - right, plot_h = height - top - bottom;
+  const auto at = [&](double le, double fps) {
+    return cv::Point(left + static_cast<int>(std::lround(le / x_max * plot_w)),
+                     top + plot_h - static_cast<int>(std::lround(fps / y_max * plot_h)));
+  };
+
+  // Axes, grid and ticks.
+  for (double x = 0.0; x <= x_max + 1e-9; x += x_step) {
+    cv::line(img, at(x, 0), at(x, y_max), cv::Scalar(232, 232, 232), 1);
+    text(img, shortCount(x), at(x, 0) + cv::Point(-12, 20));
+  }
+  for (double y = 0.0; y <= y_max + 1e-9; y += y_step) {
+    cv::line(img, at(0, y), at(x_max, y), cv::Scalar(232, 232, 232), 1);
+    text(img, fixed(y, 0), at(0, y) + cv::Point(-40, 5));
+  }
+  cv::rectangle(img, at(0, y_max), at(x_max, 0), cv::Scalar(90, 90, 90), 1);
+  text(img, "logic elements (estimate)", cv::Point(left + plot_w / 2 - 90, height - 25), 0.55);
+  text(img, "fps", cv::Point(left - 45, top - 10), 0.55);
+  text(img,
+       "fps vs logic elements: " + std::to_string(g.width) + "x" + std::to_string(g.height) + " at " +
+           fixed(g.clock_mhz, 0) + " MHz, " + dev.name,
+       cv::Point(left, 30), 0.6);
+
+  // The device's capacity and the frame-rate target.
+  const cv::Scalar capacity_colour(40, 40, 200), target_colour(160, 90, 0);
+  dashedLine(img, at(static_cast<double>(dev.logic_elements), 0), at(static_cast<double>(dev.logic_elements), y_max),
+             capacity_colour);
+  text(img, dev.name + " " + grouped(dev.logic_elements) + " LEs",
+       at(static_cast<double>(dev.logic_elements), y_max) + cv::Point(-150, 16), 0.45, capacity_colour);
+  dashedLine(img, at(0, g.target_fps), at(x_max, g.target_fps), target_colour);
+  text(img, "target " + fixed(g.target_fps, 0) + " fps", at(0, g.target_fps) + cv::Point(6, -6), 0.45, target_colour);
+
+  // The points: colour = bad1, a ring = Pareto front, a square = the cheapest point meeting the target.
+  // Labels go where they overlap no marker and no earlier label (the first free spot around the point).
+  const auto best = sweep.cheapestMeetingTarget();
+  std::vector<cv::Rect> taken;
+  for (const Point& p : pts) {
+    const cv::Point c = at(static_cast<double>(p.resources.logic_elements), p.fps);
+    taken.emplace_back(c.x - 12, c.y - 12, 24, 24);  // the marker and its ring
+  }
+  const auto placeLabel = [&](const std::string& label, cv::Point c) {
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.38, 1, &baseline);
+    const cv::Point offsets[] = {{14, -6}, {14, 14}, {-14 - size.width, -6}, {-14 - size.width, 14},
+                                 {-size.width / 2, -18}, {-size.width / 2, 28}, {14, -22}, {14, 30}};
+    for (const cv::Point& o : offsets) {
+      const cv::Rect box(c.x + o.x, c.y + o.y - size.height, size.width, size.height + baseline);
+      const bool clear =
+          std::none_of(taken.begin(), taken.end(), [&](const cv::Rect& r) { return (r & box).area() > 0; });
+      if (clear || &o == &offsets[std::size(offsets) - 1]) {
+        taken.push_back(box);
+        text(img, label, c + o, 0.38);
+        return;
+      }
+    }
+  };
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Point& p = pts[i];
+    const cv::Point c = at(static_cast<double>(p.resources.logic_elements), p.fps);
+    const cv::Scalar colour = p.bad1 && by_accuracy
+                                  ? accuracyColour(max_bad > min_bad ? (*p.bad1 - min_bad) / (max_bad - min_bad) : 0.0)
+                                  : cv::Scalar(200, 120, 0);
+    cv::circle(img, c, 7, colour, cv::FILLED, cv::LINE_AA);
+    if (p.pareto) cv::circle(img, c, 11, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+    if (best && *best == i) cv::rectangle(img, c - cv::Point(15, 15), c + cv::Point(15, 15), cv::Scalar(0, 0, 0), 1);
+  }
+  for (const Point& p : pts)
+    placeLabel("w" + std::to_string(p.config.sad.window) + " D" + std::to_string(p.config.sad.disparities) + " P" +
+                   std::to_string(p.config.parallel_units),
+               at(static_cast<double>(p.resources.logic_elements), p.fps));
+
+  // Legend.
+  const int lx = width - right + 25;
+  int ly = top + 10;
+  if (by_accuracy) {
+    text(img, "bad1 (golden, scene)", cv::Point(lx, ly), 0.45);
+    for (int k = 0; k <= 100; ++k)
+      cv::line(img, cv::Point(lx, ly + 12 + k), cv::Point(lx + 18, ly + 12 + k), accuracyColour(k / 100.0), 1);
+    text(img, fixed(100.0 * min_bad, 1) + " %", cv::Point(lx + 26, ly + 22), 0.42);
+    text(img, fixed(100.0 * max_bad, 1) + " %", cv::Point(lx + 26, ly + 112), 0.42);
+    ly += 140;
+  }
+  cv::circle(img, cv::Point(lx + 9, ly), 11, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+  text(img, "Pareto front", cv::Point(lx + 28, ly + 5), 0.42);
+  ly += 30;
+  cv::rectangle(img, cv::Point(lx - 6, ly - 15), cv::Point(lx + 24, ly + 15), cv::Scalar(0, 0, 0), 1);
+  text(img, "cheapest meeting", cv::Point(lx + 30, ly - 2), 0.42);
+  text(img, "target on device", cv::Point(lx + 30, ly + 14), 0.42);
+
+  if (!cv::imwrite(path, img)) throw stereo::InputError("cannot write '" + path + "'");
+}
+
+}  // namespace dse

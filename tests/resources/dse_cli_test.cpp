@@ -1,0 +1,168 @@
+// stereo_dse and stereo_tb --device as users run them: the sweep's cycle columns equal stereo_tb's simulated
+// cycles, its bad1 equals the simulated model's accuracy on the same scene, its outputs are complete, bad input is
+// rejected with exit status 2; stereo_tb's report carries the resource and device keys.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "../support/tool_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using Row = std::map<std::string, std::string>;
+
+std::vector<Row> readCsv(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<Row> rows;
+  const auto split = [](const std::string& s) {
+    std::vector<std::string> cells;
+    std::stringstream ss(s);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!s.empty() && s.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  if (std::getline(in, line)) header = split(line);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    Row row;
+    for (std::size_t i = 0; i < header.size(); ++i) row[header[i]] = i < cells.size() ? cells[i] : "";
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class StereoDseCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dse_ = tooltest::toolPath("stereo_dse");
+    tb_ = tooltest::toolPath("stereo_tb");
+    ASSERT_TRUE(fs::exists(dse_)) << "stereo_dse not found through STEREO_BIN_DIR";
+    ASSERT_TRUE(fs::exists(tb_)) << "stereo_tb not found through STEREO_BIN_DIR";
+    const char* source = std::getenv("STEREO_SOURCE_DIR");
+    ASSERT_NE(source, nullptr);
+    scene_ = fs::path(source) / "data" / "scenes" / "default";
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::temp_directory_path() / ("stereo_dse_cli_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  tooltest::ToolRun dse(const std::vector<std::string>& args) { return tooltest::runTool(dse_, args, dir_); }
+
+  fs::path dse_, tb_, scene_, dir_;
+};
+
+TEST_F(StereoDseCli, CycleColumnsEqualTheSimulatedCycles) {
+  const fs::path out = dir_ / "out";
+  const tooltest::ToolRun r = dse({"--windows", "3,5", "--disparities", "16", "--parallel-units", "4,16", "--width",
+                                   "53", "--height", "19", "--clock-mhz", "25", "--sim-points", "4", "--out-dir",
+                                   out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<Row> rows = readCsv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  for (const Row& row : rows) {
+    SCOPED_TRACE(row.at("window") + "/" + row.at("parallel_units"));
+    ASSERT_FALSE(row.at("simulated_cycles_per_frame").empty());
+    EXPECT_EQ(row.at("simulated_cycles_per_frame"), row.at("cycles_per_frame"));
+    EXPECT_EQ(row.at("simulated_steady_state_cycles"), row.at("steady_state_cycles"));
+    const long long steady = std::stoll(row.at("steady_state_cycles"));
+    EXPECT_EQ(steady, 53LL * 19 * 16 / std::stoi(row.at("parallel_units")));
+    EXPECT_NEAR(std::stod(row.at("fps")), 25e6 / static_cast<double>(steady), 1e-3);
+    EXPECT_TRUE(row.at("bad1").empty());  // no scene given
+  }
+  const std::string md = tooltest::readText(out / "sweep.md");
+  std::size_t agreeing = 0;
+  for (std::size_t at = md.find("= formula"); at != std::string::npos; at = md.find("= formula", at + 1)) ++agreeing;
+  EXPECT_EQ(agreeing, 4u + 1u);  // four rows and the legend line
+  EXPECT_NE(md.find("Cheapest point meeting"), std::string::npos);
+  const cv::Mat plot = cv::imread((out / "sweep.png").string());
+  EXPECT_FALSE(plot.empty());
+}
+
+TEST_F(StereoDseCli, Bad1EqualsTheSimulatedModelsAccuracy) {
+  const fs::path out = dir_ / "out";
+  const tooltest::ToolRun r = dse({"--windows", "7", "--disparities", "48", "--parallel-units", "48", "--width",
+                                   "320", "--height", "240", "--scene", scene_.string(), "--sim-points", "0",
+                                   "--out-dir", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<Row> rows = readCsv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_FALSE(rows[0].at("bad1").empty());
+  EXPECT_TRUE(rows[0].at("simulated_cycles_per_frame").empty());
+
+  const fs::path report = dir_ / "report.json";
+  const tooltest::ToolRun tb = tooltest::runTool(
+      tb_, {"--quiet", "--window", "7", "--disparities", "48", "--frames", "1", "--max-width", "320", "--report",
+            report.string()},
+      dir_);
+  ASSERT_EQ(tb.status, 0) << tb.err;
+  const nlohmann::json j = nlohmann::json::parse(tooltest::readText(report));
+  EXPECT_NEAR(std::stod(rows[0].at("bad1")), j["accuracy"]["bad1"].get<double>(), 1e-5);
+  // The sweep's estimate is the simulated design's.
+  EXPECT_EQ(std::stoll(rows[0].at("logic_elements")), j["hardware"]["resources"]["logic_elements"].get<long long>());
+  EXPECT_EQ(std::stoi(rows[0].at("m4k_blocks")), j["hardware"]["resources"]["m4k_blocks"].get<int>());
+}
+
+TEST_F(StereoDseCli, StereoTbReportsResourcesAndTheDeviceFit) {
+  const fs::path report = dir_ / "report.json";
+  for (const std::string device : {"EP2C70", "ep2c5"}) {
+    const tooltest::ToolRun tb = tooltest::runTool(
+        tb_, {"--quiet", "--window", "9", "--disparities", "64", "--frames", "1", "--max-width", "320", "--device",
+              device, "--report", report.string()},
+        dir_);
+    ASSERT_EQ(tb.status, 0) << tb.err;
+    const nlohmann::json hw = nlohmann::json::parse(tooltest::readText(report))["hardware"];
+    const nlohmann::json& res = hw["resources"];
+    for (const char* key : {"logic_elements", "registers", "m4k_blocks", "memory_bits", "multipliers"})
+      EXPECT_TRUE(res.contains(key)) << key;
+    const long long les = res["logic_elements"].get<long long>();
+    EXPECT_GT(les, 4608);  // 64 SAD units: far beyond the EP2C5
+    EXPECT_EQ(res["memory_bits"].get<long long>(), hw["line_buffer_bits"].get<long long>());
+    const nlohmann::json& dev = hw["device"];
+    const bool big = device == "EP2C70";
+    EXPECT_EQ(dev["name"].get<std::string>(), big ? "EP2C70" : "EP2C5");
+    EXPECT_NEAR(dev["le_utilisation"].get<double>(), static_cast<double>(les) / (big ? 68416.0 : 4608.0), 1e-12);
+    EXPECT_NEAR(dev["m4k_utilisation"].get<double>(), res["m4k_blocks"].get<double>() / (big ? 250.0 : 26.0), 1e-12);
+    EXPECT_EQ(dev["fits"].get<bool>(), big);
+  }
+  const tooltest::ToolRun bad = tooltest::runTool(tb_, {"--device", "EP4CE22", "--report", report.string()}, dir_);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("EP4CE22"), std::string::npos);
+}
+
+TEST_F(StereoDseCli, RejectsBadInputWithOneLine) {
+  const fs::path out = dir_ / "out";
+  const std::vector<std::vector<std::string>> cases{
+      {"--device", "XC7A35T", "--out-dir", out.string()},
+      {"--windows", "4", "--out-dir", out.string()},
+      {"--parallel-units", "48", "--out-dir", out.string()},
+      {"--scene", (dir_ / "missing").string(), "--sim-points", "0", "--out-dir", out.string()},
+      {"--sim-points", "1", "--stereo-tb", (dir_ / "no_such_tb").string(), "--out-dir", out.string()},
+      {"--max-bad1", "0.1", "--out-dir", out.string()},  // needs --scene
+      {"--windows", "9"},
+  };
+  for (const std::vector<std::string>& args : cases) {
+    const tooltest::ToolRun r = dse(args);
+    SCOPED_TRACE(args.front() + " " + args[1]);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(tooltest::countLines(r.err), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out / "sweep.csv"));
+  }
+}
+
+}  // namespace
