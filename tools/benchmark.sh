@@ -2,22 +2,26 @@
 # The simulation-speed benchmark: builds the project (tools/setup.sh), runs stereo_bench RUNS times for each
 # configuration, and prints a Markdown table of the medians across the runs (docs/performance.md explains each
 # figure). Every stereo_bench run times the golden model and cv::StereoBM in the same process as the simulation,
-# so the ratios compare runs made under the same machine load.
+# so the ratios compare runs made under the same machine load. With -p it profiles instead: one stereo_bench run
+# per configuration under valgrind's callgrind, counting only the simulation (inside sc_start), and prints where
+# its instructions go.
 #
-# Usage: tools/benchmark.sh [-n RUNS] [CONFIG ...]
+# Usage: tools/benchmark.sh [-n RUNS] [-p] [CONFIG ...]
 #   CONFIG = SCENE[,WINDOW,DISPARITIES,PARALLEL_UNITS]; SCENE = synthetic640, teddy or a scene folder.
 #   Default: synthetic640 and teddy (when ../shared/middlebury exists) at 9,64,64, then a few other
-#   configurations on synthetic640.
+#   configurations on synthetic640; with -p, the embedded scene data/scenes/default at 9,64,64.
 # Environment: BENCH_CPU (default 0) = the core every run is pinned to with taskset (when taskset exists; set it
-#   to "" to leave runs unpinned); BENCH_OUT = folder for each run's JSON (default $STEREO_BUILD/bench);
-#   STEREO_BUILD = build folder (default build/).
+#   to "" to leave runs unpinned); BENCH_OUT = folder for each run's JSON and profile (default
+#   $STEREO_BUILD/bench); STEREO_BUILD = build folder (default build/).
 # Exit status: 0 when every simulation passed, 1 when one did not (its row says how many passed), 2 on bad usage.
 set -euo pipefail
 
 runs=5
-while getopts "n:h" opt; do
+profile=0
+while getopts "n:ph" opt; do
   case $opt in
     n) runs=$OPTARG ;;
+    p) profile=1 ;;
     h) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     *) exit 2 ;;
   esac
@@ -25,6 +29,10 @@ done
 shift $((OPTIND - 1))
 if ! [[ $runs =~ ^[1-9][0-9]*$ ]]; then
   echo "benchmark: -n needs a positive whole number, got '$runs'" >&2
+  exit 2
+fi
+if ((profile)) && ! command -v valgrind >/dev/null; then
+  echo "benchmark: -p needs valgrind (apt-get install valgrind)" >&2
   exit 2
 fi
 
@@ -35,7 +43,9 @@ out="${BENCH_OUT:-$STEREO_BUILD/bench}"
 mkdir -p "$out"
 
 configs=("$@")
-if ((${#configs[@]} == 0)); then
+if ((${#configs[@]} == 0 && profile)); then
+  configs=("$STEREO_ROOT/data/scenes/default,9,64,64")
+elif ((${#configs[@]} == 0)); then
   configs=("synthetic640,9,64,64")
   if [[ -f "${STEREO_MIDDLEBURY_DIR:-$STEREO_ROOT/../shared/middlebury}/scenes.tsv" ]]; then
     configs+=("teddy,9,64,64")
@@ -78,7 +88,8 @@ column() {
 
 # Median of the numbers on standard input, one a line.
 median() {
-  sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) exit 1; print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+  sort -g | awk '{ v[NR] = $1 }
+    END { if (NR == 0) exit 1; print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
 
 # Smallest and largest, as "min-max".
@@ -86,50 +97,150 @@ spread() {
   sort -g | awk 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.0f-%.0f", lo, hi }'
 }
 
-cpu_model=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo 2>/dev/null || true)
-echo "Machine: $(nproc) cores, ${cpu_model:-unknown CPU}; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "Runs per configuration: $runs; pinned to core: ${cpu:-none (taskset absent or BENCH_CPU empty)}; stereo_bench --repeats 5"
-echo
-echo "| scene | size | w | D | P | runs passed | cycles/frame | sim cycles/s (median, min-max) | sim s/frame | golden s | StereoBM s | sim / golden | sim / StereoBM |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-
-all_passed=1
-for config in "${configs[@]}"; do
-  IFS=, read -r scene window disparities units <<<"$config"
+# Splits CONFIG (SCENE[,WINDOW,DISPARITIES,PARALLEL_UNITS]) into scene, window, disparities, units and a file tag.
+parse_config() {
+  IFS=, read -r scene window disparities units <<<"$1"
   window=${window:-9}
   disparities=${disparities:-64}
   units=${units:-$disparities}
   tag="$(basename "$scene")_w${window}_d${disparities}_p${units}"
-  passed=0
-  jsons=()
-  for ((i = 1; i <= runs; ++i)); do
-    json="$out/${tag}_run$i.json"
-    rm -f "$json"
+}
+
+# Every configuration RUNS times; two Markdown tables of medians across the runs, one row per configuration:
+# wall-clock figures, then the same figures by CPU time (which leaves out the time other programs held the core).
+benchmark_table() {
+  echo "Runs per configuration: $runs; pinned to core: ${cpu:-none (taskset absent or BENCH_CPU empty)};" \
+    "stereo_bench --repeats 5"
+  local config scene window disparities units tag passed i json status first
+  local wall_rows=() cpu_rows=()
+  for config in "${configs[@]}"; do
+    parse_config "$config"
+    passed=0
+    jsons=()
+    for ((i = 1; i <= runs; ++i)); do
+      json="$out/${tag}_run$i.json"
+      rm -f "$json"
+      status=0
+      "${pin[@]}" "$bench" --scene "$scene" --window "$window" --disparities "$disparities" \
+        --parallel-units "$units" --repeats 5 --json "$json" >&2 || status=$?
+      if ((status == 2)); then
+        echo "benchmark: stereo_bench refused configuration '$config'" >&2
+        exit 2
+      fi
+      [[ -f $json ]] || continue
+      jsons+=("$json")
+      if [[ $(figure "$json" simulation.passed) == true ]]; then passed=$((passed + 1)); fi
+    done
+    ((passed == runs)) || all_passed=0
+    if ((${#jsons[@]} == 0)); then
+      wall_rows+=("| $scene | - | $window | $disparities | $units | 0/$runs | - | - | - | - | - | - | - |")
+      cpu_rows+=("| $scene | - | $window | $disparities | $units | - | - | - | - | - | - |")
+      continue
+    fi
+    first="${jsons[0]}"
+    local label size
+    label="$(basename "$(figure "$first" scene)")"
+    size="$(figure "$first" width)x$(figure "$first" height)"
+    wall_rows+=("$(printf '| %s | %s | %s | %s | %s | %d/%d | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.0f |' \
+      "$label" "$size" "$window" "$disparities" "$units" "$passed" "$runs" \
+      "$(figure "$first" simulation.cycles_per_frame)" \
+      "$(column simulation.cycles_per_second | median)" "$(column simulation.cycles_per_second | spread)" \
+      "$(column simulation.wall_seconds | median)" "$(column golden.median_seconds | median)" \
+      "$(column opencv_bm.median_seconds | median)" "$(column ratios.sim_over_golden | median)" \
+      "$(column ratios.sim_over_opencv_bm | median)")")
+    cpu_rows+=("$(printf '| %s | %s | %s | %s | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.0f |' \
+      "$label" "$size" "$window" "$disparities" "$units" \
+      "$(column simulation.cycles_per_cpu_second | median)" "$(column simulation.cycles_per_cpu_second | spread)" \
+      "$(column simulation.cpu_seconds | median)" "$(column golden.median_cpu_seconds | median)" \
+      "$(column opencv_bm.median_cpu_seconds | median)" "$(column ratios.sim_cpu_over_golden_cpu | median)" \
+      "$(column ratios.sim_cpu_over_opencv_bm_cpu | median)")")
+  done
+  echo
+  echo "Wall-clock time:"
+  echo
+  echo "| scene | size | w | D | P | runs passed | cycles/frame | sim cycles/s (median, min-max) | sim s/frame |" \
+    "golden s | StereoBM s | sim / golden | sim / StereoBM |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  printf '%s\n' "${wall_rows[@]}"
+  echo
+  echo "CPU time:"
+  echo
+  echo "| scene | size | w | D | P | sim cycles/CPU-s (median, min-max) | sim CPU s | golden CPU s |" \
+    "StereoBM CPU s | sim / golden | sim / StereoBM |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  printf '%s\n' "${cpu_rows[@]}"
+}
+
+# From callgrind_annotate's function summary (sorted by self instructions, callgrind's Ir): the instructions summed
+# by part of the design, then the top functions. Inlined code counts with the function it was inlined into;
+# SystemC calls that stay out of line count as SystemC.
+breakdown() {
+  awk -v cycles="$2" '
+    /^ *[0-9,]+ \( *[0-9.]+%\) / && !/PROGRAM TOTALS/ {
+      ir = $1; gsub(/,/, "", ir)
+      name = $0
+      sub(/^ *[0-9,]+ \( *[0-9.]+%\) +/, "", name)
+      sub(/ \[[^]]*\]$/, "", name)
+      sub(/^[^:]*:/, "", name)
+      sub(/^non-virtual thunk to /, "", name)
+      if (name ~ /^sc_core::/ && name ~ /sc_signal|sc_port|sc_in|sc_out|check_write|prim_channel|update\(/)
+        part = "SystemC signals and ports (read, write, update)"
+      else if (name ~ /^sc_core::/) part = "SystemC scheduler, events and clock"
+      else if (name ~ /^rtl::(SadArray|SadUnit|WindowRegisters)::/) part = "SAD array (window registers + P SAD units)"
+      else if (name ~ /^rtl::(WtaTree|wta)/) part = "WTA tree"
+      else if (name ~ /^rtl::/) part = "other DUT blocks (controller, line buffers, output)"
+      else if (name ~ /^tb::/ || name ~ /tb::runSimulation/) part = "testbench (sources, sink, monitors, scoreboard)"
+      else if (name ~ /^std::|^__mem|^mem|malloc|^free|^operator (new|delete)/)
+        part = "C/C++ library (beat copies, allocation)"
+      else part = "other"
+      sum[part] += ir; total += ir
+      if (++n <= 12) { top_name[n] = name; top_ir[n] = ir }
+    }
+    END {
+      printf "Total: %.0f instructions for %d simulated cycles = %.0f instructions per cycle\n\n", total, cycles,
+        total / cycles
+      print "| part | instructions | share |"
+      print "|---|---|---|"
+      for (p in sum) printf "| %s | %.0f | %.1f %% |\n", p, sum[p], 100 * sum[p] / total | "sort -t\"|\" -k3 -rn"
+      close("sort -t\"|\" -k3 -rn")
+      print "\nTop functions (self instructions):\n"
+      print "| function | share |"
+      print "|---|---|"
+      for (i = 1; i <= n && i <= 12; i++) printf "| `%s` | %.1f %% |\n", top_name[i], 100 * top_ir[i] / total
+    }' "$1"
+}
+
+# One stereo_bench run per configuration under callgrind, collecting only inside sc_start (what the simulation's
+# wall-clock timer covers: no elaboration, no baselines).
+profile_table() {
+  local config scene window disparities units tag cg json status
+  for config in "${configs[@]}"; do
+    parse_config "$config"
+    cg="$out/${tag}.callgrind"
+    json="$out/${tag}_profile.json"
+    rm -f "$cg" "$json"
     status=0
-    "${pin[@]}" "$bench" --scene "$scene" --window "$window" --disparities "$disparities" \
-      --parallel-units "$units" --repeats 5 --json "$json" >&2 || status=$?
+    valgrind --tool=callgrind --toggle-collect='sc_core::sc_start*' --callgrind-out-file="$cg" \
+      "$bench" --scene "$scene" --window "$window" --disparities "$disparities" --parallel-units "$units" \
+      --repeats 1 --json "$json" >&2 2>"$out/${tag}.valgrind.log" || status=$?
     if ((status == 2)); then
       echo "benchmark: stereo_bench refused configuration '$config'" >&2
       exit 2
     fi
+    ((status == 0)) || all_passed=0
     [[ -f $json ]] || continue
-    jsons+=("$json")
-    [[ $(figure "$json" simulation.passed) == true ]] && passed=$((passed + 1))
+    echo "### $(basename "$scene"), w=$window D=$disparities P=$units (callgrind: $cg)"
+    echo
+    callgrind_annotate --auto=no --threshold=100 "$cg" >"$cg.txt"
+    breakdown "$cg.txt" "$(figure "$json" simulation.simulated_cycles)"
+    echo
   done
-  ((passed == runs)) || all_passed=0
-  if ((${#jsons[@]} == 0)); then
-    echo "| $scene | - | $window | $disparities | $units | 0/$runs | - | - | - | - | - | - | - |"
-    continue
-  fi
-  first="${jsons[0]}"
-  printf '| %s | %sx%s | %s | %s | %s | %d/%d | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.0f |\n' \
-    "$(figure "$first" scene)" "$(figure "$first" width)" "$(figure "$first" height)" "$window" "$disparities" \
-    "$units" "$passed" "$runs" "$(figure "$first" simulation.cycles_per_frame)" \
-    "$(column simulation.cycles_per_second | median)" "$(column simulation.cycles_per_second | spread)" \
-    "$(column simulation.wall_seconds | median)" "$(column golden.median_seconds | median)" \
-    "$(column opencv_bm.median_seconds | median)" "$(column ratios.sim_over_golden | median)" \
-    "$(column ratios.sim_over_opencv_bm | median)"
-done
+}
+
+cpu_model=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo 2>/dev/null || true)
+echo "Machine: $(nproc) cores, ${cpu_model:-unknown CPU}; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+all_passed=1
+if ((profile)); then profile_table; else benchmark_table; fi
 echo
 echo "Load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
 ((all_passed)) || exit 1

@@ -1,12 +1,17 @@
 // stereo_bench: the simulation-speed benchmark. In one process it times the golden model and cv::StereoBM on a
 // frame (medians over --repeats runs) and then streams the same frame once through the cycle-accurate SystemC
 // model, so the simulator's speed is reported beside two baselines measured under the same load.
+// Every figure is taken twice: wall-clock time, and the process's CPU time, which leaves out the time other
+// programs held the core (the machine is shared; on a quiet machine the two agree).
 // It asserts nothing about speed: exit 0 when the simulation matched the golden model, 1 when it did not,
 // 2 for bad usage or a missing scene (one line on stderr).
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +81,13 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// CPU time of the whole process (all threads; the baselines and the simulation run on one).
+double cpuSeconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 int run(const Options& o) {
   if (o.repeats < 1) throw stereo::ConfigError("--repeats must be at least 1");
   stereo::PipelineConfig config;
@@ -99,27 +111,41 @@ int run(const Options& o) {
   }
 
   // Baselines first, each the median of o.repeats runs; the first golden map is the scoreboard's reference.
-  std::vector<double> golden_runs, bm_runs;
+  // StereoBM's wall time is its own (compute() alone); its CPU time covers the whole runStereoBM call.
+  std::vector<double> golden_runs, bm_runs, golden_cpu_runs, bm_cpu_runs;
   stereo::DisparityMap expected;
   for (int i = 0; i < o.repeats; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpuSeconds();
     stereo::DisparityMap map = golden::computeSad(scene.left, scene.right, config.sad);
+    golden_cpu_runs.push_back(cpuSeconds() - c0);
     golden_runs.push_back(secondsSince(t0));
     if (i == 0) expected = std::move(map);
   }
   const golden::BmParams bm = golden::BmParams::fromSad(config.sad);
-  for (int i = 0; i < o.repeats; ++i) bm_runs.push_back(golden::runStereoBM(scene.left, scene.right, bm).seconds);
+  for (int i = 0; i < o.repeats; ++i) {
+    const double c0 = cpuSeconds();
+    const double seconds = golden::runStereoBM(scene.left, scene.right, bm).seconds;
+    bm_cpu_runs.push_back(cpuSeconds() - c0);
+    bm_runs.push_back(seconds);
+  }
   const double golden_s = median(golden_runs);
   const double bm_s = median(bm_runs);
+  const double golden_cpu_s = median(golden_cpu_runs);
+  const double bm_cpu_s = median(bm_cpu_runs);
 
   // One simulation: SystemC elaborates once per process.
   tb::SimOptions sim_options;
   sim_options.config = config;
   sim_options.progress = false;
   const auto s0 = std::chrono::steady_clock::now();
+  const double c0 = cpuSeconds();
   const tb::SimResult sim = tb::runSimulation(sim_options, {tb::Frame{scene.left, scene.right, expected}});
+  // The CPU timer spans the whole call (elaboration and result assembly too), so its rate errs low.
+  const double sim_cpu_s = cpuSeconds() - c0;
   const double sim_total_s = secondsSince(s0);
   const double cycles_per_s = sim.wall_seconds > 0.0 ? sim.simulated_cycles / sim.wall_seconds : 0.0;
+  const double cycles_per_cpu_s = sim_cpu_s > 0.0 ? sim.simulated_cycles / sim_cpu_s : 0.0;
 
   nlohmann::json report;
   report["scene"] = scene.name;
@@ -134,16 +160,30 @@ int run(const Options& o) {
                           {"cycles_per_frame", sim.cyclesPerFrame()},
                           {"wall_seconds", sim.wall_seconds},
                           {"total_seconds", sim_total_s},
-                          {"cycles_per_second", cycles_per_s}};
-  report["golden"] = {{"median_seconds", golden_s}, {"runs_seconds", golden_runs}};
-  report["opencv_bm"] = {{"median_seconds", bm_s}, {"runs_seconds", bm_runs}, {"params", bm.describe()}};
-  report["ratios"] = {{"sim_over_golden", sim.wall_seconds / golden_s}, {"sim_over_opencv_bm", sim.wall_seconds / bm_s}};
+                          {"cycles_per_second", cycles_per_s},
+                          {"cpu_seconds", sim_cpu_s},
+                          {"cycles_per_cpu_second", cycles_per_cpu_s}};
+  report["golden"] = {{"median_seconds", golden_s},
+                      {"runs_seconds", golden_runs},
+                      {"median_cpu_seconds", golden_cpu_s},
+                      {"runs_cpu_seconds", golden_cpu_runs}};
+  report["opencv_bm"] = {{"median_seconds", bm_s},
+                         {"runs_seconds", bm_runs},
+                         {"median_cpu_seconds", bm_cpu_s},
+                         {"runs_cpu_seconds", bm_cpu_runs},
+                         {"params", bm.describe()}};
+  report["ratios"] = {{"sim_over_golden", sim.wall_seconds / golden_s},
+                      {"sim_over_opencv_bm", sim.wall_seconds / bm_s},
+                      {"sim_cpu_over_golden_cpu", sim_cpu_s / golden_cpu_s},
+                      {"sim_cpu_over_opencv_bm_cpu", sim_cpu_s / bm_cpu_s}};
 
-  std::printf("stereo_bench: %s %dx%d w=%d D=%d P=%d: sim %s, %lld cycles in %.3f s = %.0f cycles/s; "
-              "golden %.4f s, StereoBM %.4f s (medians of %d); sim/golden %.1fx, sim/StereoBM %.0fx\n",
+  std::printf("stereo_bench: %s %dx%d w=%d D=%d P=%d: sim %s, %lld cycles in %.3f s = %.0f cycles/s "
+              "(CPU time %.3f s = %.0f cycles/s); golden %.4f s, StereoBM %.4f s (medians of %d); "
+              "sim/golden %.1fx, sim/StereoBM %.0fx\n",
               scene.name.c_str(), scene.left.cols, scene.left.rows, config.sad.window, config.sad.disparities,
               config.parallel_units, sim.passed() ? "PASS" : "FAIL", sim.simulated_cycles, sim.wall_seconds,
-              cycles_per_s, golden_s, bm_s, o.repeats, sim.wall_seconds / golden_s, sim.wall_seconds / bm_s);
+              cycles_per_s, sim_cpu_s, cycles_per_cpu_s, golden_s, bm_s, o.repeats, sim.wall_seconds / golden_s,
+              sim.wall_seconds / bm_s);
   if (stage) {
     std::ofstream(json_tmp) << report.dump(2) << '\n';
     stage->commit();
