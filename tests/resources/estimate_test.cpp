@@ -7,20 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "cyclone2.hpp"
+#include "../support/pipeline_config.hpp"
 #include "resources.hpp"
 #include "sad_unit.hpp"
 #include "stereo_top.hpp"
 
 namespace {
 
-stereo::PipelineConfig configOf(int window, int disparities, int parallel_units, int max_width) {
-  stereo::PipelineConfig c;
-  c.sad.window = window;
-  c.sad.disparities = disparities;
-  c.parallel_units = parallel_units;
-  c.max_width = max_width;
-  return c;
-}
 
 // Elaborates a top (never simulated; SystemC allows any number before sc_start) and returns its estimate.
 rtl::ResourceEstimate estimateOf(const stereo::PipelineConfig& c) {
@@ -99,7 +92,7 @@ long long unitFormula(const stereo::PipelineConfig& c) {
 TEST(SadUnitEstimate, FollowsTheFormulaForEveryWindowAndGroupCount) {
   for (int w = 3; w <= 31; w += 2) {
     for (int p : {64, 32, 16, 4}) {
-      const stereo::PipelineConfig c = configOf(w, 64, p, 1024);
+      const stereo::PipelineConfig c = testcfg::pipeline(w, 64, p, 1024);
       const rtl::SadUnit unit(sc_core::sc_gen_unique_name("unit"), c, 0);
       const rtl::Resources r = unit.estimate();
       EXPECT_EQ(r.logic_elements, unitFormula(c)) << "w " << w << " P " << p;
@@ -108,15 +101,15 @@ TEST(SadUnitEstimate, FollowsTheFormulaForEveryWindowAndGroupCount) {
   }
   // w = 9, P = D (one group): 153 + 79 + 30 + 135 = 397 LEs. P = 16 (four groups): + a 4:1 select of 72 bits
   // (144) and three more groups of state (450): 991.
-  const stereo::PipelineConfig one_group = configOf(9, 64, 64, 1024);
+  const stereo::PipelineConfig one_group = testcfg::pipeline(9, 64, 64, 1024);
   EXPECT_EQ(rtl::SadUnit(sc_core::sc_gen_unique_name("unit"), one_group, 0).estimate().logic_elements, 397);
-  const stereo::PipelineConfig four_groups = configOf(9, 64, 16, 1024);
+  const stereo::PipelineConfig four_groups = testcfg::pipeline(9, 64, 16, 1024);
   EXPECT_EQ(rtl::SadUnit(sc_core::sc_gen_unique_name("unit"), four_groups, 0).estimate().logic_elements, 991);
 }
 
 // w = 9, D = 64, P = 64, 1024-pixel lines, block by block (the derivations follow the code's comments).
 TEST(TopEstimate, ReferenceConfigurationByHand) {
-  const rtl::ResourceEstimate e = estimateOf(configOf(9, 64, 64, 1024));
+  const rtl::ResourceEstimate e = estimateOf(testcfg::pipeline(9, 64, 64, 1024));
   // FrameController: FIFOs 90 + pointers 6 + head muxes 16 + 29, frame size 25, counters 10 + 13 + 23,
   // last-pixel equalities 7 + 9, size checks 2 x 11 + 2 x 14, lag adder 13, emit/sop 23 + 16, validity 13 + 10,
   // swept pixel 14, group counter 1 + 1, flush counter 13 + 2 x 5, credits 5 + 5, slot 33, status 7, glue 24.
@@ -151,7 +144,7 @@ TEST(TopEstimate, RegistersIncludeTheModelsCountedStorage) {
   // StereoTop::footprint()'s register_bits (window, SAD units, tree nodes, output FIFO) is part of the estimate's
   // registers; the rest is control and the slot's pipeline copies.
   for (int p : {64, 16, 1}) {
-    rtl::StereoTop top(sc_core::sc_gen_unique_name("storage_top"), configOf(9, 64, p, 640));
+    rtl::StereoTop top(sc_core::sc_gen_unique_name("storage_top"), testcfg::pipeline(9, 64, p, 640));
     const rtl::Footprint f = top.footprint();
     EXPECT_GE(f.resources.total.registers, f.register_bits) << "P " << p;
     EXPECT_EQ(f.resources.total, top.estimate().total);
@@ -163,7 +156,7 @@ TEST(TopEstimate, RegistersIncludeTheModelsCountedStorage) {
 TEST(TopEstimate, GrowsWithTheWindow) {
   long long previous = 0;
   for (int w = 3; w <= 31; w += 2) {
-    const stereo::PipelineConfig c = configOf(w, 32, 32, 640);
+    const stereo::PipelineConfig c = testcfg::pipeline(w, 32, 32, 640);
     const rtl::ResourceEstimate e = estimateOf(c);
     EXPECT_GT(e.total.logic_elements, previous) << "w " << w;
     previous = e.total.logic_elements;
@@ -177,7 +170,7 @@ TEST(TopEstimate, GrowsWithTheWindow) {
 TEST(TopEstimate, GrowsWithTheDisparities) {
   long long previous = 0, previous_window = 0;
   for (int d : {8, 16, 32, 64, 128}) {
-    const rtl::ResourceEstimate e = estimateOf(configOf(9, d, d, 1024));
+    const rtl::ResourceEstimate e = estimateOf(testcfg::pipeline(9, d, d, 1024));
     EXPECT_GT(e.total.logic_elements, previous) << "D " << d;
     previous = e.total.logic_elements;
     // The right-column shift register grows by 8 w per disparity; the tree by one node per unit.
@@ -197,7 +190,7 @@ TEST(TopEstimate, GrowsWithTheParallelUnits) {
   // the column-cost history (D x w x costBits bits in all) does not depend on P.
   long long previous = 0;
   for (int p : {1, 2, 4, 8, 16, 32, 64}) {
-    const stereo::PipelineConfig c = configOf(9, 64, p, 1024);
+    const stereo::PipelineConfig c = testcfg::pipeline(9, 64, p, 1024);
     const rtl::ResourceEstimate e = estimateOf(c);
     EXPECT_GT(e.total.logic_elements, previous) << "P " << p;
     previous = e.total.logic_elements;
@@ -223,7 +216,7 @@ TEST(TopEstimate, LineBuffersPackIntoM4kAsComputedByHand) {
       {31, 300, 21},  // 300 x 240: 128 x 36 -> 3 x 7 (128 x 32: 3 x 8 = 24)
   };
   for (const Case& k : cases) {
-    const rtl::ResourceEstimate e = estimateOf(configOf(k.window, 16, 16, k.max_width));
+    const rtl::ResourceEstimate e = estimateOf(testcfg::pipeline(k.window, 16, 16, k.max_width));
     EXPECT_EQ(block(e, "left_lines").resources.m4k_blocks, k.blocks_per_buffer)
         << "w " << k.window << ", " << k.max_width << " pixels";
     EXPECT_EQ(block(e, "left_lines").resources.memory_bits, 8LL * (k.window - 1) * k.max_width);
@@ -235,7 +228,7 @@ TEST(TopEstimate, GrowsWithTheLineWidth) {
   long long previous_bits = 0;
   int previous_blocks = 0;
   for (int width : {128, 256, 512, 640, 1024, 2048, 4096, 8192}) {
-    const rtl::ResourceEstimate e = estimateOf(configOf(9, 64, 64, width));
+    const rtl::ResourceEstimate e = estimateOf(testcfg::pipeline(9, 64, 64, width));
     EXPECT_EQ(e.total.memory_bits, 2LL * width * 64);
     EXPECT_GT(e.total.memory_bits, previous_bits);
     EXPECT_GT(e.total.m4k_blocks, previous_blocks);
@@ -286,15 +279,15 @@ TEST(Cyclone2Fit, FlipsAtEachCapacity) {
 TEST(Cyclone2Fit, ReferenceDesignFlipsWhereTheArithmeticSays) {
   // w = 9, D = 64, P = 64, 1024-pixel lines: 33,484 LEs (ReferenceConfigurationByHand) > EP2C35's 33,216, so it
   // needs an EP2C50; P = 32 halves the tree and the per-unit datapath and fits the EP2C35.
-  const rtl::Resources p64 = estimateOf(configOf(9, 64, 64, 1024)).total;
-  const rtl::Resources p32 = estimateOf(configOf(9, 64, 32, 1024)).total;
+  const rtl::Resources p64 = estimateOf(testcfg::pipeline(9, 64, 64, 1024)).total;
+  const rtl::Resources p32 = estimateOf(testcfg::pipeline(9, 64, 32, 1024)).total;
   EXPECT_FALSE(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C35")).fits);
   EXPECT_TRUE(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C50")).fits);
   EXPECT_TRUE(rtl::Cyclone2::fit(p32, rtl::Cyclone2::find("EP2C35")).fits);
   EXPECT_NEAR(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C70")).le_utilisation, 33484.0 / 68416.0, 1e-12);
   // Memory flips on the M4K count: 4096-pixel lines take 2 x 64 blocks, 8192-pixel lines 2 x 128 > 250.
-  EXPECT_TRUE(rtl::Cyclone2::fit(estimateOf(configOf(9, 16, 16, 4096)).total, rtl::Cyclone2::find("EP2C70")).fits);
-  const rtl::Resources wide = estimateOf(configOf(9, 16, 16, 8192)).total;
+  EXPECT_TRUE(rtl::Cyclone2::fit(estimateOf(testcfg::pipeline(9, 16, 16, 4096)).total, rtl::Cyclone2::find("EP2C70")).fits);
+  const rtl::Resources wide = estimateOf(testcfg::pipeline(9, 16, 16, 8192)).total;
   EXPECT_EQ(wide.m4k_blocks, 256);
   EXPECT_FALSE(rtl::Cyclone2::fit(wide, rtl::Cyclone2::find("EP2C70")).fits);
 }

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "../support/pipeline_config.hpp"
 #include "stereo/config.hpp"
 #include "timing.hpp"
 
@@ -18,29 +19,22 @@ std::string reason(const stereo::PipelineConfig& c) {
   return "";
 }
 
-stereo::PipelineConfig make(int w, int d, int p, int max_width = 1024) {
-  stereo::PipelineConfig c;
-  c.sad.window = w;
-  c.sad.disparities = d;
-  c.parallel_units = p;
-  c.max_width = max_width;
-  return c;
-}
+using testcfg::pipeline;
 
 TEST(PipelineConfig, RejectsEachBadParameterWithItsName) {
-  EXPECT_EQ(reason(make(9, 64, 64)), "");
-  EXPECT_NE(reason(make(8, 64, 64)).find("window must be odd"), std::string::npos);
-  EXPECT_NE(reason(make(1, 64, 64)).find("window"), std::string::npos);
-  EXPECT_NE(reason(make(33, 64, 64)).find("window"), std::string::npos);
-  EXPECT_NE(reason(make(9, 0, 1)).find("disparities"), std::string::npos);
-  EXPECT_NE(reason(make(9, 257, 257)).find("disparities"), std::string::npos);
-  EXPECT_NE(reason(make(9, 64, 48)).find("parallel-units must divide"), std::string::npos);
-  EXPECT_NE(reason(make(9, 64, 0)).find("parallel-units"), std::string::npos);
-  EXPECT_NE(reason(make(9, 64, 64, 50)).find("max-width"), std::string::npos);
+  EXPECT_EQ(reason(pipeline(9, 64, 64)), "");
+  EXPECT_NE(reason(pipeline(8, 64, 64)).find("window must be odd"), std::string::npos);
+  EXPECT_NE(reason(pipeline(1, 64, 64)).find("window"), std::string::npos);
+  EXPECT_NE(reason(pipeline(33, 64, 64)).find("window"), std::string::npos);
+  EXPECT_NE(reason(pipeline(9, 0, 1)).find("disparities"), std::string::npos);
+  EXPECT_NE(reason(pipeline(9, 257, 257)).find("disparities"), std::string::npos);
+  EXPECT_NE(reason(pipeline(9, 64, 48)).find("parallel-units must divide"), std::string::npos);
+  EXPECT_NE(reason(pipeline(9, 64, 0)).find("parallel-units"), std::string::npos);
+  EXPECT_NE(reason(pipeline(9, 64, 64, 50)).find("max-width"), std::string::npos);
 }
 
 TEST(PipelineConfig, FrameChecks) {
-  const stereo::PipelineConfig c = make(9, 64, 16, 640);
+  const stereo::PipelineConfig c = pipeline(9, 64, 16, 640);
   EXPECT_NO_THROW(c.validateFrame(73, 9));
   EXPECT_THROW(c.validateFrame(72, 9), stereo::ConfigError);   // narrower than D + w
   EXPECT_THROW(c.validateFrame(100, 8), stereo::ConfigError);  // shorter than the window
@@ -49,27 +43,27 @@ TEST(PipelineConfig, FrameChecks) {
 }
 
 TEST(PipelineConfig, DerivedWidths) {
-  const stereo::PipelineConfig c = make(9, 64, 16);
+  const stereo::PipelineConfig c = pipeline(9, 64, 16);
   EXPECT_EQ(c.sweeps(), 4);
   EXPECT_EQ(c.costBits(), 15);       // 81 x 255 = 20,655 < 2^15
   EXPECT_EQ(c.columnCostBits(), 12); // 9 x 255 = 2,295 < 2^12
   EXPECT_EQ(c.disparityBits(), 6);
   EXPECT_EQ(c.wtaLevels(), 4);
-  EXPECT_EQ(make(3, 1, 1).wtaLevels(), 0);
-  EXPECT_EQ(make(3, 48, 48).wtaLevels(), 6);
-  EXPECT_EQ(make(31, 256, 256).costBits(), 18);  // 961 x 255 = 245,055 < 2^18
+  EXPECT_EQ(pipeline(3, 1, 1).wtaLevels(), 0);
+  EXPECT_EQ(pipeline(3, 48, 48).wtaLevels(), 6);
+  EXPECT_EQ(pipeline(31, 256, 256).costBits(), 18);  // 961 x 255 = 245,055 < 2^18
 }
 
 TEST(Timing, FormulasFollowTheBlockLatencies) {
   // FrameController 2 + LineBuffer 2 + SadArray 3 + WtaTree (levels + 1) + DisparityOutput 1.
-  EXPECT_EQ(rtl::Timing::pipelineLatency(make(9, 64, 64)), 15);
-  EXPECT_EQ(rtl::Timing::pipelineLatency(make(9, 64, 16)), 13);
-  EXPECT_EQ(rtl::Timing::latencyCycles(make(9, 64, 16)), 13 + 3 * 3);
-  EXPECT_EQ(rtl::Timing::steadyStateCyclesPerFrame(make(9, 64, 64), 640, 480), 640LL * 480);
-  EXPECT_EQ(rtl::Timing::steadyStateCyclesPerFrame(make(9, 64, 16), 640, 480), 4LL * 640 * 480);
-  EXPECT_EQ(rtl::Timing::cyclesPerFrame(make(9, 64, 64), 640, 480), 640LL * 480 + 4 * 640 + 4 + 15 - 1);
+  EXPECT_EQ(rtl::Timing::pipelineLatency(pipeline(9, 64, 64)), 15);
+  EXPECT_EQ(rtl::Timing::pipelineLatency(pipeline(9, 64, 16)), 13);
+  EXPECT_EQ(rtl::Timing::latencyCycles(pipeline(9, 64, 16)), 13 + 3 * 3);
+  EXPECT_EQ(rtl::Timing::steadyStateCyclesPerFrame(pipeline(9, 64, 64), 640, 480), 640LL * 480);
+  EXPECT_EQ(rtl::Timing::steadyStateCyclesPerFrame(pipeline(9, 64, 16), 640, 480), 4LL * 640 * 480);
+  EXPECT_EQ(rtl::Timing::cyclesPerFrame(pipeline(9, 64, 64), 640, 480), 640LL * 480 + 4 * 640 + 4 + 15 - 1);
   // The bound: at most 1.005 W H cycles per frame in steady state with P = D.
-  EXPECT_LE(rtl::Timing::steadyStateCyclesPerFrame(make(9, 64, 64), 640, 480), 308736);
+  EXPECT_LE(rtl::Timing::steadyStateCyclesPerFrame(pipeline(9, 64, 64), 640, 480), 308736);
 }
 
 }  // namespace

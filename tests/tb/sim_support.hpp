@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/pipeline_config.hpp"
 #include "generator/scene_generator.hpp"
 #include "golden/sad.hpp"
 #include "testbench.hpp"
@@ -92,13 +93,6 @@ inline void expectTimingFormulas(const tb::SimResult& r, const stereo::PipelineC
   }
 }
 
-inline stereo::PipelineConfig pipeline(int window, int disparities, int units, int max_width = 1024) {
-  stereo::PipelineConfig c;
-  c.sad.window = window;
-  c.sad.disparities = disparities;
-  c.parallel_units = units;
-  c.max_width = max_width;
-  return c;
-}
+using testcfg::pipeline;
 
 }  // namespace simtest
