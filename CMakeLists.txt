@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(StereoDependencies)
 include(StereoTesting)
+include(StereoSanitizers)
 
 add_compile_options(-Wall -Wextra)
 

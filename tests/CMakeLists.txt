@@ -10,4 +10,9 @@ add_subdirectory(data)
 add_subdirectory(rtl)
 add_subdirectory(tb)
 
+# Fuzz targets (tests/fuzz): their seed corpora replay as unit tests; tools/fuzz.sh builds and runs the fuzzers.
+option(STEREO_FUZZ_TESTS "Replay the fuzz targets' seed corpora as unit tests" ON)
+if(STEREO_FUZZ_TESTS OR STEREO_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 add_subdirectory(resources)

@@ -6,7 +6,7 @@ set -euo pipefail
 STEREO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 STEREO_BUILD="${STEREO_BUILD:-$STEREO_ROOT/build}"
 packages=(build-essential cmake pkg-config libsystemc-dev libopencv-dev nlohmann-json3-dev libcli11-dev
-          libgtest-dev libgmock-dev libbenchmark-dev)
+          libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

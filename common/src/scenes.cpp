@@ -2,6 +2,7 @@
 // them from the benchmark, with the ground-truth scale each published layout and size implies.
 #include "stereo/scenes.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -121,7 +122,14 @@ Scene sceneFromRow(const IndexRow& row, const fs::path& base) {
     row.fail("scene name '" + s.name + "' is not a folder name");
   s.set = row.text("set");
   const fs::path dir = base / s.name;
-  const auto in_dir = [&](const std::string& file) { return file.empty() ? std::string() : (dir / file).string(); };
+  const auto in_dir = [&](const std::string& file) {
+    if (file.empty()) return std::string();
+    // The index names files inside each scene's folder: an absolute path or a ".." would read elsewhere.
+    const fs::path relative(file);
+    if (relative.is_absolute() || std::find(relative.begin(), relative.end(), "..") != relative.end())
+      row.fail("file '" + file + "' is not inside the scene's folder");
+    return (dir / relative).string();
+  };
   s.left = in_dir(row.required("left"));
   s.right = in_dir(row.required("right"));
   const std::string gt_file = row.text("gt");

@@ -47,3 +47,10 @@ stereo_add_gtest(test_golden_bm_middlebury
   LABELS middlebury
   TIMEOUT 300)
 
+# stereo_golden on malformed files, impossible numbers and command lines CLI11 must refuse.
+stereo_add_gtest(test_golden_cli_bad_input
+  SOURCES golden_cli_bad_input_test.cpp
+  LIBS stereo_golden_lib GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+add_dependencies(test_golden_cli_bad_input stereo_golden)

@@ -1,0 +1,83 @@
+// Fuzz target: stereo_golden's real option set (golden::addToolOptions, the same call main makes) parsing an
+// arbitrary command line, then the parameter checks the tool makes that need no image.
+// Input: one argument per line ('\n' separates them; at most kMaxArguments). Contract: CLI11 refuses the line
+// (CLI::ParseError, which the tool turns into exit status 2), a check throws ConfigError or InputError (also exit
+// status 2), or the options hold what the tool needs: both images named, a usable matching configuration, and a
+// mask or a ground-truth scale only with the ground truth (the mask also with its kind). Help requests count as
+// accepted. Any other exception is a bug (the tool's exit status 3).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "fuzz_target.hpp"
+#include "golden/tool_options.hpp"
+#include "stereo/bm_config.hpp"
+#include "stereo/config.hpp"
+#include "stereo/errors.hpp"
+#include "stereo/mode_options.hpp"
+
+namespace stereo_fuzz {
+
+namespace {
+
+// Real command lines have a few dozen arguments; more only slows the fuzzer down.
+constexpr std::size_t kMaxArguments = 64;
+
+std::vector<std::string> splitArguments(const std::uint8_t* data, std::size_t size) {
+  std::vector<std::string> args{"stereo_golden"};
+  std::string current;
+  for (std::size_t i = 0; i < size && args.size() <= kMaxArguments; ++i) {
+    if (data[i] == '\n') {
+      args.push_back(current);
+      current.clear();
+    } else {
+      current += static_cast<char>(data[i]);
+    }
+  }
+  if (!current.empty() && args.size() <= kMaxArguments) args.push_back(current);
+  return args;
+}
+
+}  // namespace
+
+Outcome fuzzOne(const std::uint8_t* data, std::size_t size) {
+  std::vector<std::string> args = splitArguments(data, size);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+
+  CLI::App app{"stereo_golden"};
+  golden::ToolOptions options;
+  golden::addToolOptions(app, options);
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::Success&) {
+    return Outcome::kAccepted;  // --help: the tool prints the help and exits 0
+  } catch (const CLI::ParseError&) {
+    return Outcome::kRejected;
+  }
+  // The checks stereo_golden makes on the options alone (the frame size checks need the images).
+  try {
+    options.matching.checkGiven();
+    stereo::SadConfig sad = options.sad;
+    if (options.matching.openCv() && !options.window_given) sad.window = stereo::kOpenCvDefaultWindow;
+    if (options.matching.openCv()) {
+      options.matching.resolve(sad).validate();
+    } else {
+      sad.validate();
+    }
+  } catch (const stereo::ConfigError&) {
+    return Outcome::kRejected;
+  } catch (const stereo::InputError&) {
+    return Outcome::kRejected;
+  }
+  require(app.count("--left") == 1 && app.count("--right") == 1, "both images are named exactly once");
+  require(!options.left.empty() && !options.right.empty(), "both image names are non-empty");
+  require(options.mask.empty() || (!options.mask_kind.empty() && !options.gt.empty()),
+          "a mask comes with its kind and with ground truth");
+  require(!options.gt_scale || !options.gt.empty(), "a ground-truth scale comes with ground truth");
+  return Outcome::kAccepted;
+}
+
+}  // namespace stereo_fuzz
