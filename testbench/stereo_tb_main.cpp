@@ -90,6 +90,16 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
   std::printf("  memory       : %lld line-buffer bits in %d M4K blocks, %lld register bits\n",
               hw["line_buffer_bits"].get<long long>(), hw["m4k_blocks"].get<int>(),
               hw["register_bits"].get<long long>());
+  if (hw.contains("resources") && hw.contains("device")) {
+    const auto& r = hw["resources"];
+    const auto& d = hw["device"];
+    std::printf("  resources    : %lld LEs, %lld registers, %d M4K blocks, %d multipliers (estimate): %.1f %% of the "
+                "%s's LEs, %.1f %% of its M4K blocks — %s\n",
+                r["logic_elements"].get<long long>(), r["registers"].get<long long>(), r["m4k_blocks"].get<int>(),
+                r["multipliers"].get<int>(), 100.0 * d["le_utilisation"].get<double>(),
+                d["name"].get<std::string>().c_str(), 100.0 * d["m4k_utilisation"].get<double>(),
+                d["fits"].get<bool>() ? "fits" : "does NOT fit");
+  }
   if (acc) {
     std::printf("  accuracy     : bad>1px %.2f %%, bad>2px %.2f %%, avg err %.2f px, coverage %.1f %% (model)\n",
                 100 * acc->model.bad1, 100 * acc->model.bad2, acc->model.avg_err, 100 * acc->model.coverage);
