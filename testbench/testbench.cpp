@@ -31,6 +31,37 @@ struct Wires {
   sc_core::sc_signal<bool> no_flag{"no_flag"};
 };
 
+using Bool = sc_core::sc_signal<bool>;
+
+// A source drives one pixel interface (and, on the left, the frame size).
+void connect(PixelSource& source, sc_core::sc_clock& clk, Bool& reset, sc_core::sc_signal<std::uint8_t>& data,
+             Bool& valid, Bool& ready, Bool& sop, Bool& eop, sc_core::sc_signal<std::uint16_t>& cfg_width,
+             sc_core::sc_signal<std::uint16_t>& cfg_height) {
+  source.clk(clk);
+  source.reset(reset);
+  source.data(data);
+  source.valid(valid);
+  source.ready(ready);
+  source.sop(sop);
+  source.eop(eop);
+  source.cfg_width(cfg_width);
+  source.cfg_height(cfg_height);
+}
+
+// A monitor watches one interface: its payload (data and flag) and its handshake and framing.
+template <typename Data>
+void watch(StreamMonitor<Data>& monitor, sc_core::sc_clock& clk, Bool& reset, sc_core::sc_signal<Data>& data,
+           Bool& flag, Bool& valid, Bool& ready, Bool& sop, Bool& eop) {
+  monitor.clk(clk);
+  monitor.reset(reset);
+  monitor.data(data);
+  monitor.flag(flag);
+  monitor.valid(valid);
+  monitor.ready(ready);
+  monitor.sop(sop);
+  monitor.eop(eop);
+}
+
 std::vector<SourceFrame> sourceFrames(const std::vector<Frame>& frames, bool left) {
   std::vector<SourceFrame> out;
   for (const Frame& f : frames) {
@@ -153,51 +184,17 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
   dut.status_error(w.status_error);
   dut.status_code(w.status_code);
 
-  left_source.clk(clk);
-  left_source.reset(w.reset);
-  left_source.data(w.left_data);
-  left_source.valid(w.left_valid);
-  left_source.ready(w.left_ready);
-  left_source.sop(w.left_sop);
-  left_source.eop(w.left_eop);
-  left_source.cfg_width(w.cfg_width);
-  left_source.cfg_height(w.cfg_height);
-  right_source.clk(clk);
-  right_source.reset(w.reset);
-  right_source.data(w.right_data);
-  right_source.valid(w.right_valid);
-  right_source.ready(w.right_ready);
-  right_source.sop(w.right_sop);
-  right_source.eop(w.right_eop);
-  right_source.cfg_width(w.right_cfg_width);
-  right_source.cfg_height(w.right_cfg_height);
+  connect(left_source, clk, w.reset, w.left_data, w.left_valid, w.left_ready, w.left_sop, w.left_eop, w.cfg_width,
+          w.cfg_height);
+  connect(right_source, clk, w.reset, w.right_data, w.right_valid, w.right_ready, w.right_sop, w.right_eop,
+          w.right_cfg_width, w.right_cfg_height);
   sink.clk(clk);
   sink.ready(w.disp_ready);
-
-  left_monitor.clk(clk);
-  left_monitor.reset(w.reset);
-  left_monitor.data(w.left_data);
-  left_monitor.flag(w.no_flag);
-  left_monitor.valid(w.left_valid);
-  left_monitor.ready(w.left_ready);
-  left_monitor.sop(w.left_sop);
-  left_monitor.eop(w.left_eop);
-  right_monitor.clk(clk);
-  right_monitor.reset(w.reset);
-  right_monitor.data(w.right_data);
-  right_monitor.flag(w.no_flag);
-  right_monitor.valid(w.right_valid);
-  right_monitor.ready(w.right_ready);
-  right_monitor.sop(w.right_sop);
-  right_monitor.eop(w.right_eop);
-  disp_monitor.clk(clk);
-  disp_monitor.reset(w.reset);
-  disp_monitor.data(w.disp_data);
-  disp_monitor.flag(w.disp_invalid);
-  disp_monitor.valid(w.disp_valid);
-  disp_monitor.ready(w.disp_ready);
-  disp_monitor.sop(w.disp_sop);
-  disp_monitor.eop(w.disp_eop);
+  watch(left_monitor, clk, w.reset, w.left_data, w.no_flag, w.left_valid, w.left_ready, w.left_sop, w.left_eop);
+  watch(right_monitor, clk, w.reset, w.right_data, w.no_flag, w.right_valid, w.right_ready, w.right_sop,
+        w.right_eop);
+  watch(disp_monitor, clk, w.reset, w.disp_data, w.disp_invalid, w.disp_valid, w.disp_ready, w.disp_sop,
+        w.disp_eop);
 
   sc_core::sc_trace_file* vcd = nullptr;
   if (!options.vcd_path.empty()) {
