@@ -344,4 +344,12 @@ std::optional<std::string> findSharedMiddlebury() {
   return std::nullopt;
 }
 
+std::optional<Scene> findSharedScene(const std::string& name) {
+  const std::optional<std::string> dir = findSharedMiddlebury();
+  if (!dir) return std::nullopt;
+  for (const Scene& s : readSceneIndex(*dir + "/scenes.tsv"))
+    if (s.name == name) return s;
+  return std::nullopt;
+}
+
 }  // namespace stereo

@@ -169,4 +169,17 @@ TEST_F(SharedMiddlebury, DerivedNonOcclusionMatchesPublishedMask) {
   }
 }
 
+// The lookup the simulation and golden tests use to pick a scene: a listed scene with its files, an unlisted
+// name nothing (so a test can skip only when the data really is absent).
+TEST(SharedScene, FindsListedScenesOnly) {
+  if (!stereo::findSharedMiddlebury()) GTEST_SKIP() << "no ../shared/middlebury";
+  const std::optional<stereo::Scene> teddy = stereo::findSharedScene("teddy");
+  ASSERT_TRUE(teddy.has_value());
+  EXPECT_EQ(teddy->name, "teddy");
+  EXPECT_TRUE(fs::exists(teddy->left));
+  EXPECT_TRUE(fs::exists(teddy->gt));
+  EXPECT_EQ(teddy->num_disparities, 64);
+  EXPECT_FALSE(stereo::findSharedScene("no-such-scene").has_value());
+}
+
 }  // namespace

@@ -17,13 +17,6 @@
 
 namespace {
 
-std::optional<stereo::Scene> findScene(const std::string& name) {
-  const std::optional<std::string> dir = stereo::findSharedMiddlebury();
-  if (!dir) return std::nullopt;
-  for (const stereo::Scene& s : stereo::readSceneIndex(*dir + "/scenes.tsv"))
-    if (s.name == name) return s;
-  return std::nullopt;
-}
 
 struct Expected {
   const char* scene;
@@ -37,7 +30,7 @@ class GoldenMiddlebury : public ::testing::TestWithParam<Expected> {};
 TEST_P(GoldenMiddlebury, Bad1WithinOnePointOfTheReference) {
   const Expected e = GetParam();
   if (!stereo::findSharedMiddlebury()) GTEST_SKIP() << "no shared Middlebury folder";
-  const std::optional<stereo::Scene> scene = findScene(e.scene);
+  const std::optional<stereo::Scene> scene = stereo::findSharedScene(e.scene);
   ASSERT_TRUE(scene) << e.scene << " is not in scenes.tsv";
 
   const cv::Mat1b left = stereo::loadGray(scene->left), right = stereo::loadGray(scene->right);
@@ -66,7 +59,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenMiddlebury, ::testing::Values(Expected{"t
 // prefilter makes it clearly more accurate than raw SAD (docs/stereobm-behaviour.md).
 TEST(OpenCvMiddlebury, TeddyStereoBMBeatsRawSad) {
   if (!stereo::findSharedMiddlebury()) GTEST_SKIP() << "no shared Middlebury folder";
-  const std::optional<stereo::Scene> scene = findScene("teddy");
+  const std::optional<stereo::Scene> scene = stereo::findSharedScene("teddy");
   ASSERT_TRUE(scene);
 
   const cv::Mat1b left = stereo::loadGray(scene->left), right = stereo::loadGray(scene->right);

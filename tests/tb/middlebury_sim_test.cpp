@@ -12,17 +12,10 @@
 
 namespace {
 
-std::optional<stereo::Scene> findScene(const std::string& name) {
-  const std::optional<std::string> dir = stereo::findSharedMiddlebury();
-  if (!dir) return std::nullopt;
-  for (const stereo::Scene& s : stereo::readSceneIndex(*dir + "/scenes.tsv"))
-    if (s.name == name) return s;
-  return std::nullopt;
-}
 
 // opencv_mode: cv::StereoBM's defaults (window 21) instead of plain SAD at window 9.
 void runScene(const std::string& name, int units, bool opencv_mode = false) {
-  const std::optional<stereo::Scene> scene = findScene(name);
+  const std::optional<stereo::Scene> scene = stereo::findSharedScene(name);
   if (!scene) GTEST_SKIP() << "no ../shared/middlebury (or no scene " << name << ")";
   tb::SimOptions options;
   const int d = scene->num_disparities;

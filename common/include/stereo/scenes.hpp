@@ -38,6 +38,9 @@ Scene openMiddleburyFolder(const std::string& dir, std::optional<double> gt_scal
 // nullopt when neither holds a scenes.tsv.
 std::optional<std::string> findSharedMiddlebury();
 
+// The scene of that name in the shared folder's scenes.tsv; nullopt when the folder is absent or does not list it.
+std::optional<Scene> findSharedScene(const std::string& name);
+
 // ndisp from a Middlebury 2014 calib.txt (tolerates stray spaces); throws InputError when absent.
 int readCalibNdisp(const std::string& calib_path);
 
