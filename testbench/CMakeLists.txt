@@ -3,10 +3,11 @@ add_library(stereo_tb_lib STATIC
   pixel_source.cpp
   disparity_sink.cpp
   scoreboard.cpp
+  fault_injector.cpp
   testbench.cpp
   report.cpp)
 target_include_directories(stereo_tb_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stereo_tb_lib PUBLIC stereo_rtl stereo_golden_lib stereo_eval nlohmann_json::nlohmann_json)
+target_link_libraries(stereo_tb_lib PUBLIC stereo_rtl stereo_golden_lib stereo_eval stereo_cli nlohmann_json::nlohmann_json)
 
 add_executable(stereo_tb stereo_tb_main.cpp)
 target_link_libraries(stereo_tb PRIVATE stereo_tb_lib stereo_cli)

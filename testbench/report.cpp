@@ -1,20 +1,16 @@
 #include "report.hpp"
 
 #include <algorithm>
+#include <cstdio>
+
+#include "stereo/cli.hpp"
+#include "stereo/metrics_json.hpp"
 
 #include "timing.hpp"
 
 namespace tb {
 
 namespace {
-
-nlohmann::json metricsJson(const stereo::Metrics& m) {
-  return {{"bad05", m.bad05},         {"bad1", m.bad1},
-          {"bad2", m.bad2},           {"bad4", m.bad4},
-          {"avg_err", m.avg_err},     {"rms", m.rms},
-          {"coverage", m.coverage},   {"evaluated_pixels", m.evaluated_pixels},
-          {"region_pixels", m.region_pixels}};
-}
 
 // The Cyclone II estimate (rtl_model/resources.hpp): the totals, then the per-block lines.
 nlohmann::json resourcesJson(const rtl::ResourceEstimate& e) {
@@ -38,6 +34,12 @@ nlohmann::json resourcesJson(const rtl::ResourceEstimate& e) {
 }
 
 }  // namespace
+
+int verdict(const std::string& tool, const std::string& failure_reason) {
+  if (failure_reason.empty()) return stereo::kExitOk;
+  std::fprintf(stderr, "%s: verification FAILED: %s\n", tool.c_str(), failure_reason.c_str());
+  return stereo::kExitVerificationFailed;
+}
 
 double framesPerSecond(double clock_mhz, long long cycles_per_frame) {
   return cycles_per_frame > 0 ? clock_mhz * 1e6 / static_cast<double>(cycles_per_frame) : 0.0;
@@ -88,11 +90,12 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
     violations.push_back({{"cycle", v.cycle}, {"interface", v.interface_name}, {"rule", v.rule}});
   nlohmann::json mismatches = nlohmann::json::array();
   for (const Mismatch& m : sim.first_mismatches)
-    mismatches.push_back({{"frame", m.frame}, {"x", m.x}, {"y", m.y}, {"expected", m.expected}, {"got", m.got}});
+    mismatches.push_back({{"frame", m.frame}, {"x", m.x}, {"y", m.y}, {"expected", m.expected}, {"got", m.got}, {"cycle", m.cycle}});
   j["verification"] = {{"passed", sim.passed()},
                        {"compared_pixels", sim.compared_pixels},
                        {"golden_mismatches", sim.golden_mismatches},
                        {"validity_mismatches", sim.validity_mismatches},
+                       {"dirty_invalid_beats", sim.dirty_invalid_beats},
                        {"missing_pixels", sim.missing_pixels},
                        {"abandoned_frames", sim.abandonedFrames()},
                        {"protocol_violations", violations},
@@ -101,9 +104,9 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                        {"dut_status_code", sim.dut_error_code},
                        {"watchdog_fired", sim.watchdog_fired}};
   if (accuracy) {
-    j["accuracy"] = metricsJson(accuracy->model);
+    j["accuracy"] = stereo::toJson(accuracy->model);
     if (accuracy->opencv_bm) {
-      j["accuracy"]["opencv_bm"] = metricsJson(*accuracy->opencv_bm);
+      j["accuracy"]["opencv_bm"] = stereo::toJson(*accuracy->opencv_bm);
       j["accuracy"]["opencv_bm"]["params"] = accuracy->opencv_bm_params;
     }
   }

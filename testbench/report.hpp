@@ -30,6 +30,10 @@ struct Accuracy {
 
 nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, const std::optional<Accuracy>& accuracy);
 
+// A tool's exit status from the run's failure reason (SimResult::failureReason(), "" = passed): 0, or 1 with
+// "<tool>: verification FAILED: <reason>" on stderr.
+int verdict(const std::string& tool, const std::string& failure_reason);
+
 // fps = clock / steady-state cycles per frame.
 double framesPerSecond(double clock_mhz, long long cycles_per_frame);
 

@@ -27,12 +27,6 @@ void Scoreboard::abandon(int frame) {
   total_ -= static_cast<long long>(expected_[f].value.total()) - received_per_frame_[f];
 }
 
-int Scoreboard::abandonedFrames() const {
-  int n = 0;
-  for (bool a : abandoned_) n += a ? 1 : 0;
-  return n;
-}
-
 void Scoreboard::onOutput(long long cycle, int frame, long long index, std::uint16_t data, bool invalid) {
   const stereo::DisparityMap& e = expected_[static_cast<std::size_t>(frame)];
   const int width = e.value.cols;
@@ -45,6 +39,7 @@ void Scoreboard::onOutput(long long cycle, int frame, long long index, std::uint
   out.valid(y, x) = invalid ? 0 : 255;
   out.value(y, x) = static_cast<short>(invalid ? 0 : data);
 
+  if (invalid && data != 0 && dirty_invalid_++ == 0) first_dirty_cycle_ = cycle;
   const bool expect_valid = e.valid(y, x) != 0;
   const int expected = expect_valid ? e.value(y, x) : -1;
   const int got = invalid ? -1 : static_cast<int>(data);
@@ -55,7 +50,7 @@ void Scoreboard::onOutput(long long cycle, int frame, long long index, std::uint
   } else {
     return;
   }
-  if (first_.size() < kKeptMismatches) first_.push_back({frame, x, y, expected, got});
+  if (first_.size() < kKeptMismatches) first_.push_back({frame, x, y, expected, got, cycle});
 }
 
 }  // namespace tb

@@ -16,6 +16,7 @@ struct Mismatch {
   int frame;
   int x, y;
   int expected, got;            // disparity, -1 = invalid
+  long long cycle;              // the edge at which the beat moved
 };
 
 class Scoreboard {
@@ -28,11 +29,13 @@ class Scoreboard {
 
   bool complete() const { return received_ == total_; }
   bool abandoned(int frame) const { return abandoned_[static_cast<std::size_t>(frame)]; }
-  int abandonedFrames() const;
   long long received() const { return received_; }
   long long expectedBeats() const { return total_; }
   long long valueMismatches() const { return value_mismatches_; }
   long long validityMismatches() const { return validity_mismatches_; }
+  // Beats flagged invalid whose disp_data is not 0 (stream.hpp, rule 7).
+  long long dirtyInvalidBeats() const { return dirty_invalid_; }
+  long long firstDirtyInvalidCycle() const { return first_dirty_cycle_; }
   const std::vector<Mismatch>& firstMismatches() const { return first_; }
   // The DUT's output of frame f (frac_bits 0).
   const stereo::DisparityMap& output(int f) const { return outputs_[static_cast<std::size_t>(f)]; }
@@ -49,6 +52,8 @@ class Scoreboard {
   long long received_ = 0;
   long long value_mismatches_ = 0;
   long long validity_mismatches_ = 0;
+  long long dirty_invalid_ = 0;
+  long long first_dirty_cycle_ = -1;
   std::vector<Mismatch> first_;
 };
 

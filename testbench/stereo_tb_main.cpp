@@ -216,11 +216,11 @@ int run(const Options& o) {
     opencv_mismatches = stereo::DisparityMap::mismatches(out, opencv_run->map);
   }
   if (truth) {
-    acc.model = stereo::evaluate(out.toFloat(), out.valid, *truth);
+    acc.model = stereo::score(out, *truth).all;
     const golden::BmParams bm =
         config.openCvMode() ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(config.sad);
     const golden::BmResult bm_run = opencv_run ? *opencv_run : golden::runStereoBM(left, right, bm);
-    acc.opencv_bm = stereo::evaluate(bm_run.map.toFloat(), bm_run.map.valid, *truth);
+    acc.opencv_bm = stereo::score(bm_run.map, *truth).all;
     acc.opencv_bm_params = bm.describe();
     acc.opencv_bm_seconds = bm_run.seconds;
     accuracy = acc;
@@ -254,7 +254,10 @@ int run(const Options& o) {
       std::printf("  opencv       : %lld of %lld pixels differ from cv::StereoBM (%s)\n", opencv_mismatches,
                   static_cast<long long>(out.value.total()), bm_config.describe().c_str());
   }
-  return passed ? stereo::kExitOk : stereo::kExitVerificationFailed;
+  std::string reason = sim.failureReason();
+  if (opencv_mismatches > 0)
+    reason += (reason.empty() ? "" : "; ") + std::to_string(opencv_mismatches) + " pixel(s) differ from cv::StereoBM";
+  return tb::verdict("stereo_tb", reason);
 }
 
 }  // namespace

@@ -52,7 +52,6 @@ class StreamMonitor : public sc_core::sc_module {
     dont_initialize();
   }
 
-  long long beats() const { return beats_; }
   bool complete() const { return frame_ >= frame_beats_.size(); }
   std::size_t frame() const { return frame_; }
   void resyncTo(std::size_t f) {
@@ -84,7 +83,6 @@ class StreamMonitor : public sc_core::sc_module {
     held_sop_ = s;
     held_eop_ = e;
     if (!(v && r)) return;
-    ++beats_;
     if (complete()) {
       violate(cycle, "beat after the last expected frame");
       return;
@@ -105,7 +103,6 @@ class StreamMonitor : public sc_core::sc_module {
   std::vector<Violation>& violations_;
   std::size_t frame_ = 0;
   long long index_ = 0;
-  long long beats_ = 0;
   bool pending_ = false;
   Data held_data_{};
   bool held_flag_ = false;

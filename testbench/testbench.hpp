@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "fault_injector.hpp"
 #include "scoreboard.hpp"
 #include "stereo/config.hpp"
 #include "stereo/disparity_map.hpp"
@@ -29,6 +30,9 @@ struct SimOptions {
   long long reset_at_cycle = -1;         // assert reset for reset_cycles at this cycle (-1 = never)
   int reset_cycles = 2;
   bool progress = false;                 // a progress line on stderr
+  // Test-only: break the disparity stream once on purpose (fault_injector.hpp) to see a checker fire. stereo_tb
+  // never sets it; it is not reachable from any command line.
+  OutputFault output_fault;
 };
 
 struct Frame {
@@ -52,18 +56,24 @@ struct SimResult {
   long long compared_pixels = 0;
   long long golden_mismatches = 0;   // valid in both, different value
   long long validity_mismatches = 0;
+  long long dirty_invalid_beats = 0;  // invalid beats with disp_data not 0
+  long long first_dirty_invalid_cycle = -1;
   long long missing_pixels = 0;
   std::vector<Mismatch> first_mismatches;
   std::vector<Violation> violations;  // protocol rules broken on any interface (incl. extra beats)
   bool dut_error = false;             // the DUT's status_error
   int dut_error_code = 0;
   bool watchdog_fired = false;
+  long long watchdog_cycle = -1;       // the cycle at which it fired
+  long long last_activity_cycle = 0;   // the last edge at which a beat moved on any interface
+  long long fault_cycle = -1;          // SimOptions::output_fault: the edge at which it took effect
   long long simulated_cycles = 0;
   double wall_seconds = 0.0;
   rtl::Footprint footprint;
 
   bool passed() const {
-    return golden_mismatches == 0 && validity_mismatches == 0 && missing_pixels == 0 && violations.empty() &&
+    return golden_mismatches == 0 && validity_mismatches == 0 && dirty_invalid_beats == 0 && missing_pixels == 0 &&
+           violations.empty() &&
            !dut_error && !watchdog_fired && compared_pixels > 0 && firstCompleteFrame() < outputs.size();
   }
   // Steady-state cycles per frame: distance between consecutive frames' last outputs (mean over the run) when
@@ -75,7 +85,20 @@ struct SimResult {
   std::size_t firstCompleteFrame() const;
   long long cyclesPerFrame() const;
   int abandonedFrames() const;
+  // Why the run failed, in one line naming each failed check with its first finding (cycle and rule); "" when
+  // passed().
+  std::string failureReason() const;
 };
+
+// The watchdog: a run fails when no beat moves on any interface for longer than watchdogLimit() cycles, which is
+// SimOptions::watchdog_cycles when set, else kWatchdogMargin x slowdown x (the longest silence of a correct run:
+// the first output's wait of (D / P)(r + 2) W_max slots plus the pipeline latency) + kWatchdogSlackCycles, with
+// slowdown = 1 / (1 - gap probability) / (1 - stall probability), each factor's pass rate at least
+// kWatchdogMinPassRate. It is checked between simulation steps (at most 4,096 cycles).
+constexpr double kWatchdogMargin = 4.0;
+constexpr long long kWatchdogSlackCycles = 1000;
+constexpr double kWatchdogMinPassRate = 0.05;
+long long watchdogLimit(const SimOptions& options, int max_width);
 
 // Streams the frames back to back through a StereoTop elaborated from options.config and checks every output
 // pixel against Frame::expected. Throws stereo::ConfigError for a frame the configuration cannot take.

@@ -63,4 +63,12 @@ Metrics evaluate(const cv::Mat1f& estimate, const cv::Mat1b& estimate_valid, con
   return m;
 }
 
+Scores score(const DisparityMap& map, const GroundTruth& truth, const cv::Mat1b& mask) {
+  const cv::Mat1f estimate = map.toFloat();
+  Scores s;
+  s.all = evaluate(estimate, map.valid, truth);
+  if (!mask.empty()) s.masked = evaluate(estimate, map.valid, truth, mask);
+  return s;
+}
+
 }  // namespace stereo

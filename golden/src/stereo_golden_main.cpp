@@ -25,6 +25,7 @@
 #include "stereo/config.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/ground_truth.hpp"
+#include "stereo/metrics_json.hpp"
 #include "stereo/image_io.hpp"
 #include "stereo/metrics.hpp"
 #include "stereo/mode_options.hpp"
@@ -59,33 +60,9 @@ void requireSameSize(const cv::Mat& m, const cv::Mat& left, const std::string& w
     throw stereo::InputError(what + " '" + path + "' is " + sizeText(m) + " but the left image is " + sizeText(left));
 }
 
-// Metrics of one estimate over every ground-truth pixel and, when a mask is given, over the mask.
-struct Scores {
-  stereo::Metrics all;
-  std::optional<stereo::Metrics> masked;
-};
-
-Scores score(const stereo::DisparityMap& map, const stereo::GroundTruth& truth, const cv::Mat1b& mask) {
-  const cv::Mat1f estimate = map.toFloat();
-  Scores s;
-  s.all = stereo::evaluate(estimate, map.valid, truth);
-  if (!mask.empty()) s.masked = stereo::evaluate(estimate, map.valid, truth, mask);
-  return s;
-}
-
-nlohmann::json toJson(const stereo::Metrics& m) {
-  return {{"region_pixels", m.region_pixels}, {"evaluated_pixels", m.evaluated_pixels},
-          {"coverage", m.coverage},           {"bad05", m.bad05},
-          {"bad1", m.bad1},                   {"bad2", m.bad2},
-          {"bad4", m.bad4},                   {"avg_err", m.avg_err},
-          {"rms", m.rms}};
-}
-
-nlohmann::json toJson(const Scores& s) {
-  nlohmann::json j = {{"all", toJson(s.all)}};
-  if (s.masked) j["mask"] = toJson(*s.masked);
-  return j;
-}
+using stereo::Scores;
+using stereo::score;
+using stereo::toJson;
 
 void printMetricsHeader() {
   std::printf("%-26s %7s %7s %7s %7s %8s %8s %9s\n", "metrics", "bad0.5", "bad1", "bad2", "bad4", "avg_err", "rms",

@@ -47,18 +47,9 @@ cv::Mat1b nonOccludedMask(const stereo::Scene& scene) {
                           scene.mask_kind == "2014" ? stereo::MaskKind::kMask0Nocc : stereo::MaskKind::kNonOccluded);
 }
 
-struct Row {
-  std::optional<stereo::Metrics> nonocc;
-  stereo::Metrics all;
-};
-
-Row score(const stereo::DisparityMap& map, const stereo::GroundTruth& truth, const cv::Mat1b& nonocc) {
-  const cv::Mat1f estimate = map.toFloat();
-  Row row;
-  row.all = stereo::evaluate(estimate, map.valid, truth);
-  if (!nonocc.empty()) row.nonocc = stereo::evaluate(estimate, map.valid, truth, nonocc);
-  return row;
-}
+// A row: the scores over the non-occluded mask (masked) and over every ground-truth pixel (all).
+using Row = stereo::Scores;
+using stereo::score;
 
 // One markdown table row: scene | model | nonocc bad1, bad2, coverage | all bad1, bad2, coverage.
 void printRow(const std::string& scene, const std::string& model, const Row& row) {
@@ -68,7 +59,7 @@ void printRow(const std::string& scene, const std::string& model, const Row& row
     std::snprintf(text, sizeof text, "%.2f | %.2f | %.2f", 100.0 * m->bad1, 100.0 * m->bad2, 100.0 * m->coverage);
     return std::string(text);
   };
-  std::printf("| %s | %s | %s | %s |\n", scene.c_str(), model.c_str(), cells(row.nonocc).c_str(),
+  std::printf("| %s | %s | %s | %s |\n", scene.c_str(), model.c_str(), cells(row.masked).c_str(),
               cells(row.all).c_str());
 }
 

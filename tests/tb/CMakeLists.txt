@@ -31,3 +31,19 @@ stereo_add_gtest(test_tb_opencv_mode
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+# The checkers seen failing: the test-only FaultInjector breaks the output stream once per test.
+stereo_add_gtest(test_tb_checkers
+  SOURCES checker_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 120)
+# tb_fault_run: a test-only executable (never installed, not stereo_tb) that ends a faulty run as stereo_tb does.
+add_executable(tb_fault_run checker_tool_main.cpp)
+target_link_libraries(tb_fault_run PRIVATE stereo_tb_lib)
+set_target_properties(tb_fault_run PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+stereo_add_gtest(test_tb_checker_cli
+  SOURCES checker_cli_test.cpp
+  LIBS GTest::gtest_main
+  LABELS sim
+  TIMEOUT 120)
+add_dependencies(test_tb_checker_cli tb_fault_run)

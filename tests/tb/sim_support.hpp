@@ -67,6 +67,7 @@ inline void expectVerified(const tb::SimResult& r) {
   EXPECT_GT(r.compared_pixels, 0);
   EXPECT_EQ(r.golden_mismatches, 0);
   EXPECT_EQ(r.validity_mismatches, 0);
+  EXPECT_EQ(r.dirty_invalid_beats, 0);
   EXPECT_EQ(r.missing_pixels, 0);
   EXPECT_TRUE(r.violations.empty()) << r.violations.front().interface_name << ": " << r.violations.front().rule
                                     << " at cycle " << r.violations.front().cycle;

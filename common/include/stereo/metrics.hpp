@@ -1,8 +1,11 @@
 // Middlebury-style accuracy of a disparity estimate against ground truth, over a chosen region.
 #pragma once
 
+#include <optional>
+
 #include <opencv2/core.hpp>
 
+#include "stereo/disparity_map.hpp"
 #include "stereo/ground_truth.hpp"
 
 namespace stereo {
@@ -22,5 +25,12 @@ struct Metrics {
 // region: 255 = count this pixel (empty Mat = every known ground-truth pixel). Sizes must match (InputError).
 Metrics evaluate(const cv::Mat1f& estimate, const cv::Mat1b& estimate_valid, const GroundTruth& truth,
                  const cv::Mat1b& region = cv::Mat1b());
+
+// The scores of one disparity map: over every ground-truth pixel and, when a mask is given, over the mask too.
+struct Scores {
+  Metrics all;
+  std::optional<Metrics> masked;
+};
+Scores score(const DisparityMap& map, const GroundTruth& truth, const cv::Mat1b& mask = cv::Mat1b());
 
 }  // namespace stereo
