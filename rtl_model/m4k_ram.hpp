@@ -3,13 +3,21 @@
 // A logical memory of depth x width is packed into ceil(depth / d) x ceil(width / w) blocks of one configuration
 // (the cheapest one); Quartus may do slightly better by mixing configurations, so this is an upper estimate.
 //
-// M4kRam models the timing: the read address is registered at the clock edge and the word read is usable at
-// the next edge (one-cycle registered read, old data on a read of the address being written in the same edge).
+// M4kRam models the timing of one simple-dual-port block, clocked by the SystemC process that calls it (each call
+// belongs to the clock edge at the current simulation time):
+//  - read(a) at edge t registers the address; q() shows that word from edge t + 1 on, until a later read's word
+//    replaces it (one-cycle registered read: at edge t itself q() still shows the previous read's word);
+//  - write(a, w) at edge t stores w; a read of the same address at the same edge returns the old word, whichever
+//    call comes first;
+//  - one read and one write per edge (one port each), addresses in [0, depth): anything else is a SystemC error
+//    (SC_REPORT_ERROR, which throws), never a silent access outside the memory.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include <systemc>
 
 namespace rtl {
 
@@ -38,21 +46,31 @@ class M4kRam {
  public:
   M4kRam(int depth, int word_bytes);
 
-  // Clock edge, read port: registers the address; the word is available through q() until the next read.
+  // Read port at this clock edge: registers the address; its word is q() from the next edge on.
   void read(int address);
-  // Clock edge, write port.
+  // Write port at this clock edge.
   void write(int address, const std::uint8_t* word);
-  const std::uint8_t* q() const { return q_.data(); }
+  // The registered output: the word of the latest read issued at an earlier edge (zeros before any).
+  const std::uint8_t* q() const;
   int lastReadAddress() const { return read_address_; }
-  int lastWriteAddress() const { return write_address_; }
   int depth() const { return depth_; }
   int wordBytes() const { return word_bytes_; }
 
  private:
+  void check(int address, const char* port) const;
+  // Completes the read and the write of earlier edges: the read's word becomes q, the write reaches the memory.
+  void settle(const sc_core::sc_time& now) const;
+
   int depth_;
   int word_bytes_;
-  std::vector<std::uint8_t> mem_;
-  std::vector<std::uint8_t> q_;
+  mutable std::vector<std::uint8_t> mem_;
+  mutable std::vector<std::uint8_t> q_;          // the output register
+  mutable std::vector<std::uint8_t> read_word_;  // read at read_time_, on q from the next edge
+  mutable std::vector<std::uint8_t> write_word_; // written at write_time_, in the memory from the next edge
+  mutable bool read_pending_ = false;
+  mutable bool write_pending_ = false;
+  sc_core::sc_time read_time_;
+  sc_core::sc_time write_time_;
   int read_address_ = 0;
   int write_address_ = 0;
 };

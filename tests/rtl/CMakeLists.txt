@@ -6,7 +6,12 @@ stereo_add_gtest(test_rtl_unit
   LABELS unit
   TIMEOUT 60)
 stereo_add_gtest(test_rtl_blocks
-  SOURCES line_buffer_test.cpp wta_tree_test.cpp frame_controller_test.cpp
+  SOURCES line_buffer_test.cpp wta_tree_test.cpp frame_controller_test.cpp m4k_ram_block_test.cpp
+  LIBS stereo_rtl stereo_sc_gtest_main
+  LABELS sim
+  TIMEOUT 60)
+stereo_add_gtest(test_rtl_latency
+  SOURCES block_latency_test.cpp
   LIBS stereo_rtl stereo_sc_gtest_main
   LABELS sim
   TIMEOUT 60)

@@ -1,5 +1,7 @@
-// M4K packing against hand-computed cases, and the RAM model's registered read.
+// M4K packing against hand-computed cases, and the RAM model's port rules (its timing: m4k_ram_block_test.cpp).
 #include <gtest/gtest.h>
+
+#include <systemc>
 
 #include "m4k_ram.hpp"
 
@@ -25,18 +27,34 @@ TEST(M4kPacking, PicksTheCheapestConfiguration) {
   EXPECT_EQ(rtl::packIntoM4k(1024, 16).m4k_blocks, 4);
 }
 
-TEST(M4kRam, ReadIsRegisteredAndReturnsOldDataOnSameEdgeWrite) {
+// Outside a simulation every call belongs to the same instant (edge 0): the port rules still hold.
+TEST(M4kRam, AddressesOutsideTheMemoryAreAnError) {
   rtl::M4kRam ram(8, 2);
-  const std::uint8_t a[2] = {1, 2};
-  const std::uint8_t b[2] = {3, 4};
-  ram.write(5, a);
-  ram.read(5);  // edge: address registered, word available until the next read
-  EXPECT_EQ(ram.q()[0], 1);
-  ram.write(5, b);  // a later write does not change the word already read
-  EXPECT_EQ(ram.q()[1], 2);
-  ram.read(5);
-  EXPECT_EQ(ram.q()[0], 3);
-  EXPECT_EQ(ram.lastReadAddress(), 5);
+  const std::uint8_t w[2] = {1, 2};
+  EXPECT_THROW(ram.read(8), sc_core::sc_report);
+  EXPECT_THROW(ram.read(-1), sc_core::sc_report);
+  EXPECT_THROW(ram.write(8, w), sc_core::sc_report);
+  EXPECT_THROW(ram.write(-1, w), sc_core::sc_report);
+  EXPECT_NO_THROW(ram.read(7));
+  EXPECT_NO_THROW(ram.write(0, w));
+}
+
+TEST(M4kRam, OneReadAndOneWritePerEdge) {
+  rtl::M4kRam ram(8, 2);
+  const std::uint8_t w[2] = {1, 2};
+  ram.read(1);
+  EXPECT_THROW(ram.read(2), sc_core::sc_report);
+  ram.write(1, w);
+  EXPECT_THROW(ram.write(2, w), sc_core::sc_report);
+}
+
+TEST(M4kRam, NothingReadYetIsZero) {
+  rtl::M4kRam ram(4, 3);
+  const std::uint8_t w[3] = {7, 8, 9};
+  ram.write(2, w);
+  ram.read(2);  // same edge: q still shows the output register's reset value
+  EXPECT_EQ(ram.q()[0], 0);
+  EXPECT_EQ(ram.q()[2], 0);
 }
 
 }  // namespace
