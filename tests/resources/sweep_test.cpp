@@ -2,6 +2,9 @@
 // reason, the formulas' columns, the Pareto front, the cheapest point meeting the target, the sampled points.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <string>
+
 #include "sweep.hpp"
 #include "timing.hpp"
 
@@ -22,10 +25,19 @@ TEST(Sweep, ElaboratesEveryPointWithItsFormulasAndEstimate) {
   const dse::Sweep sweep(g, rtl::Cyclone2::find("EP2C70"));
   ASSERT_EQ(sweep.points().size(), 8u);
   EXPECT_TRUE(sweep.skipped().empty());
+  // Worked by hand for 640 x 480: (D / P) W H + (r W + r) + L - 1, with L = 2 + 2 + 3 + (log2 P + 1) + 1
+  // (13 at P = 16, 14 at P = 32) and r W + r = 1,282 (w = 5) or 2,564 (w = 9).
+  const std::map<std::string, long long> hand_cycles{
+      {"w5_d32_p16", 614400 + 1282 + 12}, {"w5_d32_p32", 307200 + 1282 + 13}, {"w5_d64_p16", 1228800 + 1282 + 12},
+      {"w5_d64_p32", 614400 + 1282 + 13}, {"w9_d32_p16", 614400 + 2564 + 12}, {"w9_d32_p32", 307200 + 2564 + 13},
+      {"w9_d64_p16", 1228800 + 2564 + 12}, {"w9_d64_p32", 614400 + 2564 + 13}};
+  const std::map<std::string, long long> hand_steady{
+      {"w5_d32_p16", 614400}, {"w5_d32_p32", 307200}, {"w5_d64_p16", 1228800}, {"w5_d64_p32", 614400},
+      {"w9_d32_p16", 614400}, {"w9_d32_p32", 307200}, {"w9_d64_p16", 1228800}, {"w9_d64_p32", 614400}};
   for (const dse::Point& p : sweep.points()) {
     EXPECT_EQ(p.config.max_width, 640);  // defaults to the frame width
-    EXPECT_EQ(p.cycles_per_frame, rtl::Timing::cyclesPerFrame(p.config, 640, 480));
-    EXPECT_EQ(p.steady_state_cycles, 640LL * 480 * p.config.sweeps());
+    EXPECT_EQ(p.cycles_per_frame, hand_cycles.at(p.label())) << p.label();
+    EXPECT_EQ(p.steady_state_cycles, hand_steady.at(p.label())) << p.label();
     EXPECT_DOUBLE_EQ(p.fps, 50e6 / static_cast<double>(p.steady_state_cycles));
     rtl::StereoTop top(sc_core::sc_gen_unique_name("check_top"), p.config);
     EXPECT_EQ(p.resources, top.estimate().total) << p.label();

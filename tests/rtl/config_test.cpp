@@ -62,8 +62,15 @@ TEST(Timing, FormulasFollowTheBlockLatencies) {
   EXPECT_EQ(rtl::Timing::steadyStateCyclesPerFrame(pipeline(9, 64, 64), 640, 480), 640LL * 480);
   EXPECT_EQ(rtl::Timing::steadyStateCyclesPerFrame(pipeline(9, 64, 16), 640, 480), 4LL * 640 * 480);
   EXPECT_EQ(rtl::Timing::cyclesPerFrame(pipeline(9, 64, 64), 640, 480), 640LL * 480 + 4 * 640 + 4 + 15 - 1);
-  // The bound: at most 1.005 W H cycles per frame in steady state with P = D.
-  EXPECT_LE(rtl::Timing::steadyStateCyclesPerFrame(pipeline(9, 64, 64), 640, 480), 308736);
+  // The OpenCV mode adds the prefilter (2), the uniqueness check (1) and the sub-pixel divider (10), and the
+  // prefilter's row and column of lag: 15 + 13 = 28, and 640 x 480 + 4 x 640 + 4 + 641 + 28 - 1.
+  stereo::PipelineConfig bm = pipeline(9, 64, 64);
+  bm.mode = stereo::Mode::kOpenCvBm;
+  EXPECT_EQ(rtl::Timing::pipelineLatency(bm), 28);
+  EXPECT_EQ(rtl::Timing::cyclesPerFrame(bm, 640, 480), 640LL * 480 + 4 * 640 + 4 + 641 + 28 - 1);
+  // With P < D in the OpenCV mode a pixel also waits in the prefilter's FIFO (3 of its 4 places): (2 + 1 + 3) x 3.
+  bm.parallel_units = 16;
+  EXPECT_EQ(rtl::Timing::latencyCycles(bm), 26 + 6 * 3);
 }
 
 }  // namespace
