@@ -17,8 +17,11 @@
 //
 // Ports: left_*/right_* (Avalon-ST in), cfg_width/cfg_height (sampled with the left startofpacket beat),
 // slot (to the datapath), credit_return (from DisparityOutput), status_error, status_code.
-// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs of 10 + 28 bits (pixel, sop,
-// eop, 14-bit frame size fields on the left), 13-bit column and row counters, the flush counter, a credit counter, the sweep counter, a few comparators.
+// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs, left entries 10 + W_b + 14
+// bits (pixel, sop, eop, and the frame size sampled with the beat: width in W_b = bitsFor(max_width) bits, 11 at
+// max_width 1024, height in 14 bits, up to Limits::kMaxHeight = 8192), right entries 10 bits; a column counter of
+// columnBits() = bitsFor(max_width - 1) bits and a 13-bit row counter; the flush counter, a credit counter, the
+// sweep counter, a few comparators (estimate() in frame_controller.cpp).
 #pragma once
 
 #include <array>

@@ -80,7 +80,6 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
       {"meets_target", fps >= run.target_fps},
       {"line_buffer_bits", sim.footprint.line_buffers.bits},
       {"m4k_blocks", sim.footprint.line_buffers.m4k_blocks},
-      {"register_bits", sim.footprint.register_bits},
       {"sad_units", sim.footprint.sad_units},
       {"wta_comparators", sim.footprint.comparator_nodes}};
   j["hardware"]["resources"] = resourcesJson(sim.footprint.resources);

@@ -87,9 +87,8 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
               hw["steady_state_cycles_per_frame"].get<long long>());
   std::printf("  frame rate   : %.1f fps at %.1f MHz (target %.1f fps: %s)\n", hw["fps"].get<double>(), o.clock_mhz,
               o.target_fps, hw["meets_target"].get<bool>() ? "met" : "NOT met");
-  std::printf("  memory       : %lld line-buffer bits in %d M4K blocks, %lld register bits\n",
-              hw["line_buffer_bits"].get<long long>(), hw["m4k_blocks"].get<int>(),
-              hw["register_bits"].get<long long>());
+  std::printf("  memory       : %lld line-buffer bits in %d M4K blocks\n", hw["line_buffer_bits"].get<long long>(),
+              hw["m4k_blocks"].get<int>());
   if (hw.contains("resources") && hw.contains("device")) {
     const auto& r = hw["resources"];
     const auto& d = hw["device"];
