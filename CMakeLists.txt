@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
 project(stereo_sad_fpga VERSION 0.1.0 LANGUAGES CXX)
 
-# SystemC 2.3.4 in Debian is built for C++17: -std=c++20 fails at link time (docs/toolchain notes).
+# SystemC 2.3.4 in Debian is built for C++17: -std=c++20 fails at link time (docs/toolchain.md).
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -1,5 +1,5 @@
 // Golden model of the OpenCV StereoBM-compatible mode: each stage of golden/bm.hpp as its own function, written
-// to be read against docs/stereobm-behaviour.md rather than to be fast. Integer arithmetic throughout, so the
+// to be read against docs/stereobm_behaviour.md rather than to be fast. Integer arithmetic throughout, so the
 // CV_16S output can equal cv::StereoBM's bit for bit. Knows OpenCV containers only; no SystemC, nothing from
 // rtl_model/, and it never calls cv::StereoBM.
 #include "golden/bm.hpp"

@@ -30,7 +30,7 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw stereo::ConfigError("cv::StereoBM: " + what);
 }
 
-// The checks cv::StereoBM::compute() makes (docs/stereobm-behaviour.md), as ConfigError instead of cv::Exception.
+// The checks cv::StereoBM::compute() makes (docs/stereobm_behaviour.md), as ConfigError instead of cv::Exception.
 void validate(const BmParams& p, cv::Size frame) {
   const std::string got = ", got ";
   require(p.num_disparities > 0 && p.num_disparities % 16 == 0,

@@ -1,5 +1,5 @@
 // Accuracy of the golden model on real Middlebury pairs (../shared/middlebury), against the figures measured for
-// plain SAD on raw grey in docs/stereobm-behaviour.md; cv::StereoBM's figure is recorded beside it. Skips when
+// plain SAD on raw grey in docs/stereobm_behaviour.md; cv::StereoBM's figure is recorded beside it. Skips when
 // the shared folder is absent.
 #include <chrono>
 #include <iostream>
@@ -56,7 +56,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenMiddlebury, ::testing::Values(Expected{"t
                          [](const ::testing::TestParamInfo<Expected>& info) { return std::string(info.param.scene); });
 
 // For the record: cv::StereoBM (fromSad defaults: XSOBEL prefilter, texture 10, uniqueness 15) on teddy. Its
-// prefilter makes it clearly more accurate than raw SAD (docs/stereobm-behaviour.md).
+// prefilter makes it clearly more accurate than raw SAD (docs/stereobm_behaviour.md).
 TEST(OpenCvMiddlebury, TeddyStereoBMBeatsRawSad) {
   if (!stereo::findSharedMiddlebury()) GTEST_SKIP() << "no shared Middlebury folder";
   const std::optional<stereo::Scene> scene = stereo::findSharedScene("teddy");

@@ -1,5 +1,5 @@
 // Golden model of the OpenCV StereoBM-compatible mode (stereo::BmConfig), plain C++ on cv::Mat, one function
-// per stage, written from the measured behaviour of OpenCV 4.6 (docs/stereobm-behaviour.md), not from its code:
+// per stage, written from the measured behaviour of OpenCV 4.6 (docs/stereobm_behaviour.md), not from its code:
 // it never calls cv::StereoBM. Tests compare it with cv::StereoBM pixel by pixel; the SystemC model is compared
 // with it, stage by stage (BmStages).
 //
@@ -18,7 +18,7 @@
 // (the r columns at each side) are computed with clamped window columns (leftColumn / rightColumn) and are never
 // output, but they take part in the left-right check, which OpenCV runs before masking the columns.
 //
-// OpenCV 4.6 bugs (docs/stereobm-behaviour.md), decisions:
+// OpenCV 4.6 bugs (docs/stereobm_behaviour.md), decisions:
 // - Bug 1: with disp12_max_diff >= 0 on OpenCV's 32-bit path (prefilter_cap > 31 or window > 21) cv::StereoBM
 //   reads a corrupted cost buffer (its int costs are written into a 16-bit matrix with the wrong stride), so its
 //   left-right check rejects arbitrary pixels, differently from run to run with threads. NOT reproduced: the
