@@ -5,6 +5,9 @@
 #  2. build-asan/ (STEREO_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer, -O1): the tests labelled
 #     $STEREO_ASAN_LABELS (default unit|sim|middlebury), so a memory error or undefined behaviour fails the suite.
 #  3. tools/fuzz.sh: each fuzz target of tests/fuzz for $FUZZ_SECONDS (default 20) with libFuzzer (clang).
+#  4. (only with STEREO_TEST_MUTATE=1) tools/mutate.sh --sample: the seeded bugs marked "ci" in tools/mutants.tsv
+#     must each fail a test. Off by default: its scratch build alone takes longer than CI's budget allows on two
+#     cores without a warm ccache (docs/verification.md, "Mutation testing").
 # Arguments go to the first ctest (e.g. tools/test.sh -L unit). STEREO_TEST_ASAN=0 or STEREO_TEST_FUZZ=0 skips
 # step 2 or 3 (for a quick local run; CI runs all three).
 set -euo pipefail
@@ -30,4 +33,9 @@ fi
 if [[ "${STEREO_TEST_FUZZ:-1}" != 0 ]]; then
   FUZZ_SECONDS="${FUZZ_SECONDS:-20}" "$STEREO_ROOT/tools/fuzz.sh"
   step_done "fuzzing"
+fi
+
+if [[ "${STEREO_TEST_MUTATE:-0}" != 0 ]]; then
+  "$STEREO_ROOT/tools/mutate.sh" --sample
+  step_done "mutation sample"
 fi

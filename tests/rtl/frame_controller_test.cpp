@@ -13,6 +13,7 @@ struct Beat {
   std::uint8_t px = 0;
   bool valid = false, sop = false, eop = false;
   std::uint16_t width = 0, height = 0;
+  bool right_eop_flipped = false;  // the right input's endofpacket differs from the left's on this beat
 };
 
 // Presents one scripted beat per cycle on both inputs, holding a beat until it moves.
@@ -20,7 +21,7 @@ class ScriptedPair : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_out<std::uint8_t> data{"data"};
-  sc_core::sc_out<bool> valid{"valid"}, sop{"sop"}, eop{"eop"};
+  sc_core::sc_out<bool> valid{"valid"}, sop{"sop"}, eop{"eop"}, right_eop{"right_eop"};
   sc_core::sc_in<bool> left_ready{"left_ready"}, right_ready{"right_ready"};
   sc_core::sc_out<std::uint16_t> width{"width"}, height{"height"};
   ScriptedPair(sc_core::sc_module_name n, std::vector<Beat> script) : sc_module(n), script_(std::move(script)) {
@@ -39,6 +40,7 @@ class ScriptedPair : public sc_core::sc_module {
     valid.write(b.valid);
     sop.write(b.sop);
     eop.write(b.eop);
+    right_eop.write(b.eop != b.right_eop_flipped);
     width.write(b.width);
     height.write(b.height);
   }
@@ -55,7 +57,8 @@ std::vector<Beat> frame(int width, int height, long long eop_at, bool with_sop =
   return beats;
 }
 
-// Runs the script through a StereoTop (both inputs carry the same beats) and returns status_code at the end.
+// Runs the script through a StereoTop (both inputs carry the same beats, but for right_eop_flipped) and returns
+// status_code at the end.
 // The OpenCV mode (window 5, 16 disparities) puts the prefilters in front of the controller.
 int statusAfter(const std::vector<Beat>& script, bool* error, bool opencv = false) {
   stereo::PipelineConfig config;
@@ -67,7 +70,7 @@ int statusAfter(const std::vector<Beat>& script, bool* error, bool opencv = fals
   sc_core::sc_clock clk("clk", harness::period());
   sc_core::sc_signal<bool> reset("reset"), valid("valid"), sop("sop"), eop("eop"), left_ready("left_ready"),
       right_ready("right_ready"), disp_invalid("disp_invalid"), disp_valid("disp_valid"), disp_sop("disp_sop"),
-      disp_eop("disp_eop"), status_error("status_error");
+      disp_eop("disp_eop"), status_error("status_error"), right_eop("right_eop");
   sc_core::sc_signal<bool> disp_ready("disp_ready");
   sc_core::sc_signal<std::uint8_t> data("data"), status_code("status_code");
   sc_core::sc_signal<std::uint16_t> width("width"), height("height"), disp_data("disp_data");
@@ -78,6 +81,7 @@ int statusAfter(const std::vector<Beat>& script, bool* error, bool opencv = fals
   source.valid(valid);
   source.sop(sop);
   source.eop(eop);
+  source.right_eop(right_eop);
   source.left_ready(left_ready);
   source.right_ready(right_ready);
   source.width(width);
@@ -93,7 +97,7 @@ int statusAfter(const std::vector<Beat>& script, bool* error, bool opencv = fals
   dut.right_valid(valid);
   dut.right_ready(right_ready);
   dut.right_sop(sop);
-  dut.right_eop(eop);
+  dut.right_eop(right_eop);
   dut.cfg_width(width);
   dut.cfg_height(height);
   dut.disp_data(disp_data);
@@ -132,6 +136,23 @@ TEST(FrameControllerProtocol, EndOfPacketEarly) {
 TEST(FrameControllerProtocol, EndOfPacketMissing) {
   bool error = false;
   EXPECT_EQ(statusAfter(frame(16, 5, -1), &error), static_cast<int>(rtl::ProtocolError::kEndOfPacketMismatch));
+  EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, EndOfPacketOnOneInputOnly) {
+  // The left input is clean; the right one flags endofpacket early (beat 40), then not at the frame's last beat.
+  bool error = false;
+  std::vector<Beat> beats = frame(16, 5, 16 * 5 - 1);
+  beats[40].right_eop_flipped = true;
+  EXPECT_EQ(statusAfter(beats, &error), static_cast<int>(rtl::ProtocolError::kEndOfPacketMismatch));
+  EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, EndOfPacketMissingOnTheRightInput) {
+  bool error = false;
+  std::vector<Beat> beats = frame(16, 5, 16 * 5 - 1);
+  beats.back().right_eop_flipped = true;
+  EXPECT_EQ(statusAfter(beats, &error), static_cast<int>(rtl::ProtocolError::kEndOfPacketMismatch));
   EXPECT_TRUE(error);
 }
 
