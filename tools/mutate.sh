@@ -42,7 +42,7 @@ declare -A sets=(
   [stall]='^Injection/Faults\.BitExactAndSlower/(stalls|stalls_multiplexed)( |$)|^BlockLatency\.DisparityOutput'
   [protocol]='^FrameControllerProtocol\.'
   [opencv]='^Grid/OpenCvMode\.EveryCodeEqualsGoldenAndStereoBM/(w5_d16_t10_u15_cap31_p4_h41|w7_d16_t0_u0_cap31_p4_h33_stripes|w9_d16_t10_u15_cap31_p16_h32_stripes)( |$)|^BlockLatency\.|^SubpixelArithmetic'
-  [timing]='^Timing\.|^Named/Regression\.BitExactWithGoldenAndTimingAsDocumented/(w3_d16_p16_150x33|w5_d24_p3_99x31)( |$)|^Points/ResetMidRun\.FollowingFramesExact/mid_first_frame( |$)|^Sweep\.'
+  [timing]='^Timing\.|^TopEstimate\.ReferenceConfigurationByHand|^Named/Regression\.BitExactWithGoldenAndTimingAsDocumented/(w3_d16_p16_150x33|w5_d24_p3_99x31)( |$)|^Points/ResetMidRun\.FollowingFramesExact/mid_first_frame( |$)|^Sweep\.'
   [golden]='^Golden(Stages|Ties|KnownShift|Validity|Input)\.|^OddSizes/GoldenVsBruteForce|^BmStages|^BmLeftRight|^Grid/BmVersusOpenCv\.EveryCodeEqualXSobel/w5_d16( |$)|^RunStereoBM|^Named/Regression\.BitExactWithGoldenAndTimingAsDocumented/w5_d16_p4_flat_64x17( |$)'
   [tb]='^CheckerFires\.|^FailingRunExitsOne\.'
   [tbcli]='^FailingRunExitsOne\.'
@@ -141,7 +141,9 @@ PY
           result="survived"; survived=$((survived + 1))
         fi
       else
-        first=$(grep -m1 -oE '[0-9]+ - [^ ]+ \((Failed|Timeout|SEGFAULT|Subprocess aborted|Exception)' "$work/$id.test.log" | sed 's/^[0-9]* - //')
+        # The first failed test of ctest's summary ("  12 - Name # GetParam() = ... (Failed)"): name and reason.
+        first=$(grep -m1 -E '^[[:space:]]*[0-9]+ - .*\(' "$work/$id.test.log" |
+          sed -E 's/^[[:space:]]*[0-9]+ - ([^ ]+).*\(([^)]*)\)[[:space:]]*$/\1 (\2)/')
         result="killed (${first:-a test failed})"; killed=$((killed + 1))
       fi
     fi

@@ -38,6 +38,19 @@ TEST(Metrics, HandMadeMapsGiveTheHandComputedFigures) {
   EXPECT_DOUBLE_EQ(m.rms, std::sqrt(37.0625 / 6.0));                          // 0 + .25 + .5625 + 2.25 + 9 + 25
 }
 
+TEST(Metrics, ErrorsExactlyAtEachThresholdAreNotBad) {
+  // Truth 10; errors exactly 0.5, 1, 2 and 4 (all exact in binary floating point), and one just above 4.
+  const cv::Mat1f estimate = (cv::Mat1f(1, 5) << 10.5f, 11, 8, 14, 14.25f);
+  const cv::Mat1b valid(1, 5, static_cast<unsigned char>(255));
+  const GroundTruth truth{cv::Mat1f(1, 5, 10.0f), cv::Mat1b(1, 5, static_cast<unsigned char>(255))};
+  const stereo::Metrics m = stereo::evaluate(estimate, valid, truth);
+  // bad_t counts errors strictly above t: bad05 {1, 2, 4, 4.25}, bad1 {2, 4, 4.25}, bad2 {4, 4.25}, bad4 {4.25}.
+  EXPECT_DOUBLE_EQ(m.bad05, 4.0 / 5.0);
+  EXPECT_DOUBLE_EQ(m.bad1, 3.0 / 5.0);
+  EXPECT_DOUBLE_EQ(m.bad2, 2.0 / 5.0);
+  EXPECT_DOUBLE_EQ(m.bad4, 1.0 / 5.0);
+}
+
 TEST(Metrics, EmptyRegionMeansEveryKnownPixel) {
   const HandMade h;
   const stereo::Metrics m = stereo::evaluate(h.estimate, h.valid, h.truth);
