@@ -33,7 +33,7 @@ stereo_add_gtest(test_tb_opencv_mode
   TIMEOUT 300)
 # The checkers seen failing: the test-only FaultInjector breaks the output stream once per test.
 stereo_add_gtest(test_tb_checkers
-  SOURCES checker_test.cpp
+  SOURCES checker_test.cpp trace_opencv_test.cpp
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 120)
