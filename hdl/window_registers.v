@@ -1,0 +1,46 @@
+// window_registers: the image columns the SAD units read: a WINDOW-pixel register for the current left column
+// and a shift register of the last DISPARITIES right columns (right column x - d feeds disparity d).
+// Both load when a slot brings a new column (load_i); the shift enable is the registers' clock enable.
+//
+// Parameters: WINDOW (3 .. 31), DISPARITIES (1 .. 256).
+// Ports: left_o is the current left column; right_o holds column d (0 = the one that arrived with left_o) at
+// bits [d*8*WINDOW +: 8*WINDOW]; in every column byte k is row y - w + 1 + k.
+// Latency: 1 cycle (part of sad_array's first stage).
+// Reset: none (pixel data; no valid output depends on columns from before a reset, docs/architecture.md).
+module window_registers #(
+  parameter integer WINDOW      = 9,
+  parameter integer DISPARITIES = 64
+) (
+  input  wire                              clk_i,
+  input  wire                              load_i,
+  input  wire [8*WINDOW-1:0]               left_i,
+  input  wire [8*WINDOW-1:0]               right_i,
+  output wire [8*WINDOW-1:0]               left_o,
+  output wire [8*WINDOW*DISPARITIES-1:0]   right_o
+);
+
+  localparam integer COLUMN = 8 * WINDOW;
+
+  reg [COLUMN-1:0]             left_q;
+  reg [COLUMN*DISPARITIES-1:0] right_q;
+
+  generate
+    if (DISPARITIES > 1) begin : g_shift
+      always @(posedge clk_i) begin
+        if (load_i) right_q <= {right_q[COLUMN*(DISPARITIES-1)-1:0], right_i};
+      end
+    end else begin : g_single
+      always @(posedge clk_i) begin
+        if (load_i) right_q <= right_i;
+      end
+    end
+  endgenerate
+
+  always @(posedge clk_i) begin
+    if (load_i) left_q <= left_i;
+  end
+
+  assign left_o  = left_q;
+  assign right_o = right_q;
+
+endmodule
