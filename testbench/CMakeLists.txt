@@ -14,3 +14,4 @@ target_compile_definitions(stereo_tb PRIVATE STEREO_DEFAULT_SCENE_DIR="${CMAKE_S
 
 add_subdirectory(bench)
 add_subdirectory(dse)
+add_subdirectory(synth)

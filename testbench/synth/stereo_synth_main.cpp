@@ -1,0 +1,171 @@
+// stereo_synth: synthesises the Verilog twin (hdl/) for one configuration with Yosys' carry-aware Cyclone flow
+// (hdl/synth/cyclone_le.ys) and sets its counts beside the SystemC model's resource estimate.
+// Writes into --out-dir: synth.json, synth.md, the Yosys script (synth.ys), log (yosys.log), statistics
+// (yosys_stat.txt) and netlist (netlist.json).
+// Exit status: 0 done; 2 bad usage or input, or Yosys missing or failing (one line on stderr).
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <systemc>
+
+#include "cyclone2.hpp"
+#include "netlist_stats.hpp"
+#include "stereo/cli.hpp"
+#include "stereo/errors.hpp"
+#include "stereo_top.hpp"
+#include "synth_report.hpp"
+#include "yosys_flow.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+  int window = 9, disparities = 64, parallel_units = 64, max_width = 640;
+  std::string device = rtl::Cyclone2::kDefaultDevice;
+  std::string out_dir, yosys, hdl_dir = STEREO_HDL_DIR;
+};
+
+// A scratch folder inside `parent`, removed with everything in it when the run ends.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const fs::path& parent) {
+    std::string templ = (parent / ".stereo_synth-XXXXXX").string();
+    if (::mkdtemp(templ.data()) == nullptr) throw stereo::InputError("cannot create a folder in " + parent.string());
+    path_ = templ;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::vector<std::string> verilogSources(const std::string& hdl_dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::path(hdl_dir) / "stereo_top.v", ec))
+    throw stereo::InputError("no stereo_top.v in the HDL folder '" + hdl_dir + "'");
+  std::vector<std::string> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(hdl_dir, ec))
+    if (e.is_regular_file() && e.path().extension() == ".v") files.push_back(fs::absolute(e.path()).string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+int run(const Options& o, const std::string& command) {
+  stereo::PipelineConfig config;
+  config.sad.window = o.window;
+  config.sad.disparities = o.disparities;
+  config.parallel_units = o.parallel_units;
+  config.max_width = o.max_width;
+  config.validate();
+  const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
+  const std::string yosys = synth::findYosys(o.yosys);
+  const std::vector<std::string> sources = verilogSources(o.hdl_dir);
+  const rtl::StereoTop model("estimated", config);
+  const rtl::ResourceEstimate estimate = model.estimate();
+
+  stereo::OutputStage stage(o.out_dir);
+  const fs::path out = fs::absolute(o.out_dir);
+  // Yosys runs in a scratch folder inside the output folder; its files move to their final names on success.
+  const ScratchDir work(out);
+  synth::FlowInput flow;
+  flow.sources = sources;
+  flow.include_dirs = {fs::absolute(o.hdl_dir).string()};
+  flow.top = "stereo_top";
+  flow.parameters = {{"WINDOW", o.window},
+                     {"DISPARITIES", o.disparities},
+                     {"PARALLEL_UNITS", o.parallel_units},
+                     {"MAX_WIDTH", o.max_width}};
+  flow.synth_dir = fs::absolute(fs::path(o.hdl_dir) / "synth").string();
+  flow.netlist = "netlist.json";
+  flow.stat = "yosys_stat.txt";
+  {
+    std::ofstream s(work.path() / "synth.ys");
+    s << synth::flowScript(flow);
+    if (!s) throw stereo::InputError("cannot write " + (work.path() / "synth.ys").string());
+  }
+  std::fprintf(stderr, "stereo_synth: running Yosys on %zu files (w %d, D %d, P %d, max width %d)\n",
+               sources.size(), o.window, o.disparities, o.parallel_units, o.max_width);
+  const synth::YosysRun yosys_run = synth::runYosys(yosys, work.path().string(), "synth.ys", "yosys.log");
+  if (yosys_run.status != 0)
+    throw stereo::InputError("yosys failed (status " + std::to_string(yosys_run.status) + ")" +
+                             (yosys_run.error.empty() ? "" : ": " + yosys_run.error));
+
+  std::ifstream netlist_in(work.path() / flow.netlist);
+  const nlohmann::json netlist_json = nlohmann::json::parse(netlist_in, nullptr, false);
+  if (netlist_json.is_discarded()) throw stereo::InputError("Yosys wrote no readable netlist in " + work.path().string());
+  const synth::Netlist netlist(netlist_json, "stereo_top");
+
+  synth::ReportInput in;
+  in.config = config;
+  in.device = &device;
+  in.netlist = &netlist;
+  in.estimate = &estimate;
+  in.estimate_prefix = model.name();
+  in.command = command;
+  in.yosys_version = yosys_run.version;
+  in.yosys_seconds = yosys_run.seconds;
+  in.log_file = (out / "yosys.log").string();
+  in.netlist_file = (out / "netlist.json").string();
+  in.script_file = (out / "synth.ys").string();
+  const nlohmann::json report = synth::buildReport(in);
+  if (!report["unmapped_cells"].empty())
+    throw stereo::InputError("the netlist has cells the counts do not know: " + report["unmapped_cells"].dump() +
+                             " (see the Yosys log)");
+
+  for (const char* name : {"netlist.json", "yosys_stat.txt", "synth.ys", "yosys.log"})
+    fs::rename(work.path() / name, stage.stage(name));
+  {
+    std::ofstream j(stage.stage("synth.json"));
+    j << report.dump(2) << "\n";
+    std::ofstream m(stage.stage("synth.md"));
+    m << synth::markdownReport(report);
+    if (!j || !m) throw stereo::InputError("cannot write synth.json / synth.md in " + o.out_dir);
+  }
+  stage.commit();
+
+  const nlohmann::json& t = report["total"];
+  std::printf("stereo_synth: %lld .. %lld LEs (%lld LUT, %lld arithmetic, %lld flip-flops), %lld M4K, "
+              "Fmax ~%.0f MHz; estimate %lld LEs (ratio %.3f); %.1f s in Yosys -> %s/synth.{json,md}\n",
+              t["logic_elements_packed"].get<long long>(), t["logic_elements"].get<long long>(),
+              t["lut_les"].get<long long>(), t["arith_les"].get<long long>(), t["flip_flops"].get<long long>(),
+              t["m4k_blocks"].get<long long>(), t["fmax_mhz"].get<double>(),
+              report["estimate"]["logic_elements"].get<long long>(),
+              report["estimate"]["ratio"]["logic_elements"].get<double>(), yosys_run.seconds, o.out_dir.c_str());
+  return stereo::kExitOk;
+}
+
+}  // namespace
+
+int sc_main(int argc, char* argv[]) {
+  Options o;
+  CLI::App app{"Synthesises the Verilog twin with Yosys onto Cyclone II logic elements and compares the counts "
+               "with the SystemC model's resource estimate.",
+               "stereo_synth"};
+  app.add_option("--window", o.window, "SAD window (odd)")->capture_default_str();
+  app.add_option("--disparities", o.disparities, "disparity count D")->capture_default_str();
+  app.add_option("--parallel-units", o.parallel_units, "SAD units P (divides D)")->capture_default_str();
+  app.add_option("--max-width", o.max_width, "line-buffer depth: widest line the design accepts")
+      ->capture_default_str();
+  app.add_option("--device", o.device, "Cyclone II part for the fit")->capture_default_str();
+  app.add_option("--out-dir", o.out_dir, "writes synth.json, synth.md, the Yosys log and netlist")->required();
+  app.add_option("--yosys", o.yosys, "Yosys executable (default: yosys on PATH)");
+  app.add_option("--hdl-dir", o.hdl_dir, "the Verilog twin's folder (stereo_top.v, synth/)")->capture_default_str();
+  std::string command = "stereo_synth";
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  return stereo::runTool("stereo_synth", app, argc, argv, [&] { return run(o, command); });
+}
