@@ -159,6 +159,7 @@ class ModuleTiming {
 
 Counts& Counts::operator+=(const Counts& o) {
   lut_les += o.lut_les;
+  absorbed_luts += o.absorbed_luts;
   arith_les += o.arith_les;
   carry_out_les += o.carry_out_les;
   flip_flops += o.flip_flops;
@@ -238,11 +239,56 @@ Netlist::Netlist(const json& netlist, const std::string& top, const DelayModel& 
     }
     stats.unmapped.assign(unmapped.begin(), unmapped.end());
 
+    // LUTs absorbed into the arithmetic LE they alone feed (see netlist_stats.hpp).
+    std::unordered_map<long long, int> fanout;  // net -> cell input pins and module outputs it drives
+    std::unordered_map<long long, std::size_t> lut_output;  // net -> the $lut driving it
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const json dirs = cells[i].body->value("port_directions", json::object());
+      const json& conn = cells[i].body->at("connections");
+      for (auto it = conn.begin(); it != conn.end(); ++it) {
+        const bool output = dirs.value(it.key(), std::string("input")) == "output";
+        for (const json& b : it.value()) {
+          if (bitId(b) < 0) continue;
+          if (!output) ++fanout[bitId(b)];
+          else if (cells[i].kind == Kind::kLut) lut_output[bitId(b)] = i;
+        }
+      }
+    }
+    const json ports = module.value("ports", json::object());
+    for (auto it = ports.begin(); it != ports.end(); ++it)
+      if (it.value().value("direction", std::string()) != "input")
+        for (const json& b : it.value().at("bits"))
+          if (bitId(b) >= 0) ++fanout[bitId(b)];
+    std::set<std::size_t> absorbed;
+    for (const Cell& cell : cells) {
+      if (cell.kind != Kind::kArith) continue;
+      const json& conn = cell.body->at("connections");
+      std::set<long long> signals;
+      std::vector<std::size_t> folded;
+      for (const char* port : {"A", "B"}) {
+        const long long bit = bitId(conn.at(port).at(0));
+        if (bit < 0) continue;
+        const auto lut = lut_output.find(bit);
+        if (lut != lut_output.end() && fanout[bit] == 1 && absorbed.count(lut->second) == 0) {
+          folded.push_back(lut->second);
+          for (const json& in : cells[lut->second].body->at("connections").at("A"))
+            if (bitId(in) >= 0) signals.insert(bitId(in));
+        } else {
+          signals.insert(bit);
+        }
+      }
+      if (!folded.empty() && signals.size() <= 2)
+        for (std::size_t l : folded) absorbed.insert(l);
+    }
+    stats.own.absorbed_luts = static_cast<long long>(absorbed.size());
+    stats.own.lut_les -= stats.own.absorbed_luts;
+
     // Register packing within the LE: a flip-flop whose D is the output of a LUT or an arithmetic LE sits in that
     // LE (one flip-flop per LE); others take an LE of their own.
     std::unordered_map<long long, std::size_t> le_output;  // net -> the LE driving it
     for (std::size_t i = 0; i < cells.size(); ++i) {
       if (cells[i].kind != Kind::kLut && cells[i].kind != Kind::kArith && cells[i].kind != Kind::kCarryOut) continue;
+      if (absorbed.count(i) != 0) continue;
       const json& conn = cells[i].body->at("connections");
       const char* out = cells[i].kind == Kind::kLut ? "Y" : (cells[i].kind == Kind::kArith ? "S" : "O");
       if (!conn.contains(out)) continue;

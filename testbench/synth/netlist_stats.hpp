@@ -3,7 +3,11 @@
 // of the logic feeding them, and its deepest register-to-register path.
 //
 // Cell kinds the flow leaves (anything else is listed in ModuleStats::unmapped):
-//   $lut               one LE in normal mode (a 4-input LUT)
+//   $lut               one LE in normal mode (a 4-input LUT), unless it is absorbed into an arithmetic LE: the
+//                      arithmetic LE's LUT halves are 3-input functions of its two data inputs and the carry-in,
+//                      so a LUT that only feeds one operand of one adder bit (fanout 1) and, with the other operand,
+//                      depends on at most two signals costs nothing (a conditional complement (d ^ s) + s, an
+//                      inverted operand)
 //   cyc_le_arith       one LE in arithmetic mode (sum and carry of one adder bit, on the carry chain)
 //   cyc_le_carry_out   one LE that takes a carry off the chain
 //   $_*DFF*_ etc.      one flip-flop each (enable, synchronous and asynchronous clear are the LE register's inputs)
@@ -38,7 +42,8 @@ struct Path {
 };
 
 struct Counts {
-  long long lut_les = 0;      // $lut
+  long long lut_les = 0;      // $lut, less the absorbed ones
+  long long absorbed_luts = 0;  // $lut folded into the arithmetic LE they feed (not in lut_les)
   long long arith_les = 0;    // cyc_le_arith + cyc_le_carry_out
   long long carry_out_les = 0;  // of arith_les, the cyc_le_carry_out
   long long flip_flops = 0;

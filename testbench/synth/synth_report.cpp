@@ -26,6 +26,7 @@ json countsJson(const Counts& c) {
               {"logic_elements_packed", c.logicElementsPacked()},
               {"logic_elements_unpacked", c.logicElementsUnpacked()},
               {"lut_les", c.lut_les},
+              {"absorbed_luts", c.absorbed_luts},
               {"arith_les", c.arith_les},
               {"carry_out_les", c.carry_out_les},
               {"flip_flops", c.flip_flops},

@@ -102,7 +102,11 @@ YosysRun runYosys(const std::string& yosys, const std::string& dir, const std::s
     const std::size_t v = line.find("Yosys ");
     if (run.version.empty() && v != std::string::npos && line.find("(git sha1") != std::string::npos)
       run.version = line.substr(v, line.find(')', v) == std::string::npos ? std::string::npos : line.find(')', v) - v + 1);
-    if (run.error.empty() && line.rfind("ERROR:", 0) == 0) run.error = line;
+    const std::size_t e = line.find("ERROR:");
+    if (run.error.empty() && e != std::string::npos) {
+      const std::size_t next = line.find("ERROR:", e + 1);  // Yosys may print the message twice on one line
+      run.error = line.substr(e, next == std::string::npos ? std::string::npos : next - e);
+    }
   }
   return run;
 }
