@@ -1,0 +1,304 @@
+// frame_controller: the pipeline's FSM. It takes pixel pairs from the two Avalon-ST inputs, counts rows and
+// columns, works out each output pixel's validity and framing, and issues one slot per cycle to the datapath:
+// a (pixel, disparity group) to process and, independently, at most one output pixel to emit.
+//
+// - Inputs: each stream lands in a 2-entry FIFO with a registered ready; a pair is taken when both hold a beat.
+//   cfg_width/cfg_height are stored with each left beat and apply from the frame's startofpacket pair.
+// - Sweeps: each pixel takes D / P slots (groups 0 .. D/P - 1); the input is back-pressured meanwhile.
+// - Output order: pixel k of a W x H frame completes output pixel k - (rW + r) (r = w / 2). After a frame's last
+//   pixel the controller flushes rW + r border pixels (all invalid) on slots that emit nothing, or of their own.
+// - Validity: the completing input pixel has y >= 2r and x >= D - 1 + 2r. The output is due (emit) when
+//   y > r or (y = r and x >= r), and it starts the output packet at y = r, x = r (no multiplier: x < W).
+// - Credits: at most FIFO_DEPTH output pixels are in flight between here and the sink.
+// - Protocol checks (status_error sticky, status_code the first error): 1 a pixel outside a frame (dropped),
+//   2 startofpacket inside a frame, 3 endofpacket missing at pixel W x H or present elsewhere, 4 frame size not
+//   in [D + w, MAX_WIDTH] x [w, 8192] (the pair is dropped), 5 output FIFO overflow. Codes as rtl::ProtocolError
+//   (6, a prefilter's error, exists only in the OpenCV mode).
+//
+// Parameters: WINDOW, DISPARITIES, PARALLEL_UNITS, MAX_WIDTH, FIFO_DEPTH (the output FIFO's credits), and the
+// derived GROUP_BITS, COLUMN_BITS (stereo_top computes them).
+// Latency: 2 cycles (input FIFO register, slot register), as rtl::FrameController::kLatency.
+// Reset (synchronous, reset_i high): FIFOs empty, ready low, idle, no slot, status cleared.
+module frame_controller #(
+  parameter integer WINDOW         = 9,
+  parameter integer DISPARITIES    = 64,
+  parameter integer PARALLEL_UNITS = 64,
+  parameter integer MAX_WIDTH      = 1024,
+  parameter integer FIFO_DEPTH     = 19,
+  parameter integer GROUP_BITS     = 1,
+  parameter integer COLUMN_BITS    = 10
+) (
+  input  wire                   clk_i,
+  input  wire                   rst_i,
+  input  wire [7:0]             left_data_i,
+  input  wire                   left_valid_i,
+  output wire                   left_ready_o,
+  input  wire                   left_sop_i,
+  input  wire                   left_eop_i,
+  input  wire [7:0]             right_data_i,
+  input  wire                   right_valid_i,
+  output wire                   right_ready_o,
+  input  wire                   right_sop_i,
+  input  wire                   right_eop_i,
+  input  wire [15:0]            cfg_width_i,
+  input  wire [15:0]            cfg_height_i,
+  // The slot: control word, the pair's pixels and the column (line-buffer address).
+  output wire [GROUP_BITS+6:0]  ctrl_o,
+  output wire [7:0]             left_px_o,
+  output wire [7:0]             right_px_o,
+  output wire [COLUMN_BITS-1:0] column_o,
+  input  wire                   credit_return_i,
+  input  wire                   output_overflow_i,
+  output wire                   status_error_o,
+  output wire [7:0]             status_code_o
+);
+
+`include "stereo_ctrl.vh"
+
+  localparam integer R          = WINDOW / 2;
+  localparam integer SWEEPS     = DISPARITIES / PARALLEL_UNITS;
+  localparam integer MAX_HEIGHT = 8192;  // stereo::Limits::kMaxHeight
+  // Frame width register (0 .. MAX_WIDTH), row counter (0 .. 8191), the flush counter (up to rW + r) and the
+  // credit counter (0 .. FIFO_DEPTH), each bitsFor() of its largest value.
+  localparam integer WIDTH_BITS  = $clog2(MAX_WIDTH + 1);
+  localparam integer ROW_BITS    = 13;
+  localparam integer LAG_BITS    = $clog2(R * (MAX_WIDTH + 1) + 1);
+  localparam integer CREDIT_BITS = $clog2(FIFO_DEPTH + 1);
+  localparam integer NEXT_BITS   = $clog2(SWEEPS + 1);  // the group counter runs 0 .. D / P
+
+  localparam integer MIN_W = DISPARITIES + WINDOW;
+  localparam integer FIRST_X = DISPARITIES - 1 + 2 * R;
+  localparam integer LAST_GROUP = SWEEPS - 1;
+  localparam integer TWO_R = 2 * R;
+  localparam [15:0]            MIN_WIDTH   = MIN_W[15:0];
+  localparam [15:0]            MAX_WIDTH16 = MAX_WIDTH[15:0];
+  localparam [15:0]            MIN_HEIGHT  = WINDOW[15:0];
+  localparam [15:0]            MAX_HEIGHT16 = MAX_HEIGHT[15:0];
+  localparam [COLUMN_BITS-1:0] X_R         = R[COLUMN_BITS-1:0];
+  localparam [COLUMN_BITS-1:0] X_VALID     = FIRST_X[COLUMN_BITS-1:0];
+  localparam [ROW_BITS-1:0]    Y_R         = R[ROW_BITS-1:0];
+  localparam [ROW_BITS-1:0]    Y_VALID     = TWO_R[ROW_BITS-1:0];
+  localparam [NEXT_BITS-1:0]   G_LAST      = LAST_GROUP[NEXT_BITS-1:0];
+  localparam [LAG_BITS-1:0]    LAG_R       = R[LAG_BITS-1:0];
+  localparam [CREDIT_BITS-1:0] CREDITS     = FIFO_DEPTH[CREDIT_BITS-1:0];
+
+  localparam [2:0] E_NONE = 3'd0, E_MISSING_SOP = 3'd1, E_UNEXPECTED_SOP = 3'd2, E_EOP_MISMATCH = 3'd3,
+                   E_FRAME_SIZE = 3'd4, E_OVERFLOW = 3'd5;
+
+  // ---------------------------------------------------------------------------------------------------------------
+  // Registers.
+  // Input FIFOs: left entries {pixel, sop, eop, width, height}, right entries {pixel, sop, eop}.
+  reg [41:0] l_entry_q [0:1];
+  reg [9:0]  r_entry_q [0:1];
+  reg        l_head_q, r_head_q;
+  reg [1:0]  l_count_q, r_count_q;
+  reg        l_ready_q, r_ready_q;
+  // Frame being received.
+  reg                   run_q;  // 0 idle (waiting for startofpacket), 1 inside a frame
+  reg [WIDTH_BITS-1:0]  width_q;
+  reg [ROW_BITS:0]      height_q;
+  reg [COLUMN_BITS-1:0] x_q;
+  reg [ROW_BITS-1:0]    y_q;
+  // Pixel being swept.
+  reg                   active_q;
+  reg [NEXT_BITS-1:0]   group_q;
+  reg [7:0]             px_l_q, px_r_q;
+  reg [COLUMN_BITS-1:0] px_x_q;
+  reg                   tag_emit_q, tag_invalid_q, tag_sop_q, ends_frame_q;
+  // Output bookkeeping and status.
+  reg [LAG_BITS-1:0]    flush_q;
+  reg [CREDIT_BITS-1:0] in_flight_q;
+  reg                   error_q;
+  reg [2:0]             code_q;
+  // Slot register.
+  reg [CTRL_BITS-1:0]   slot_ctrl_q;
+  reg [7:0]             slot_l_q, slot_r_q;
+  reg [COLUMN_BITS-1:0] slot_x_q;
+
+  // ---------------------------------------------------------------------------------------------------------------
+  // The pair at the FIFO heads.
+  wire [41:0] l_head = l_entry_q[l_head_q];
+  wire [9:0]  r_head = r_entry_q[r_head_q];
+  wire [7:0]  l_px = l_head[41:34];
+  wire        l_sop = l_head[33];
+  wire        l_eop = l_head[32];
+  wire [15:0] l_width = l_head[31:16];
+  wire [15:0] l_height = l_head[15:0];
+  wire [7:0]  r_px = r_head[9:2];
+  wire        r_sop = r_head[1];
+  wire        r_eop = r_head[0];
+
+  // A pair is taken (popped) when no pixel is being swept and both FIFOs hold a beat.
+  wire take = !active_q && l_count_q != 2'd0 && r_count_q != 2'd0;
+  wire size_ok = l_width >= MIN_WIDTH && l_width <= MAX_WIDTH16 && l_height >= MIN_HEIGHT &&
+                 l_height <= MAX_HEIGHT16;
+  wire err_missing_sop = take && !run_q && !(l_sop && r_sop);
+  wire err_frame_size  = take && !run_q && l_sop && r_sop && !size_ok;
+  wire admit = take && !err_missing_sop && !err_frame_size;
+  // The admitted pixel's frame size and position (a frame's first pair starts at 0, 0 with its own size).
+  wire [WIDTH_BITS-1:0]  frame_w = run_q ? width_q : l_width[WIDTH_BITS-1:0];
+  wire [ROW_BITS:0]      frame_h = run_q ? height_q : l_height[ROW_BITS:0];
+  wire [COLUMN_BITS-1:0] adm_x = run_q ? x_q : {COLUMN_BITS{1'b0}};
+  wire [ROW_BITS-1:0]    adm_y = run_q ? y_q : {ROW_BITS{1'b0}};
+  wire [WIDTH_BITS-1:0]  adm_x_wide = {{(WIDTH_BITS-COLUMN_BITS){1'b0}}, adm_x};
+  wire [ROW_BITS:0]      adm_y_wide = {1'b0, adm_y};
+  wire row_last = adm_x_wide == frame_w - 1'b1;
+  wire last = row_last && adm_y_wide == frame_h - 1'b1;
+  wire err_unexpected_sop = admit && run_q && (l_sop || r_sop);
+  wire err_eop_mismatch   = admit && (l_eop != last || r_eop != last);
+  // The output the admitted pixel completes.
+  wire adm_emit    = adm_y > Y_R || (adm_y == Y_R && adm_x >= X_R);
+  wire adm_sop     = adm_y == Y_R && adm_x == X_R;
+  wire adm_invalid = !(adm_y >= Y_VALID && adm_x >= X_VALID);
+
+  // The (pixel, group) to process this slot: the swept pixel's next group, or the pair just admitted.
+  wire                   have_work   = active_q || admit;
+  wire [NEXT_BITS-1:0]   cur_group   = active_q ? group_q : {NEXT_BITS{1'b0}};
+  wire                   cur_emit    = active_q ? tag_emit_q : adm_emit;
+  wire                   cur_invalid = active_q ? tag_invalid_q : adm_invalid;
+  wire                   cur_sop     = active_q ? tag_sop_q : adm_sop;
+  wire                   cur_ends    = active_q ? ends_frame_q : last;
+  wire [7:0]             cur_l       = active_q ? px_l_q : l_px;
+  wire [7:0]             cur_r       = active_q ? px_r_q : r_px;
+  wire [COLUMN_BITS-1:0] cur_x       = active_q ? px_x_q : adm_x;
+  wire                   last_group  = have_work && cur_group == G_LAST;
+  wire                   work_emits  = last_group && cur_emit;
+
+  wire [CREDIT_BITS-1:0] in_flight_ret = in_flight_q - {{(CREDIT_BITS-1){1'b0}}, credit_return_i};
+  wire                   credit = in_flight_ret < CREDITS;
+  wire                   flushing = flush_q != {LAG_BITS{1'b0}};
+  // Border pixels of the previous frame go first; they ride on slots that emit nothing.
+  wire issue      = flushing ? have_work && !work_emits : have_work && (!work_emits || credit);
+  wire flush_emit = flushing && credit;
+  wire emit       = flush_emit || (issue && work_emits);
+  wire pixel_done = issue && cur_group == G_LAST;
+  // rW + r border pixels follow a frame's last pixel (r W: a constant multiplier, shifts and adds).
+  wire [LAG_BITS-1:0] width_lag = {{(LAG_BITS-WIDTH_BITS){1'b0}}, width_q};
+  wire [LAG_BITS-1:0] frame_lag = width_lag * LAG_R + LAG_R;
+
+  // First error of this edge, in the SystemC model's order.
+  reg [2:0] new_code;
+  always @* begin
+    if (output_overflow_i)       new_code = E_OVERFLOW;
+    else if (err_missing_sop)    new_code = E_MISSING_SOP;
+    else if (err_frame_size)     new_code = E_FRAME_SIZE;
+    else if (err_unexpected_sop) new_code = E_UNEXPECTED_SOP;
+    else if (err_eop_mismatch)   new_code = E_EOP_MISMATCH;
+    else                         new_code = E_NONE;
+  end
+
+  // FIFO fill after this edge's pop and push.
+  wire       l_push = left_valid_i && l_ready_q;
+  wire       r_push = right_valid_i && r_ready_q;
+  wire       l_head_pop = l_head_q ^ take;
+  wire       r_head_pop = r_head_q ^ take;
+  wire [1:0] l_count_pop = l_count_q - {1'b0, take};
+  wire [1:0] r_count_pop = r_count_q - {1'b0, take};
+  wire [1:0] l_count_d = l_count_pop + {1'b0, l_push};
+  wire [1:0] r_count_d = r_count_pop + {1'b0, r_push};
+
+  // The slot's control word.
+  wire [GROUP_BITS-1:0] slot_group = issue ? cur_group[GROUP_BITS-1:0] : {GROUP_BITS{1'b0}};
+  wire [6:0] slot_flags = {flushing ? flush_emit && flush_q == {{(LAG_BITS-1){1'b0}}, 1'b1} : 1'b0,  // eop
+                           emit && !flushing && cur_sop,                                           // sop
+                           emit && (flushing || cur_invalid),                                      // invalid
+                           issue && work_emits,                                                   // from work
+                           emit,
+                           issue && cur_group == {NEXT_BITS{1'b0}},                                // new column
+                           issue};
+
+  // ---------------------------------------------------------------------------------------------------------------
+  always @(posedge clk_i) begin
+    if (rst_i) begin
+      l_head_q <= 1'b0;  r_head_q <= 1'b0;
+      l_count_q <= 2'd0; r_count_q <= 2'd0;
+      l_ready_q <= 1'b0; r_ready_q <= 1'b0;
+      run_q <= 1'b0;
+      width_q <= {WIDTH_BITS{1'b0}};
+      height_q <= {(ROW_BITS+1){1'b0}};
+      x_q <= {COLUMN_BITS{1'b0}};
+      y_q <= {ROW_BITS{1'b0}};
+      active_q <= 1'b0;
+      group_q <= {NEXT_BITS{1'b0}};
+      ends_frame_q <= 1'b0;
+      flush_q <= {LAG_BITS{1'b0}};
+      in_flight_q <= {CREDIT_BITS{1'b0}};
+      error_q <= 1'b0;
+      code_q <= E_NONE;
+      slot_ctrl_q <= {CTRL_BITS{1'b0}};
+      slot_l_q <= 8'd0;
+      slot_r_q <= 8'd0;
+      slot_x_q <= {COLUMN_BITS{1'b0}};
+    end else begin
+      // Input FIFOs.
+      l_head_q <= l_head_pop;
+      r_head_q <= r_head_pop;
+      l_count_q <= l_count_d;
+      r_count_q <= r_count_d;
+      l_ready_q <= l_count_d != 2'd2;
+      r_ready_q <= r_count_d != 2'd2;
+      // Frame position.
+      if (admit) begin
+        run_q <= !last;
+        width_q <= frame_w;
+        height_q <= frame_h;
+        if (row_last) begin
+          x_q <= {COLUMN_BITS{1'b0}};
+          y_q <= adm_y + 1'b1;
+        end else begin
+          x_q <= adm_x + 1'b1;
+          y_q <= adm_y;
+        end
+      end
+      // Swept pixel.
+      if (admit) begin
+        ends_frame_q <= last;
+        active_q <= 1'b1;
+        group_q <= {NEXT_BITS{1'b0}};
+      end
+      if (issue) begin
+        group_q <= cur_group + 1'b1;
+        if (pixel_done) active_q <= 1'b0;
+      end
+      // Flush and credits.
+      if (pixel_done && cur_ends) flush_q <= frame_lag;
+      else if (flush_emit) flush_q <= flush_q - 1'b1;
+      in_flight_q <= in_flight_ret + {{(CREDIT_BITS-1){1'b0}}, emit};
+      // Status.
+      if (!error_q && new_code != E_NONE) begin
+        error_q <= 1'b1;
+        code_q <= new_code;
+      end
+      // Slot.
+      slot_ctrl_q <= {slot_group, slot_flags};
+      slot_l_q <= issue ? cur_l : 8'd0;
+      slot_r_q <= issue ? cur_r : 8'd0;
+      slot_x_q <= issue ? cur_x : {COLUMN_BITS{1'b0}};
+    end
+  end
+
+  // Pixel registers of the swept pixel and the FIFO entries: data, no reset.
+  always @(posedge clk_i) begin
+    if (admit) begin
+      px_l_q <= l_px;
+      px_r_q <= r_px;
+      px_x_q <= adm_x;
+      tag_emit_q <= adm_emit;
+      tag_invalid_q <= adm_invalid;
+      tag_sop_q <= adm_sop;
+    end
+    if (!rst_i && l_push) l_entry_q[l_head_pop ^ l_count_pop[0]] <= {left_data_i, left_sop_i, left_eop_i,
+                                                                     cfg_width_i, cfg_height_i};
+    if (!rst_i && r_push) r_entry_q[r_head_pop ^ r_count_pop[0]] <= {right_data_i, right_sop_i, right_eop_i};
+  end
+
+  assign left_ready_o   = l_ready_q;
+  assign right_ready_o  = r_ready_q;
+  assign ctrl_o         = slot_ctrl_q;
+  assign left_px_o      = slot_l_q;
+  assign right_px_o     = slot_r_q;
+  assign column_o       = slot_x_q;
+  assign status_error_o = error_q;
+  assign status_code_o  = {5'd0, code_q};
+
+endmodule

@@ -1,0 +1,219 @@
+// stereo_top: the whole SAD pipeline, the Verilog twin of the SystemC model's rtl::StereoTop in SAD mode:
+//
+//   left/right Avalon-ST -> frame_controller -slot-> line_buffer (left)  -column-> sad_array -costs-> wta_tree
+//                                                 \-> line_buffer (right) -column-/                       |
+//   disparity Avalon-ST <- disparity_output <-winner------------------------------------------------------/
+//                              \-credit_return-> frame_controller
+//
+// Ports, transfer rules, status codes, latencies and reset behaviour are rtl::StereoTop's (docs/interfaces.md):
+// clk, reset (synchronous, active high), left_*/right_* pixel inputs (ready registered, ready latency 0),
+// cfg_width/cfg_height (sampled with the left startofpacket beat), disp_* output (disp_invalid marks pixels
+// outside the valid region, whose disp_data is 0), status_error (sticky) and status_code (the first error).
+//
+// Parameters (the structural ones of stereo::PipelineConfig, fixed at elaboration):
+//   WINDOW         odd, 3 .. 31             (w, the SAD window)
+//   DISPARITIES    1 .. 256                 (D)
+//   PARALLEL_UNITS divides DISPARITIES      (P; each pixel takes D / P cycles)
+//   MAX_WIDTH      D + w .. 8192            (line-buffer depth)
+// Derived widths, computed as stereo::PipelineConfig computes them (bitsFor(v) = bits of 0 .. v, at least 1):
+//   COST_BITS = bitsFor(w^2 255), COLUMN_COST_BITS = bitsFor(w 255), DISPARITY_BITS = bitsFor(D - 1),
+//   COLUMN_BITS = bitsFor(MAX_WIDTH - 1), WTA_LEVELS = ceil(log2 P), SWEEPS = D / P, GROUP_BITS = bitsFor(D/P - 1),
+//   PIPELINE_LATENCY = 2 + 2 + 3 + (WTA_LEVELS + 1) + 1, FIFO_DEPTH = PIPELINE_LATENCY + 4.
+// Latency: PIPELINE_LATENCY cycles from the edge that accepts the pixel completing a window to the edge at which
+// the sink accepts its disparity (P = D; with P < D add 3 (D / P - 1), rtl::Timing::latencyCycles).
+module stereo_top #(
+  parameter integer WINDOW         /*verilator public*/ = 9,
+  parameter integer DISPARITIES    /*verilator public*/ = 64,
+  parameter integer PARALLEL_UNITS /*verilator public*/ = 64,
+  parameter integer MAX_WIDTH      /*verilator public*/ = 1024
+) (
+  input  wire        clk,
+  input  wire        reset,
+  input  wire [7:0]  left_data,
+  input  wire        left_valid,
+  output wire        left_ready,
+  input  wire        left_sop,
+  input  wire        left_eop,
+  input  wire [7:0]  right_data,
+  input  wire        right_valid,
+  output wire        right_ready,
+  input  wire        right_sop,
+  input  wire        right_eop,
+  input  wire [15:0] cfg_width,
+  input  wire [15:0] cfg_height,
+  output wire [15:0] disp_data,
+  output wire        disp_invalid,
+  output wire        disp_valid,
+  input  wire        disp_ready,
+  output wire        disp_sop,
+  output wire        disp_eop,
+  output wire        status_error,
+  output wire [7:0]  status_code
+);
+
+  function integer bits_for;
+    input integer max_value;
+    begin
+      bits_for = max_value < 2 ? 1 : $clog2(max_value + 1);
+    end
+  endfunction
+
+  localparam integer COST_BITS        /*verilator public*/ = bits_for(WINDOW * WINDOW * 255);
+  localparam integer COLUMN_COST_BITS /*verilator public*/ = bits_for(WINDOW * 255);
+  localparam integer DISPARITY_BITS   /*verilator public*/ = bits_for(DISPARITIES - 1);
+  localparam integer COLUMN_BITS      /*verilator public*/ = bits_for(MAX_WIDTH - 1);
+  localparam integer WTA_LEVELS       /*verilator public*/ = PARALLEL_UNITS <= 1 ? 0 : bits_for(PARALLEL_UNITS - 1);
+  localparam integer SWEEPS           /*verilator public*/ = DISPARITIES / PARALLEL_UNITS;
+  localparam integer GROUP_BITS       /*verilator public*/ = bits_for(SWEEPS - 1);
+  localparam integer PIPELINE_LATENCY /*verilator public*/ = 2 + 2 + 3 + (WTA_LEVELS + 1) + 1;
+  localparam integer FIFO_DEPTH       /*verilator public*/ = PIPELINE_LATENCY + 4;
+  localparam integer CTRL_BITS = GROUP_BITS + 7;
+
+  // Parameter constraints (stereo::PipelineConfig::validate): a violation names itself as a missing module.
+  generate
+    if (WINDOW < 3 || WINDOW > 31 || WINDOW % 2 == 0) begin : g_bad_window
+      stereo_top_error_WINDOW_must_be_odd_and_in_3_to_31 u_error ();
+    end
+    if (DISPARITIES < 1 || DISPARITIES > 256) begin : g_bad_disparities
+      stereo_top_error_DISPARITIES_must_be_in_1_to_256 u_error ();
+    end
+    if (PARALLEL_UNITS < 1 || PARALLEL_UNITS > DISPARITIES || DISPARITIES % PARALLEL_UNITS != 0)
+    begin : g_bad_units
+      stereo_top_error_PARALLEL_UNITS_must_divide_DISPARITIES u_error ();
+    end
+    if (MAX_WIDTH < DISPARITIES + WINDOW || MAX_WIDTH > 8192) begin : g_bad_width
+      stereo_top_error_MAX_WIDTH_must_be_in_DISPARITIES_plus_WINDOW_to_8192 u_error ();
+    end
+  endgenerate
+
+  wire [CTRL_BITS-1:0]   slot_ctrl;
+  wire [7:0]             slot_left, slot_right;
+  wire [COLUMN_BITS-1:0] slot_column;
+  wire                   credit_return, output_overflow;
+
+  frame_controller #(
+    .WINDOW        (WINDOW),
+    .DISPARITIES   (DISPARITIES),
+    .PARALLEL_UNITS(PARALLEL_UNITS),
+    .MAX_WIDTH     (MAX_WIDTH),
+    .FIFO_DEPTH    (FIFO_DEPTH),
+    .GROUP_BITS    (GROUP_BITS),
+    .COLUMN_BITS   (COLUMN_BITS)
+  ) u_controller (
+    .clk_i            (clk),
+    .rst_i            (reset),
+    .left_data_i      (left_data),
+    .left_valid_i     (left_valid),
+    .left_ready_o     (left_ready),
+    .left_sop_i       (left_sop),
+    .left_eop_i       (left_eop),
+    .right_data_i     (right_data),
+    .right_valid_i    (right_valid),
+    .right_ready_o    (right_ready),
+    .right_sop_i      (right_sop),
+    .right_eop_i      (right_eop),
+    .cfg_width_i      (cfg_width),
+    .cfg_height_i     (cfg_height),
+    .ctrl_o           (slot_ctrl),
+    .left_px_o        (slot_left),
+    .right_px_o       (slot_right),
+    .column_o         (slot_column),
+    .credit_return_i  (credit_return),
+    .output_overflow_i(output_overflow),
+    .status_error_o   (status_error),
+    .status_code_o    (status_code)
+  );
+
+  wire [CTRL_BITS-1:0] left_column_ctrl, right_column_ctrl;
+  wire [8*WINDOW-1:0]  left_column, right_column;
+
+  line_buffer #(
+    .WINDOW     (WINDOW),
+    .MAX_WIDTH  (MAX_WIDTH),
+    .COLUMN_BITS(COLUMN_BITS),
+    .GROUP_BITS (GROUP_BITS)
+  ) u_left_lines (
+    .clk_i   (clk),
+    .rst_i   (reset),
+    .ctrl_i  (slot_ctrl),
+    .px_i    (slot_left),
+    .column_i(slot_column),
+    .ctrl_o  (left_column_ctrl),
+    .column_o(left_column)
+  );
+
+  line_buffer #(
+    .WINDOW     (WINDOW),
+    .MAX_WIDTH  (MAX_WIDTH),
+    .COLUMN_BITS(COLUMN_BITS),
+    .GROUP_BITS (GROUP_BITS)
+  ) u_right_lines (
+    .clk_i   (clk),
+    .rst_i   (reset),
+    .ctrl_i  (slot_ctrl),
+    .px_i    (slot_right),
+    .column_i(slot_column),
+    .ctrl_o  (right_column_ctrl),
+    .column_o(right_column)
+  );
+  // Both line buffers carry the same slot; the left one's copy drives the datapath.
+  wire unused_right_ctrl = ^right_column_ctrl;
+
+  wire [CTRL_BITS-1:0]                costs_ctrl;
+  wire [COST_BITS*PARALLEL_UNITS-1:0] costs;
+
+  sad_array #(
+    .WINDOW          (WINDOW),
+    .DISPARITIES     (DISPARITIES),
+    .PARALLEL_UNITS  (PARALLEL_UNITS),
+    .GROUP_BITS      (GROUP_BITS),
+    .COST_BITS       (COST_BITS),
+    .COLUMN_COST_BITS(COLUMN_COST_BITS)
+  ) u_sad_array (
+    .clk_i         (clk),
+    .rst_i         (reset),
+    .ctrl_i        (left_column_ctrl),
+    .left_column_i (left_column),
+    .right_column_i(right_column),
+    .ctrl_o        (costs_ctrl),
+    .costs_o       (costs)
+  );
+
+  wire [CTRL_BITS-1:0]      winner_ctrl;
+  wire [DISPARITY_BITS-1:0] winner_disparity;
+
+  wta_tree #(
+    .DISPARITIES   (DISPARITIES),
+    .PARALLEL_UNITS(PARALLEL_UNITS),
+    .GROUP_BITS    (GROUP_BITS),
+    .COST_BITS     (COST_BITS),
+    .DISPARITY_BITS(DISPARITY_BITS)
+  ) u_wta (
+    .clk_i      (clk),
+    .rst_i      (reset),
+    .ctrl_i     (costs_ctrl),
+    .costs_i    (costs),
+    .ctrl_o     (winner_ctrl),
+    .disparity_o(winner_disparity)
+  );
+
+  disparity_output #(
+    .FIFO_DEPTH    (FIFO_DEPTH),
+    .GROUP_BITS    (GROUP_BITS),
+    .DISPARITY_BITS(DISPARITY_BITS)
+  ) u_output (
+    .clk_i          (clk),
+    .rst_i          (reset),
+    .ctrl_i         (winner_ctrl),
+    .disparity_i    (winner_disparity),
+    .disp_data_o    (disp_data),
+    .disp_invalid_o (disp_invalid),
+    .disp_valid_o   (disp_valid),
+    .disp_ready_i   (disp_ready),
+    .disp_sop_o     (disp_sop),
+    .disp_eop_o     (disp_eop),
+    .credit_return_o(credit_return),
+    .overflow_o     (output_overflow)
+  );
+
+endmodule
