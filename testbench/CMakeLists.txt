@@ -4,9 +4,29 @@ add_library(stereo_tb_lib STATIC
   disparity_sink.cpp
   scoreboard.cpp
   testbench.cpp
-  report.cpp)
+  report.cpp
+  hdl_model.cpp
+  hdl_cosim.cpp)
 target_include_directories(stereo_tb_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stereo_tb_lib PUBLIC stereo_rtl stereo_golden_lib stereo_eval nlohmann_json::nlohmann_json)
+target_link_libraries(stereo_tb_lib PUBLIC stereo_rtl stereo_golden_lib stereo_eval nlohmann_json::nlohmann_json
+  ${CMAKE_DL_LIBS})
+
+# Co-simulation with the Verilog twin (hdl/): each configuration's Verilated stereo_top is built on first use into
+# a plugin under hdl-cache/ (hdl_model.cpp). Without verilator the build still works; --model hdl then says why not.
+find_program(STEREO_VERILATOR_EXECUTABLE verilator)
+pkg_get_variable(STEREO_SYSTEMC_INCLUDE systemc includedir)
+pkg_get_variable(STEREO_SYSTEMC_LIBDIR systemc libarchdir)
+if(NOT STEREO_SYSTEMC_LIBDIR)
+  pkg_get_variable(STEREO_SYSTEMC_LIBDIR systemc libdir)
+endif()
+set(STEREO_HDL_CACHE_DIR "${CMAKE_BINARY_DIR}/hdl-cache" CACHE PATH "Verilated stereo_top plugins, one per configuration")
+target_compile_definitions(stereo_tb_lib PRIVATE
+  STEREO_HDL_VERILATOR="$<IF:$<BOOL:${STEREO_VERILATOR_EXECUTABLE}>,${STEREO_VERILATOR_EXECUTABLE},verilator>"
+  STEREO_HDL_SOURCE_DIR="${CMAKE_SOURCE_DIR}/hdl"
+  STEREO_HDL_PLUGIN_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  STEREO_HDL_CACHE_DIR="${STEREO_HDL_CACHE_DIR}"
+  STEREO_SYSTEMC_INCLUDE="${STEREO_SYSTEMC_INCLUDE}"
+  STEREO_SYSTEMC_LIBDIR="${STEREO_SYSTEMC_LIBDIR}")
 
 add_executable(stereo_tb stereo_tb_main.cpp)
 target_link_libraries(stereo_tb PRIVATE stereo_tb_lib stereo_cli)

@@ -61,6 +61,7 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                  {"output_stall_prob", run.options.output_stall_probability},
                  {"reset_at_cycle", run.options.reset_at_cycle}};
   if (c.openCvMode()) j["config"]["opencv_bm"] = c.bmConfig().describe();
+  j["config"]["model"] = modelName(run.options.model);
 
   const long long steady = sim.steadyStateCyclesPerFrame();
   const double fps = framesPerSecond(run.options.clock_mhz, steady);
@@ -100,6 +101,17 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                        {"dut_status_error", sim.dut_error},
                        {"dut_status_code", sim.dut_error_code},
                        {"watchdog_fired", sim.watchdog_fired}};
+  if (sim.lockstep.enabled) {
+    nlohmann::json first = nullptr;
+    if (sim.lockstep.first)
+      first = {{"cycle", sim.lockstep.first->cycle},
+               {"port", sim.lockstep.first->port},
+               {"systemc", sim.lockstep.first->systemc},
+               {"hdl", sim.lockstep.first->hdl}};
+    j["verification"]["lockstep"] = {{"compared_cycles", sim.lockstep.compared_cycles},
+                                     {"divergences", sim.lockstep.divergences},
+                                     {"first_divergence", first}};
+  }
   if (accuracy) {
     j["accuracy"] = metricsJson(accuracy->model);
     if (accuracy->opencv_bm) {
@@ -111,6 +123,7 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                      {"wall_seconds", sim.wall_seconds},
                      {"cycles_per_second",
                       sim.wall_seconds > 0 ? static_cast<double>(sim.simulated_cycles) / sim.wall_seconds : 0.0}};
+  if (sim.hdl_widths) j["simulation"]["hdl_build_seconds"] = sim.hdl_build_seconds;
   return j;
 }
 

@@ -49,6 +49,7 @@ struct Options {
   std::string device = rtl::Cyclone2::kDefaultDevice;
   stereo::ModeOptions matching;
   bool window_given = false;
+  std::string model = "systemc";
 };
 
 std::string defaultScene(const std::string& file) {
@@ -109,6 +110,14 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
                   100 * acc->opencv_bm->bad1, 100 * acc->opencv_bm->bad2, acc->opencv_bm->avg_err,
                   100 * acc->opencv_bm->coverage, acc->opencv_bm_params.c_str());
   }
+  if (sim.lockstep.enabled)
+    std::printf("  lockstep     : %s — %lld cycles compared on every output port of the SystemC model and the "
+                "Verilated HDL, %lld divergence(s)%s%s\n",
+                sim.lockstep.first ? "FAIL" : "PASS", sim.lockstep.compared_cycles, sim.lockstep.divergences,
+                sim.lockstep.first ? ", first at " : "",
+                sim.lockstep.first ? sim.lockstep.first->describe().c_str() : "");
+  else if (sim.model == tb::Model::kHdl)
+    std::printf("  model        : the Verilated HDL (hdl/stereo_top.v)\n");
   std::printf("  simulation   : %lld cycles in %.2f s (%.0f cycles/s)\n", sim.simulated_cycles, sim.wall_seconds,
               report["simulation"]["cycles_per_second"].get<double>());
 }
@@ -132,6 +141,7 @@ int run(const Options& o) {
   if (o.reset_at_cycle < -1) throw stereo::ConfigError("--reset-at-cycle must be a cycle number (>= 0)");
 
   o.matching.checkGiven();
+  const tb::Model model = tb::parseModel(o.model);
   stereo::PipelineConfig config;
   config.sad.window = o.matching.openCv() && !o.window_given ? stereo::kOpenCvDefaultWindow : o.window;
   config.sad.disparities = o.disparities;
@@ -142,6 +152,7 @@ int run(const Options& o) {
     config.bm = o.matching.resolve(config.sad);
   }
   config.validate();
+  if (model != tb::Model::kSystemC) tb::hdl::checkSupported(config, tb::hdl::defaultToolchain());
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
 
   const cv::Mat1b left = stereo::loadGray(run.left);
@@ -191,6 +202,7 @@ int run(const Options& o) {
   run.options.input_gap_probability = o.input_gap_prob;
   run.options.output_stall_probability = o.output_stall_prob;
   run.options.reset_at_cycle = o.reset_at_cycle;
+  run.options.model = model;
   std::vector<tb::Frame> frames(static_cast<std::size_t>(o.frames), tb::Frame{left, right, expected});
   if (!o.quiet) std::fprintf(stderr, "stereo_tb: seed %llu\n", static_cast<unsigned long long>(o.seed));
   const tb::SimResult sim = tb::runSimulation(run.options, frames);
@@ -225,6 +237,8 @@ int run(const Options& o) {
     acc.opencv_bm_seconds = bm_run.seconds;
     accuracy = acc;
   }
+  if (sim.lockstep.first)
+    std::fprintf(stderr, "stereo_tb: lockstep divergence at %s\n", sim.lockstep.first->describe().c_str());
   nlohmann::json report = tb::buildReport(run, sim, accuracy);
   const bool passed = sim.passed() && opencv_mismatches == 0;
   if (config.openCvMode()) {
@@ -287,6 +301,11 @@ int sc_main(int argc, char* argv[]) {
       ->capture_default_str();
   app.add_option("--reset-at-cycle", o.reset_at_cycle, "assert reset at this cycle (frames it cuts are dropped)");
   app.add_flag("--quiet", o.quiet, "no summary on stdout");
+  app.add_option("--model", o.model,
+                 "systemc (the SystemC model), hdl (the Verilated Verilog of hdl/, built on first use) or lockstep "
+                 "(both, every output port compared in every cycle)")
+      ->check(CLI::IsMember({"systemc", "hdl", "lockstep"}))
+      ->capture_default_str();
   app.add_option("--device", o.device, "Cyclone II part the resource estimate is checked against")
       ->capture_default_str();
   stereo::addModeOptions(app, o.matching);

@@ -6,6 +6,8 @@
 #include <memory>
 
 #include "disparity_sink.hpp"
+#include "dut_wires.hpp"
+#include "hdl_cosim.hpp"
 #include "pixel_source.hpp"
 #include "timing.hpp"
 
@@ -13,24 +15,7 @@ namespace tb {
 
 namespace {
 
-// Every signal between the testbench and the DUT, named as the ports they join.
-struct Wires {
-  sc_core::sc_signal<bool> reset{"reset"};
-  sc_core::sc_signal<std::uint8_t> left_data{"left_data"}, right_data{"right_data"};
-  sc_core::sc_signal<bool> left_valid{"left_valid"}, left_ready{"left_ready"}, left_sop{"left_sop"},
-      left_eop{"left_eop"};
-  sc_core::sc_signal<bool> right_valid{"right_valid"}, right_ready{"right_ready"}, right_sop{"right_sop"},
-      right_eop{"right_eop"};
-  sc_core::sc_signal<std::uint16_t> cfg_width{"cfg_width"}, cfg_height{"cfg_height"};
-  sc_core::sc_signal<std::uint16_t> right_cfg_width{"right_cfg_width"}, right_cfg_height{"right_cfg_height"};
-  sc_core::sc_signal<std::uint16_t> disp_data{"disp_data"};
-  sc_core::sc_signal<bool> disp_invalid{"disp_invalid"}, disp_valid{"disp_valid"}, disp_ready{"disp_ready"},
-      disp_sop{"disp_sop"}, disp_eop{"disp_eop"};
-  sc_core::sc_signal<bool> status_error{"status_error"};
-  sc_core::sc_signal<std::uint8_t> status_code{"status_code"};
-  sc_core::sc_signal<bool> no_flag{"no_flag"};
-};
-
+using Wires = DutWires;
 using Bool = sc_core::sc_signal<bool>;
 
 // A source drives one pixel interface (and, on the left, the frame size).
@@ -161,28 +146,17 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
       },
       result.violations);
 
-  dut.clk(clk);
-  dut.reset(w.reset);
-  dut.left_data(w.left_data);
-  dut.left_valid(w.left_valid);
-  dut.left_ready(w.left_ready);
-  dut.left_sop(w.left_sop);
-  dut.left_eop(w.left_eop);
-  dut.right_data(w.right_data);
-  dut.right_valid(w.right_valid);
-  dut.right_ready(w.right_ready);
-  dut.right_sop(w.right_sop);
-  dut.right_eop(w.right_eop);
-  dut.cfg_width(w.cfg_width);
-  dut.cfg_height(w.cfg_height);
-  dut.disp_data(w.disp_data);
-  dut.disp_invalid(w.disp_invalid);
-  dut.disp_valid(w.disp_valid);
-  dut.disp_ready(w.disp_ready);
-  dut.disp_sop(w.disp_sop);
-  dut.disp_eop(w.disp_eop);
-  dut.status_error(w.status_error);
-  dut.status_code(w.status_code);
+  // --model hdl: the Verilated stereo_top drives the testbench; the SystemC model stays elaborated (for its
+  // resource estimate) on a clock that never ticks. --model lockstep: both run; the HDL's outputs go to `shadow`.
+  const bool systemc_runs = options.model != Model::kHdl;
+  Wires shadow("shadow_");
+  sc_core::sc_signal<bool> parked_clk("parked_clk");
+  if (systemc_runs) bindDut(dut, clk, w, w);
+  else bindDut(dut, parked_clk, w, shadow);
+  std::unique_ptr<HdlCoSim> hdl;
+  if (options.model != Model::kSystemC)
+    hdl = std::make_unique<HdlCoSim>(config, clk, w, systemc_runs ? shadow : w, systemc_runs ? &w : nullptr,
+                                     options.lockstep_tamper, true);
 
   connect(left_source, clk, w.reset, w.left_data, w.left_valid, w.left_ready, w.left_sop, w.left_eop, w.cfg_width,
           w.cfg_height);
@@ -202,7 +176,8 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
     if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
     vcd = sc_core::sc_create_vcd_trace_file(base.c_str());
     vcd->set_time_unit(1.0, sc_core::SC_NS);
-    dut.trace(vcd);
+    if (systemc_runs) dut.trace(vcd);
+    if (hdl) hdl->trace(vcd);
   }
 
   // The watchdog: the longest silence a correct run can show is the first output's wait, about D / P slots for
@@ -250,6 +225,7 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
     if (vcd != nullptr && options.vcd_cycles > 0) step = std::min(step, std::max(1LL, options.vcd_cycles - cycle));
     sc_core::sc_start(static_cast<double>(step) * period);
     cycle += step;
+    if (hdl && hdl->diverged()) break;  // lockstep: the first divergence ends the run
     if (vcd != nullptr && options.vcd_cycles > 0 && cycle >= options.vcd_cycles) {
       sc_core::sc_close_vcd_trace_file(vcd);
       vcd = nullptr;
@@ -268,7 +244,7 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
     }
   }
   // Run on long enough for an extra beat to show.
-  if (!result.watchdog_fired) {
+  if (!result.watchdog_fired && !(hdl && hdl->diverged())) {
     sc_core::sc_start(static_cast<double>(2 * rtl::Timing::pipelineLatency(config) + 64) * period);
     cycle += 2 * rtl::Timing::pipelineLatency(config) + 64;
   }
@@ -285,6 +261,12 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
   result.dut_error = w.status_error.read();
   result.dut_error_code = w.status_code.read();
   result.footprint = dut.footprint();
+  result.model = options.model;
+  if (hdl) {
+    result.lockstep = hdl->lockstep();
+    result.hdl_widths = hdl->widths();
+    result.hdl_build_seconds = hdl->plugin().buildSeconds();
+  }
 
   for (std::size_t f = 0; f < frames.size(); ++f) {
     result.outputs.push_back(scoreboard.output(static_cast<int>(f)));

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "hdl_cosim.hpp"
 #include "scoreboard.hpp"
 #include "stereo/config.hpp"
 #include "stereo/disparity_map.hpp"
@@ -29,6 +31,8 @@ struct SimOptions {
   long long reset_at_cycle = -1;         // assert reset for reset_cycles at this cycle (-1 = never)
   int reset_cycles = 2;
   bool progress = false;                 // a progress line on stderr
+  Model model = Model::kSystemC;         // the SystemC model, the Verilated HDL, or both compared in lockstep
+  LockstepTamper lockstep_tamper;        // test-only: makes a lockstep run diverge on purpose
 };
 
 struct Frame {
@@ -61,10 +65,15 @@ struct SimResult {
   long long simulated_cycles = 0;
   double wall_seconds = 0.0;
   rtl::Footprint footprint;
+  Model model = Model::kSystemC;
+  LockstepResult lockstep;               // lockstep runs: cycles compared and the first divergence
+  std::optional<hdl::Widths> hdl_widths; // hdl and lockstep runs: the Verilated model's parameters and widths
+  double hdl_build_seconds = 0.0;        // Verilator + compile time when this run built the plugin (else 0)
 
   bool passed() const {
     return golden_mismatches == 0 && validity_mismatches == 0 && missing_pixels == 0 && violations.empty() &&
-           !dut_error && !watchdog_fired && compared_pixels > 0 && firstCompleteFrame() < outputs.size();
+           !dut_error && !watchdog_fired && compared_pixels > 0 && firstCompleteFrame() < outputs.size() &&
+           lockstep.divergences == 0 && !lockstep.first;
   }
   // Steady-state cycles per frame: distance between consecutive frames' last outputs (mean over the run) when
   // there are several frames of the same size and none was cut by a reset; else cycles per frame of the first

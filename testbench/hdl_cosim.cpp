@@ -1,0 +1,169 @@
+#include "hdl_cosim.hpp"
+
+#include <cstdio>
+
+#include "stereo/sad_config.hpp"
+
+namespace tb {
+
+const char* modelName(Model m) {
+  switch (m) {
+    case Model::kSystemC: return "systemc";
+    case Model::kHdl: return "hdl";
+    case Model::kLockstep: return "lockstep";
+  }
+  return "?";
+}
+
+Model parseModel(const std::string& name) {
+  if (name == "systemc") return Model::kSystemC;
+  if (name == "hdl") return Model::kHdl;
+  if (name == "lockstep") return Model::kLockstep;
+  throw stereo::ConfigError("--model must be systemc, hdl or lockstep, got '" + name + "'");
+}
+
+std::string Divergence::describe() const {
+  return "cycle " + std::to_string(cycle) + ", port " + port + ": systemc " + std::to_string(systemc) + ", hdl " +
+         std::to_string(hdl);
+}
+
+namespace {
+
+double cycleOf(const sc_core::sc_time& period) { return sc_core::sc_time_stamp() / period; }
+
+}  // namespace
+
+// Compares the two models' outputs at every falling edge (all registers of the rising edge settled).
+class HdlCoSim::Checker : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+
+  Checker(sc_core::sc_module_name name, const DutWires& systemc, const DutWires& hdl, sc_core::sc_time period)
+      : sc_module(name), systemc_(systemc), hdl_(hdl), period_(period) {
+    SC_HAS_PROCESS(Checker);
+    SC_METHOD(compare);
+    sensitive << clk.neg();
+    dont_initialize();
+  }
+
+  LockstepResult result;
+
+ private:
+  template <typename T>
+  void check(const char* port, const sc_core::sc_signal<T>& a, const sc_core::sc_signal<T>& b, long long cycle,
+             int& differing) {
+    if (a.read() == b.read()) return;
+    ++differing;
+    if (!result.first)
+      result.first = Divergence{cycle, port, static_cast<long long>(a.read()), static_cast<long long>(b.read())};
+  }
+
+  void compare() {
+    if (result.first) return;
+    const long long cycle = static_cast<long long>(cycleOf(period_));
+    int differing = 0;
+    check("left_ready", systemc_.left_ready, hdl_.left_ready, cycle, differing);
+    check("right_ready", systemc_.right_ready, hdl_.right_ready, cycle, differing);
+    check("disp_valid", systemc_.disp_valid, hdl_.disp_valid, cycle, differing);
+    check("disp_data", systemc_.disp_data, hdl_.disp_data, cycle, differing);
+    check("disp_invalid", systemc_.disp_invalid, hdl_.disp_invalid, cycle, differing);
+    check("disp_sop", systemc_.disp_sop, hdl_.disp_sop, cycle, differing);
+    check("disp_eop", systemc_.disp_eop, hdl_.disp_eop, cycle, differing);
+    check("status_error", systemc_.status_error, hdl_.status_error, cycle, differing);
+    check("status_code", systemc_.status_code, hdl_.status_code, cycle, differing);
+    ++result.compared_cycles;
+    if (differing > 0) {
+      result.divergences = differing;
+      sc_core::sc_pause();  // the run ends at the first divergence
+    }
+  }
+
+  const DutWires& systemc_;
+  const DutWires& hdl_;
+  sc_core::sc_time period_;
+};
+
+// The test-only output change: passes the HDL's disp_data on, bit 0 flipped from a given cycle.
+class HdlCoSim::Tamper : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<std::uint16_t> in{"in"};
+  sc_core::sc_out<std::uint16_t> out{"out"};
+
+  Tamper(sc_core::sc_module_name name, long long from_cycle, sc_core::sc_time period)
+      : sc_module(name), from_cycle_(from_cycle), period_(period) {
+    SC_HAS_PROCESS(Tamper);
+    SC_METHOD(pass);
+    sensitive << in << clk.pos();
+  }
+
+ private:
+  void pass() {
+    const bool flip = cycleOf(period_) >= static_cast<double>(from_cycle_) - 1e-9;
+    out.write(static_cast<std::uint16_t>(in.read() ^ (flip ? 1u : 0u)));
+  }
+  long long from_cycle_;
+  sc_core::sc_time period_;
+};
+
+HdlCoSim::HdlCoSim(const stereo::PipelineConfig& config, sc_core::sc_clock& clk, DutWires& in, DutWires& out,
+                   DutWires* reference, const LockstepTamper& tamper, bool progress)
+    : plugin_(hdl::Plugin::load(config, progress)), in_(in), out_(out) {
+  hdl::PortSignals ports{&clk,           &in.reset,       &in.left_data,    &in.left_valid,  &out.left_ready,
+                         &in.left_sop,   &in.left_eop,    &in.right_data,   &in.right_valid, &out.right_ready,
+                         &in.right_sop,  &in.right_eop,   &in.cfg_width,    &in.cfg_height,  &out.disp_data,
+                         &out.disp_invalid, &out.disp_valid, &in.disp_ready, &out.disp_sop,  &out.disp_eop,
+                         &out.status_error, &out.status_code};
+  if (tamper.disp_data_from_cycle >= 0) {
+    raw_disp_data_ = std::make_unique<sc_core::sc_signal<std::uint16_t>>("hdl_raw_disp_data");
+    tamper_ = std::make_unique<Tamper>("hdl_tamper", tamper.disp_data_from_cycle, clk.period());
+    tamper_->clk(clk);
+    tamper_->in(*raw_disp_data_);
+    tamper_->out(out.disp_data);
+    ports.disp_data = raw_disp_data_.get();
+  }
+  instance_ = plugin_->create("hdl", ports);
+  if (reference != nullptr) {
+    checker_ = std::make_unique<Checker>("lockstep", *reference, out, clk.period());
+    checker_->clk(clk);
+  }
+}
+
+HdlCoSim::~HdlCoSim() = default;
+
+void HdlCoSim::trace(sc_core::sc_trace_file* tf) const {
+  sc_core::sc_trace(tf, in_.reset, "hdl.reset");
+  sc_core::sc_trace(tf, in_.left_data, "hdl.left_data");
+  sc_core::sc_trace(tf, in_.left_valid, "hdl.left_valid");
+  sc_core::sc_trace(tf, in_.left_sop, "hdl.left_sop");
+  sc_core::sc_trace(tf, in_.left_eop, "hdl.left_eop");
+  sc_core::sc_trace(tf, in_.right_data, "hdl.right_data");
+  sc_core::sc_trace(tf, in_.right_valid, "hdl.right_valid");
+  sc_core::sc_trace(tf, in_.right_sop, "hdl.right_sop");
+  sc_core::sc_trace(tf, in_.right_eop, "hdl.right_eop");
+  sc_core::sc_trace(tf, in_.cfg_width, "hdl.cfg_width");
+  sc_core::sc_trace(tf, in_.cfg_height, "hdl.cfg_height");
+  sc_core::sc_trace(tf, in_.disp_ready, "hdl.disp_ready");
+  sc_core::sc_trace(tf, out_.left_ready, "hdl.left_ready");
+  sc_core::sc_trace(tf, out_.right_ready, "hdl.right_ready");
+  sc_core::sc_trace(tf, out_.disp_data, "hdl.disp_data");
+  sc_core::sc_trace(tf, out_.disp_invalid, "hdl.disp_invalid");
+  sc_core::sc_trace(tf, out_.disp_valid, "hdl.disp_valid");
+  sc_core::sc_trace(tf, out_.disp_sop, "hdl.disp_sop");
+  sc_core::sc_trace(tf, out_.disp_eop, "hdl.disp_eop");
+  sc_core::sc_trace(tf, out_.status_error, "hdl.status_error");
+  sc_core::sc_trace(tf, out_.status_code, "hdl.status_code");
+}
+
+bool HdlCoSim::diverged() const { return checker_ && checker_->result.first.has_value(); }
+
+LockstepResult HdlCoSim::lockstep() const {
+  LockstepResult r;
+  if (checker_) r = checker_->result;
+  r.enabled = checker_ != nullptr;
+  return r;
+}
+
+hdl::Widths HdlCoSim::widths() const { return instance_->widths(); }
+
+}  // namespace tb

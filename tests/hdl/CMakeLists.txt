@@ -1,0 +1,48 @@
+# tests/hdl: the Verilog twin (hdl/). Label hdl; kept out of the sanitizer step of tools/test.sh (which runs the
+# labels unit|sim|middlebury), since the Verilated plugins are built without the sanitizers.
+find_program(STEREO_LINT_VERILATOR verilator)
+if(NOT STEREO_LINT_VERILATOR)
+  message(STATUS "verilator not found: the hdl tests are not registered (tools/setup.sh installs it)")
+  return()
+endif()
+
+file(GLOB STEREO_HDL_SOURCES ${CMAKE_SOURCE_DIR}/hdl/*.v)
+# Lint of every module at its default parameters, and of the top at configurations that exercise each generate
+# branch: P < D, one unit, a non-power-of-two tree, one disparity, the largest window.
+foreach(module m4k_ram line_buffer window_registers sad_unit sad_array wta_tree frame_controller disparity_output
+               stereo_top)
+  add_test(NAME hdl_lint_${module}
+           COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module ${module}
+                   ${STEREO_HDL_SOURCES})
+  set_tests_properties(hdl_lint_${module} PROPERTIES LABELS hdl TIMEOUT 120)
+endforeach()
+foreach(params "5;16;4;128" "3;16;1;64" "5;24;3;64" "3;1;1;64" "31;32;32;256" "9;64;64;640" "9;256;8;8192")
+  list(GET params 0 w)
+  list(GET params 1 d)
+  list(GET params 2 p)
+  list(GET params 3 mw)
+  add_test(NAME hdl_lint_stereo_top_w${w}_d${d}_p${p}_mw${mw}
+           COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                   -GWINDOW=${w} -GDISPARITIES=${d} -GPARALLEL_UNITS=${p} -GMAX_WIDTH=${mw} ${STEREO_HDL_SOURCES})
+  set_tests_properties(hdl_lint_stereo_top_w${w}_d${d}_p${p}_mw${mw} PROPERTIES LABELS hdl TIMEOUT 120)
+endforeach()
+# A parameter outside its constraint does not elaborate, and says which.
+add_test(NAME hdl_lint_stereo_top_rejects_bad_units
+         COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                 -GDISPARITIES=16 -GPARALLEL_UNITS=3 -GMAX_WIDTH=64 ${STEREO_HDL_SOURCES})
+set_tests_properties(hdl_lint_stereo_top_rejects_bad_units PROPERTIES LABELS hdl TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "PARALLEL_UNITS_must_divide_DISPARITIES")
+
+stereo_add_gtest(test_hdl_lockstep
+  SOURCES lockstep_test.cpp
+  LIBS stereo_tb_lib stereo_scenegen stereo_sc_gtest_main
+  LABELS hdl
+  TIMEOUT 900)
+# The tests share configurations through the plugin cache; running them one after another lets the first build
+# each configuration once instead of several processes waiting on the same lock.
+stereo_add_gtest(test_hdl_cli
+  SOURCES cli_test.cpp
+  LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS hdl
+  TIMEOUT 900)
+add_dependencies(test_hdl_cli stereo_tb)

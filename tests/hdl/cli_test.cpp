@@ -1,0 +1,114 @@
+// stereo_tb --model: lockstep from the command line writes the lockstep keys and a VCD with the HDL's ports;
+// bad combinations exit 2 with one line on stderr and leave nothing behind.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "../support/tool_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class HdlCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    binary_ = tooltest::toolPath("stereo_tb");
+    ASSERT_TRUE(fs::exists(binary_)) << "stereo_tb not found through STEREO_BIN_DIR";
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::temp_directory_path() / ("stereo_hdl_cli_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    cv::Mat1b left(23, 67);
+    cv::randu(left, 0, 255);
+    cv::Mat1b right(23, 67, std::uint8_t{0});
+    left.colRange(3, 67).copyTo(right.colRange(0, 64));
+    left_ = (dir_ / "l.png").string();
+    right_ = (dir_ / "r.png").string();
+    ASSERT_TRUE(cv::imwrite(left_, left));
+    ASSERT_TRUE(cv::imwrite(right_, right));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::vector<std::string> small(std::vector<std::string> extra) const {
+    std::vector<std::string> a{"--left", left_, "--right", right_, "--window", "5", "--disparities", "16",
+                               "--max-width", "128", "--frames", "2"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
+  void expectRejected(const tooltest::ToolRun& r, const std::string& says) const {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(tooltest::countLines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out"));
+  }
+
+  fs::path binary_, dir_;
+  std::string left_, right_;
+};
+
+TEST_F(HdlCli, LockstepReportAndVcd) {
+  const fs::path out = dir_ / "out";
+  const tooltest::ToolRun r =
+      tooltest::runTool(binary_, small({"--model", "lockstep", "--out-dir", out.string(), "--vcd",
+                                        (dir_ / "trace.vcd").string(), "--input-gap-prob", "0.2", "--quiet"}),
+                        dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(tooltest::readText(out / "report.json"));
+  EXPECT_EQ(j["config"]["model"], "lockstep");
+  const auto& l = j["verification"]["lockstep"];
+  EXPECT_GT(l["compared_cycles"].get<long long>(), 2 * 67 * 23);
+  EXPECT_EQ(l["compared_cycles"].get<long long>(), j["simulation"]["simulated_cycles"].get<long long>());
+  EXPECT_EQ(l["divergences"].get<long long>(), 0);
+  EXPECT_TRUE(l["first_divergence"].is_null());
+  EXPECT_EQ(j["verification"]["golden_mismatches"].get<long long>(), 0);
+  // The HDL's ports sit in a scope "hdl" beside the SystemC model's "dut".
+  const std::string vcd = tooltest::readText(dir_ / "trace.vcd");
+  const std::size_t scope = vcd.find("$scope module hdl $end");
+  ASSERT_NE(scope, std::string::npos);
+  const std::string hdl_scope = vcd.substr(scope, vcd.find("$upscope", scope) - scope);
+  for (const char* port : {"disp_data", "disp_valid", "left_ready", "right_ready", "status_code", "left_data"})
+    EXPECT_NE(hdl_scope.find(std::string(" ") + port + " "), std::string::npos) << port;
+  EXPECT_NE(vcd.find("$scope module dut $end"), std::string::npos);
+}
+
+TEST_F(HdlCli, SystemcIsTheDefaultModel) {
+  const fs::path out = dir_ / "out";
+  const tooltest::ToolRun r = tooltest::runTool(binary_, small({"--out-dir", out.string(), "--quiet"}), dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(tooltest::readText(out / "report.json"));
+  EXPECT_EQ(j["config"]["model"], "systemc");
+  EXPECT_FALSE(j["verification"].contains("lockstep"));
+}
+
+TEST_F(HdlCli, OpenCvModeIsNotInTheHdlYet) {
+  expectRejected(tooltest::runTool(binary_, small({"--model", "hdl", "--mode", "opencv-bm", "--out-dir",
+                                                   (dir_ / "out").string()}),
+                                   dir_),
+                 "not in the HDL yet");
+  expectRejected(tooltest::runTool(binary_, small({"--model", "lockstep", "--mode", "opencv-bm", "--out-dir",
+                                                   (dir_ / "out").string()}),
+                                   dir_),
+                 "not in the HDL yet");
+}
+
+TEST_F(HdlCli, UnknownModel) {
+  expectRejected(tooltest::runTool(binary_, small({"--model", "rtl", "--out-dir", (dir_ / "out").string()}), dir_),
+                 "--model");
+}
+
+TEST_F(HdlCli, WithoutVerilatorExitsTwoWithTheReason) {
+  ::setenv("STEREO_VERILATOR", (dir_ / "no-such-verilator").c_str(), 1);
+  const tooltest::ToolRun r =
+      tooltest::runTool(binary_, small({"--model", "hdl", "--out-dir", (dir_ / "out").string()}), dir_);
+  ::unsetenv("STEREO_VERILATOR");
+  expectRejected(r, "verilator");
+}
+
+}  // namespace

@@ -1,0 +1,130 @@
+// The Verilog twin (hdl/) against the SystemC model, cycle for cycle: each run drives both from the same sources
+// (same gaps, stalls and reset) and compares every output port of the two in every cycle; the SystemC model's
+// output also goes through the scoreboard against the golden model. Every run must end with 0 divergences and
+// 0 golden mismatches, and the Verilated model's derived widths must be stereo::PipelineConfig's.
+// Configurations are small (Verilator compiles each once into the build's hdl-cache/, reused by every test).
+#include <gtest/gtest.h>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "../tb/sim_support.hpp"
+
+namespace {
+
+using simtest::SceneKind;
+
+struct LockstepCase {
+  const char* name;
+  int window, disparities, units, max_width;
+  std::vector<std::pair<int, int>> frame_sizes;  // back to back, in this order
+  double gap = 0.0, stall = 0.0;
+  long long reset_at = -1;
+  SceneKind scene = SceneKind::kSynthetic;
+};
+
+// gtest prints a case by its name (not its bytes) in test lists.
+void PrintTo(const LockstepCase& c, std::ostream* os) { *os << c.name; }
+
+void expectWidths(const tb::SimResult& r, const stereo::PipelineConfig& c) {
+  ASSERT_TRUE(r.hdl_widths.has_value());
+  const tb::hdl::Widths& w = *r.hdl_widths;
+  EXPECT_EQ(w.window, c.sad.window);
+  EXPECT_EQ(w.disparities, c.sad.disparities);
+  EXPECT_EQ(w.parallel_units, c.parallel_units);
+  EXPECT_EQ(w.max_width, c.max_width);
+  EXPECT_EQ(w.cost_bits, c.costBits());
+  EXPECT_EQ(w.column_cost_bits, c.columnCostBits());
+  EXPECT_EQ(w.disparity_bits, c.disparityBits());
+  EXPECT_EQ(w.column_bits, c.columnBits());
+  EXPECT_EQ(w.wta_levels, c.wtaLevels());
+  EXPECT_EQ(w.sweeps, c.sweeps());
+  EXPECT_EQ(w.group_bits, stereo::PipelineConfig::bitsFor(static_cast<std::uint32_t>(c.sweeps() - 1)));
+  EXPECT_EQ(w.pipeline_latency, rtl::Timing::pipelineLatency(c));
+  EXPECT_EQ(w.fifo_depth, rtl::Timing::outputFifoDepth(c));
+}
+
+class Lockstep : public ::testing::TestWithParam<LockstepCase> {};
+
+TEST_P(Lockstep, NoDivergenceAndBitExact) {
+  const LockstepCase& k = GetParam();
+  tb::SimOptions options;
+  options.config = simtest::pipeline(k.window, k.disparities, k.units, k.max_width);
+  options.model = tb::Model::kLockstep;
+  options.input_gap_probability = k.gap;
+  options.output_stall_probability = k.stall;
+  options.reset_at_cycle = k.reset_at;
+  options.seed = 7;
+  std::vector<tb::Frame> frames;
+  std::uint32_t seed = 1;
+  for (const auto& [w, h] : k.frame_sizes)
+    frames.push_back(simtest::makeFrame(k.scene, w, h, seed++, options.config.sad));
+  const tb::SimResult r = tb::runSimulation(options, frames);
+
+  EXPECT_TRUE(r.lockstep.enabled);
+  EXPECT_FALSE(r.lockstep.first.has_value()) << r.lockstep.first->describe();
+  EXPECT_EQ(r.lockstep.divergences, 0);
+  EXPECT_EQ(r.lockstep.compared_cycles, r.simulated_cycles);
+  simtest::expectVerified(r);
+  expectWidths(r, options.config);
+  if (k.reset_at >= 0) {
+    EXPECT_GE(r.abandonedFrames(), 1);
+  }
+  if (k.gap == 0.0 && k.stall == 0.0 && k.reset_at < 0)
+    simtest::expectTimingFormulas(r, options.config, k.frame_sizes[0].first, k.frame_sizes[0].second);
+}
+
+// P < D with D / P = 2, 4 and 8, odd sizes, frames of different sizes back to back, gaps, stalls, a reset
+// in the middle of a frame, a non-power-of-two tree, one unit and one disparity, and scenes built to tie.
+INSTANTIATE_TEST_SUITE_P(
+    Configs, Lockstep,
+    ::testing::Values(
+        LockstepCase{"w5_d16_p16_two_sizes", 5, 16, 16, 128, {{67, 23}, {101, 17}, {67, 23}}},
+        LockstepCase{"w5_d16_p8_odd", 5, 16, 8, 128, {{77, 19}, {77, 19}}},
+        LockstepCase{"w3_d16_p4_gaps_stalls", 3, 16, 4, 128, {{61, 13}, {45, 9}}, 0.3, 0.4},
+        LockstepCase{"w5_d16_p2_two_sizes", 5, 16, 2, 128, {{41, 11}, {53, 9}}},
+        LockstepCase{"w7_d32_p32_stalls", 7, 32, 32, 64, {{63, 15}, {63, 15}}, 0.0, 0.6},
+        LockstepCase{"w5_d24_p3_gaps", 5, 24, 3, 64, {{49, 13}}, 0.5},
+        LockstepCase{"w9_d32_p8_reset", 9, 32, 8, 128, {{75, 21}, {75, 21}, {61, 17}, {75, 21}}, 0.1, 0.1, 5000},
+        LockstepCase{"w5_d16_p16_reset_stripes", 5, 16, 16, 128, {{64, 17}, {64, 17}, {64, 17}}, 0.0, 0.0, 1500,
+                     SceneKind::kStripes},
+        LockstepCase{"w3_d1_p1_noise", 3, 1, 1, 64, {{37, 9}, {40, 7}}, 0.2, 0.2, -1, SceneKind::kNoise},
+        LockstepCase{"w5_d16_p4_flat", 5, 16, 4, 128, {{64, 17}}, 0.0, 0.0, -1, SceneKind::kFlat}),
+    [](const ::testing::TestParamInfo<LockstepCase>& info) { return std::string(info.param.name); });
+
+// The checker is only trusted once it has failed: the HDL's disp_data changed (bit 0 flipped, from cycle 300 on,
+// a test-only hook) must end the run at that cycle on that port, with both values, and fail it.
+TEST(LockstepChecker, NamesTheFirstDivergence) {
+  tb::SimOptions options;
+  options.config = simtest::pipeline(5, 16, 16, 128);
+  options.model = tb::Model::kLockstep;
+  options.lockstep_tamper.disp_data_from_cycle = 300;
+  std::vector<tb::Frame> frames{simtest::makeFrame(SceneKind::kSynthetic, 67, 23, 1, options.config.sad)};
+  const tb::SimResult r = tb::runSimulation(options, frames);
+  ASSERT_TRUE(r.lockstep.first.has_value());
+  EXPECT_EQ(r.lockstep.first->cycle, 300);
+  EXPECT_EQ(r.lockstep.first->port, "disp_data");
+  EXPECT_EQ(r.lockstep.first->systemc ^ r.lockstep.first->hdl, 1);
+  EXPECT_EQ(r.lockstep.divergences, 1);
+  EXPECT_EQ(r.lockstep.compared_cycles, 301);  // cycles 0 .. 300
+  EXPECT_FALSE(r.passed());
+  EXPECT_NE(r.lockstep.first->describe().find("cycle 300, port disp_data"), std::string::npos);
+}
+
+// --model hdl: the Verilated model alone under the same sources, monitors, scoreboard and watchdog, with the
+// same timing as the formulas.
+TEST(HdlModel, AloneBitExactWithTheFormulas) {
+  tb::SimOptions options;
+  options.config = simtest::pipeline(5, 16, 4, 128);
+  options.model = tb::Model::kHdl;
+  std::vector<tb::Frame> frames{simtest::makeFrame(SceneKind::kSynthetic, 64, 17, 3, options.config.sad),
+                                simtest::makeFrame(SceneKind::kSynthetic, 64, 17, 4, options.config.sad)};
+  const tb::SimResult r = tb::runSimulation(options, frames);
+  EXPECT_FALSE(r.lockstep.enabled);
+  simtest::expectVerified(r);
+  simtest::expectTimingFormulas(r, options.config, 64, 17);
+  expectWidths(r, options.config);
+}
+
+}  // namespace
