@@ -1,0 +1,32 @@
+# Quartus II 13.0sp1 project for stereo_top on a Cyclone II EP2C70 (the last Quartus release with Cyclone II).
+# Usage, from this folder:   quartus_sh -t stereo_top.tcl   then   quartus_sh --flow compile stereo_top
+# NOT run here (no Quartus on this machine): written from the Quartus II scripting reference, untested.
+# The parameters below are the reference configuration; change them to match a stereo_tb run.
+load_package flow
+
+set hdl_dir [file normalize [file join [file dirname [info script]] ..]]
+project_new stereo_top -overwrite
+
+set_global_assignment -name FAMILY "Cyclone II"
+set_global_assignment -name DEVICE EP2C70F896C6
+set_global_assignment -name TOP_LEVEL_ENTITY stereo_top
+# $clog2 and constant functions are Verilog-2005; Quartus reads them in this mode.
+set_global_assignment -name VERILOG_INPUT_VERSION SYSTEMVERILOG_2005
+set_global_assignment -name SEARCH_PATH $hdl_dir
+foreach f {m4k_ram line_buffer window_registers sad_unit sad_array wta_tree frame_controller disparity_output
+           stereo_top} {
+  set_global_assignment -name VERILOG_FILE [file join $hdl_dir $f.v]
+}
+set_global_assignment -name SDC_FILE [file join [file dirname [info script]] stereo_top.sdc]
+
+set_parameter -name WINDOW 9
+set_parameter -name DISPARITIES 64
+set_parameter -name PARALLEL_UNITS 64
+set_parameter -name MAX_WIDTH 640
+
+# Keep the line buffers in M4K blocks and the registers as written (the comparison with the estimate and with
+# Yosys assumes no RAM-based shift registers).
+set_global_assignment -name AUTO_SHIFT_REGISTER_RECOGNITION OFF
+set_global_assignment -name OPTIMIZATION_TECHNIQUE SPEED
+
+project_close
