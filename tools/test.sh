@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The test suite, in three steps; the script stops at the first that fails.
-#  1. build/ (Release, configured and built by setup.sh): every CTest test (labels unit, sim, middlebury; the
-#     middlebury tests read ../shared/middlebury or $STEREO_MIDDLEBURY_DIR and skip cleanly without it).
+#  1. build/ (Release, configured and built by setup.sh): every CTest test (labels unit, sim, middlebury, hdl; the
+#     middlebury tests read ../shared/middlebury or $STEREO_MIDDLEBURY_DIR and skip cleanly without it; the hdl
+#     tests Verilate each configuration once into build/hdl-cache/, reused by later runs).
 #  2. build-asan/ (STEREO_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer, -O1): the tests labelled
 #     $STEREO_ASAN_LABELS (default unit|sim|middlebury), so a memory error or undefined behaviour fails the suite.
+#     Not hdl: the Verilated plugins are built without the sanitizers.
 #  3. tools/fuzz.sh: each fuzz target of tests/fuzz for $FUZZ_SECONDS (default 20) with libFuzzer (clang).
 # Arguments go to the first ctest (e.g. tools/test.sh -L unit). STEREO_TEST_ASAN=0 or STEREO_TEST_FUZZ=0 skips
 # step 2 or 3 (for a quick local run; CI runs all three).

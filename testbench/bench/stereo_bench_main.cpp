@@ -26,6 +26,7 @@
 #include "stereo/errors.hpp"
 #include "stereo/image_io.hpp"
 #include "stereo/scenes.hpp"
+#include "hdl_timing.hpp"
 #include "testbench.hpp"
 
 namespace {
@@ -37,6 +38,7 @@ struct Options {
   int parallel_units = 64;
   int repeats = 5;
   std::string json;
+  bool hdl = false;  // also time the Verilated HDL on the same frame (hdl_timing.hpp)
 };
 
 struct BenchScene {
@@ -134,6 +136,10 @@ int run(const Options& o) {
   const double golden_cpu_s = median(golden_cpu_runs);
   const double bm_cpu_s = median(bm_cpu_runs);
 
+  // --hdl: the Verilated HDL on the same frame, in a child process, before this process elaborates anything.
+  std::optional<bench::HdlTiming> hdl;
+  if (o.hdl) hdl = bench::timeHdl(config, {tb::Frame{scene.left, scene.right, expected}});
+
   // One simulation: SystemC elaborates once per process.
   tb::SimOptions sim_options;
   sim_options.config = config;
@@ -184,11 +190,30 @@ int run(const Options& o) {
               config.parallel_units, sim.passed() ? "PASS" : "FAIL", sim.simulated_cycles, sim.wall_seconds,
               cycles_per_s, sim_cpu_s, cycles_per_cpu_s, golden_s, bm_s, o.repeats, sim.wall_seconds / golden_s,
               sim.wall_seconds / bm_s);
+  if (hdl) {
+    const double hdl_rate = hdl->wall_seconds > 0.0 ? hdl->simulated_cycles / hdl->wall_seconds : 0.0;
+    const double hdl_cpu_rate = hdl->cpu_seconds > 0.0 ? hdl->simulated_cycles / hdl->cpu_seconds : 0.0;
+    report["hdl"] = {{"passed", hdl->passed},
+                     {"simulated_cycles", hdl->simulated_cycles},
+                     {"wall_seconds", hdl->wall_seconds},
+                     {"cycles_per_second", hdl_rate},
+                     {"cpu_seconds", hdl->cpu_seconds},
+                     {"cycles_per_cpu_second", hdl_cpu_rate},
+                     {"build_seconds", hdl->build_seconds}};
+    report["ratios"]["hdl_over_sim"] = hdl->wall_seconds / sim.wall_seconds;
+    report["ratios"]["hdl_cpu_over_sim_cpu"] = hdl->cpu_seconds / sim_cpu_s;
+    std::printf("stereo_bench: HDL (Verilated hdl/stereo_top.v) %s, %lld cycles in %.3f s = %.0f cycles/s (CPU time "
+                "%.3f s = %.0f cycles/s); HDL/SystemC wall %.2fx%s\n",
+                hdl->passed ? "PASS" : "FAIL", hdl->simulated_cycles, hdl->wall_seconds, hdl_rate, hdl->cpu_seconds,
+                hdl_cpu_rate, hdl->wall_seconds / sim.wall_seconds,
+                hdl->build_seconds > 0.0 ? (", plugin built in " + std::to_string(hdl->build_seconds) + " s").c_str()
+                                         : "");
+  }
   if (stage) {
     std::ofstream(json_tmp) << report.dump(2) << '\n';
     stage->commit();
   }
-  return sim.passed() ? stereo::kExitOk : stereo::kExitVerificationFailed;
+  return sim.passed() && (!hdl || hdl->passed) ? stereo::kExitOk : stereo::kExitVerificationFailed;
 }
 
 }  // namespace
@@ -204,5 +229,6 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities")->capture_default_str();
   app.add_option("--repeats", o.repeats, "runs of each baseline (their median is reported)")->capture_default_str();
   app.add_option("--json", o.json, "writes every figure to this JSON file");
+  app.add_flag("--hdl", o.hdl, "also time the Verilated Verilog twin (hdl/) on the same frame (built on first use)");
   return stereo::runTool("stereo_bench", app, argc, argv, [&] { return run(o); });
 }
