@@ -27,50 +27,55 @@ void FrameController::trace(sc_core::sc_trace_file* tf) const {
 
 Resources FrameController::estimate() const {
   using stereo::PipelineConfig;
+  using namespace cost;
+  const int field_bits = 16;  // cfg_width / cfg_height as the port carries them
   const int width_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(config_.max_width));
-  const int height_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(stereo::Limits::kMaxHeight));
+  const int row_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(stereo::Limits::kMaxHeight - 1));
+  const int height_bits = row_bits + 1;  // up to kMaxHeight
   const int x_bits = config_.columnBits();
-  const int y_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(stereo::Limits::kMaxHeight - 1));
-  // The output lag r W + r, also the flush count: computed once per frame on an embedded multiplier.
-  const int lag_bits =
-      PipelineConfig::bitsFor(static_cast<std::uint32_t>(radius_) * (config_.max_width + 1u));
-  // Pixel index k = y W + x, kept as a counter beside x and y, compared with the lag.
-  const int pixel_bits = PipelineConfig::bitsFor(
-      static_cast<std::uint32_t>(config_.max_width) * static_cast<std::uint32_t>(stereo::Limits::kMaxHeight) - 1u);
-  const int group_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(sweeps_));
+  const int lag_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(radius_) * (config_.max_width + 1u));
+  const int group_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(sweeps_));  // counts 0 .. D / P
   const int credit_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(output_fifo_depth_));
-  const int left_beat = 8 + 2 + width_bits + height_bits;  // pixel, sop, eop, the frame size
+  const int left_beat = 8 + 2 + 2 * field_bits;  // pixel, sop, eop, the frame size fields
   const int right_beat = 8 + 2;
-  const int slot_bits = 16 + x_bits + cost::slotControlBits(config_);
+  const int slot_bits = 16 + x_bits + slotControlBits(config_);
+  int radius_terms = 0;  // set bits of r: the adders of the constant product r W
+  for (int v = radius_; v > 0; v >>= 1) radius_terms += v & 1;
 
   Resources r;
-  // Input FIFOs: two entries each, head and count, the head read through a 2:1 mux (the two pixels straight
-  // into the swept pixel's register).
-  r += cost::registerBits(kInputFifoDepth * (left_beat + right_beat));
-  r += cost::counter(1) * 2 + cost::counter(2) * 2;
-  r += cost::mux(kInputFifoDepth, 16, true) + cost::mux(kInputFifoDepth, left_beat + right_beat - 16, false);
-  // Frame registers and position counters; the last pixel of the frame.
-  r += cost::registerBits(width_bits + height_bits);
-  r += cost::counter(x_bits) + cost::counter(y_bits) + cost::counter(pixel_bits);
-  r += cost::equality(x_bits, false) + cost::equality(y_bits, false);
-  // Frame-size checks at startofpacket: W against D + w and max_width, H against w and the row counter.
-  r += cost::comparator(width_bits) * 2 + cost::comparator(height_bits) * 2;
-  // Output tag: emit (k >= lag), startofpacket (k == lag), validity (y >= 2r, x >= D - 1 + 2r).
-  r += cost::multiplier() + cost::adder(lag_bits, true);
-  r += cost::comparator(pixel_bits) + cost::equality(pixel_bits, false);
-  r += cost::comparator(y_bits) + cost::comparator(x_bits);
-  // The pixel being swept (column, tag, end of frame; its pixels above), its group counter, the flush counter.
-  r += cost::registerBits(x_bits + 3 + 1);
-  r += cost::counter(group_bits) + cost::equality(group_bits, true);
-  r += cost::counter(lag_bits) + cost::equality(lag_bits, true) * 2;
-  // Credits: an up/down counter of output pixels in flight and its limit.
-  r += cost::counter(credit_bits) + cost::comparator(credit_bits);
-  // The slot register, loaded from the swept pixel or cleared: one LUT per bit.
-  r += cost::mux(2, slot_bits, true);
-  // Ready, state, sticky error and its code.
-  r += cost::registerBits(2 + 1 + 1 + 3);
-  // Next-state, issue and handshake decisions: an allowance of 24 LUTs (a guess, not derived).
-  r += cost::glue(24);
+  // Input FIFOs: two write-enabled entries each, the head read through a 2:1 mux; per FIFO the count
+  // (- taken + pushed: two 2-bit adders into its register), the head pointer and the ready register.
+  r += registerBits(kInputFifoDepth * (left_beat + right_beat));
+  r += mux(kInputFifoDepth, left_beat + right_beat, false);
+  r += (adder(2, false) + adder(2, true) + counter(1) + registerBits(1)) * 2;
+  // Frame-size check at startofpacket: width and height each against a lower and an upper bound.
+  r += comparator(field_bits) * 4;
+  // Frame size registers, loaded from the head at startofpacket through a 2:1 mux with the running frame's.
+  r += mux(2, width_bits + height_bits, true);
+  // Position: the admitted pixel's column and row (0 outside a frame), + 1 into the counters.
+  r += glue(x_bits + row_bits) + adder(x_bits, true) + adder(row_bits, true);
+  // End of row and of frame: W - 1 and H - 1 compared with the position.
+  r += adder(width_bits, false) + equality(width_bits, false);
+  r += adder(height_bits, false) + equality(height_bits, false);
+  // The admitted pixel's output tag, against constants: emit (y > r, or y = r and x >= r), startofpacket
+  // (y = r, x = r), validity (y >= 2r and x >= D - 1 + 2r).
+  r += comparator(row_bits) * 2 + comparator(x_bits) * 2 + equality(row_bits, true) + equality(x_bits, true);
+  // The pixel being swept: its two pixels, column and tag, loaded with the pair; its group counter, compared
+  // with the first and the last group.
+  r += registerBits(16 + x_bits + 4);
+  r += counter(group_bits) + equality(group_bits, true) * 2;
+  // Flush counter: loaded with the lag r W + r (a constant product: one adder per set bit of r, the last one
+  // adding r) or decremented per flushed pixel; zero and one detected.
+  r += adder(lag_bits, false) * radius_terms + counter(lag_bits) + mux(2, lag_bits, false);
+  r += equality(lag_bits, true) * 2;
+  // Credits: in flight - returned + emitted into the register, compared with the output FIFO's depth.
+  r += adder(credit_bits, false) + adder(credit_bits, true) + comparator(credit_bits);
+  // The slot register, loaded from the swept or the admitted pixel, or cleared: one LUT per bit.
+  r += mux(2, slot_bits, true);
+  // Run state, sticky error and its code.
+  r += registerBits(1 + 1 + 3);
+  // Issue, emit, error priority and handshake decisions: an allowance of 24 LUTs (a guess, not derived).
+  r += glue(24);
   return r;
 }
 

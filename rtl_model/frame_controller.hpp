@@ -17,8 +17,9 @@
 //
 // Ports: left_*/right_* (Avalon-ST in), cfg_width/cfg_height (sampled with the left startofpacket beat),
 // slot (to the datapath), credit_return (from DisparityOutput), status_error, status_code.
-// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs of 10 + 28 bits (pixel, sop,
-// eop, 14-bit frame size fields on the left), 13-bit column and row counters, the flush counter, a credit counter, the sweep counter, a few comparators.
+// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs of 10 + 42 bits (pixel, sop,
+// eop, the 16-bit frame size fields on the left), column and row counters, the flush counter (loaded with r W + r,
+// a constant product: no multiplier), a credit counter, the sweep counter, the frame-size and tag comparators.
 #pragma once
 
 #include <array>

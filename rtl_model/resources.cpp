@@ -56,7 +56,7 @@ Resources adder(int n, bool registered) { return lutsWithRegisters(n, registered
 
 Resources counter(int n) { return lutsWithRegisters(n, n); }
 
-Resources comparator(int n) { return lutsWithRegisters(n, 0); }
+Resources comparator(int n, bool registered) { return lutsWithRegisters(n + 1LL, registered ? 1 : 0); }
 
 long long lutTree(long long k) { return k <= 1 ? 0 : ceilDiv(k - 1, 3); }
 

@@ -63,9 +63,11 @@ Resources glue(long long luts);
 Resources adder(int n, bool registered);
 // A counter (increment, decrement or both, with enable and load): n LEs and n registers in arithmetic mode.
 Resources counter(int n);
-// a < b (or <=, >=) for n-bit operands: a subtraction whose borrow out is the answer, n LEs on the carry chain.
-// Against a constant Quartus often does better; n LEs is the upper estimate.
-Resources comparator(int n);
+// a < b (or <=, >=) for n-bit operands: both extended by a bit and subtracted (a + ~b for the non-strict forms),
+// the sign of the difference is the answer: n LEs on the carry chain plus the LE that takes the borrow off it.
+// Registered: the answer's register sits in that last LE. Against a constant Quartus often does better; n + 1
+// LEs is the upper estimate.
+Resources comparator(int n, bool registered = false);
 // a == b for two n-bit values: ceil(n / 2) LUTs compare two bit pairs each, then an AND tree.
 // Against a constant one LUT checks 4 bits.
 Resources equality(int n, bool against_constant);

@@ -19,7 +19,10 @@ void SadUnit::clear() {
 }
 
 long long SadUnit::registerBits(const stereo::PipelineConfig& config) const {
-  return config.columnCostBits() + static_cast<long long>(config.sweeps()) * (config.sad.window + 1) * config.costBits();
+  // The column-cost register and, per group, the window sum (costBits) and the w column costs it has summed
+  // (columnCostBits each).
+  const long long per_group = config.costBits() + static_cast<long long>(config.sad.window) * config.columnCostBits();
+  return config.columnCostBits() + config.sweeps() * per_group;
 }
 
 Resources SadUnit::estimate() const {

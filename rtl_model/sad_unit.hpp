@@ -10,7 +10,7 @@
 // on the FPGA, a ring with a shared address counter here).
 // Latency: 2 cycles (column cost register, then window sum register), driven by SadArray's process.
 // Cost: w 8-bit absolute differences, a w-input adder tree (columnCostBits wide), one add and one subtract of
-// costBits; (D / P) x (w + 1) x costBits bits of storage.
+// costBits; (D / P) x (costBits + w x columnCostBits) bits of storage.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,7 @@
 #include "wta_tree.hpp"
 
+#include <algorithm>
+
 namespace rtl {
 
 Candidate wtaReduce(const Candidate* c, int n) {
@@ -39,25 +41,29 @@ int WtaTree::comparatorNodes() const {
 
 Resources WtaTree::estimate() const {
   const int cost_bits = config_.costBits();
-  const int node_bits = cost_bits + config_.disparityBits();  // a candidate: its cost and its disparity
+  const int index_bits = config_.wtaLevels();  // a candidate's index within the group
   const int control_bits = cost::slotControlBits(config_);
-  const Resources node = cost::comparator(cost_bits) + cost::mux(2, node_bits, true);
   Resources r;
-  // Each level: floor(n / 2) comparator-and-mux nodes into their registers, an odd candidate's register, and
-  // the slot's control bits.
+  // A candidate of level l carries its cost and the l low bits of its index: the leaves' indices are constants,
+  // and each compare node adds one varying bit, its comparator's answer (registered in the comparator's last
+  // LE). So a node of level l is a comparator of costs plus a registered 2:1 mux of the cost and the l - 1
+  // varying index bits from below; an odd candidate passes through in registers; each level carries the slot's
+  // control bits.
+  int level = 0;
   for (std::size_t n = leaves_.size(); n > 1; n = (n + 1) / 2) {
-    r += node * static_cast<long long>(n / 2);
-    if (n % 2 != 0) r += cost::registerBits(node_bits);
+    ++level;
+    const int below = std::min(level - 1, index_bits);
+    r += (cost::comparator(cost_bits, true) + cost::mux(2, cost_bits + below, true)) * static_cast<long long>(n / 2);
+    if (n % 2 != 0) r += cost::registerBits(cost_bits + below);
     r += cost::registerBits(control_bits);
   }
-  // Running winner: with one group it just loads the root; with several a node folds the groups (its select
-  // also loads group 0: one more LUT), and the group's offset g P joins the root's in-group index: wires when
-  // P is a power of two, an adder otherwise.
-  r += cost::registerBits(control_bits);
-  if (config_.sweeps() == 1) {
-    r += cost::registerBits(node_bits);
-  } else {
-    r += node + cost::glue(1);
+  // Running winner: the cost and the disparity g P + index, loaded (clock enable) with the slot's control bits.
+  // With one group it just loads the root; with several a comparator decides, its enable also loads group 0
+  // (one LUT), and the group's offset g P joins the root's index: wires when P is a power of two, an adder
+  // otherwise.
+  r += cost::registerBits(control_bits + cost_bits + config_.disparityBits());
+  if (config_.sweeps() > 1) {
+    r += cost::comparator(cost_bits) + cost::glue(1);
     const bool power_of_two = (parallel_units_ & (parallel_units_ - 1)) == 0;
     if (!power_of_two) r += cost::adder(config_.disparityBits(), false);
   }

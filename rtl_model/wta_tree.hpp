@@ -8,8 +8,9 @@
 // (groups arrive in increasing disparity), so with P < D it keeps the winner across sweeps.
 //
 // Ports: costs (from SadArray), winner (best disparity so far for the slot's pixel, its cost, the slot).
-// Latency: ceil(log2 P) + 1 cycles. Cost per node: a costBits comparator and a (costBits + disparityBits) 2:1
-// mux plus its register; P - 1 nodes, plus the running-winner comparator and register.
+// Latency: ceil(log2 P) + 1 cycles. Cost per node of level l: a costBits comparator and a (costBits + l - 1)-bit
+// 2:1 mux plus its register (the index bits that vary at that level); P - 1 nodes, plus the running-winner
+// register (and its comparator when D / P > 1).
 #pragma once
 
 #include <cstdint>

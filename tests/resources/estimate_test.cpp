@@ -38,7 +38,11 @@ TEST(CostHelpers, MatchHandCounts) {
   EXPECT_EQ(adder(12, true).logic_elements, 12);  // the result register shares the adder's LEs
   EXPECT_EQ(adder(12, true).registers, 12);
   EXPECT_EQ(absoluteDifference(8).logic_elements, 17);  // 9-LE subtraction + 8-LE conditional negate
-  EXPECT_EQ(comparator(15).logic_elements, 15);
+  // 15-bit comparison: 16 LEs on the chain (operands extended by a bit), the sign is the answer; registered, the
+  // register sits in the last LE.
+  EXPECT_EQ(comparator(15).logic_elements, 16);
+  EXPECT_EQ(comparator(15, true).logic_elements, 16);
+  EXPECT_EQ(comparator(15, true).registers, 1);
   // Multiplexers, per bit: 2:1 one LUT, 4:1 two, 8:1 five, 16:1 ten, 19:1 twelve.
   EXPECT_EQ(mux(2, 1, false).luts, 1);
   EXPECT_EQ(mux(4, 1, false).luts, 2);
@@ -81,11 +85,12 @@ TEST(CostHelpers, ResourcesAddAndScale) {
 }
 
 // The SAD unit's formula written out independently of sad_unit.cpp: operand select, w absolute differences,
-// the adder tree, the two window-sum adders, and the state beyond the two registers packed into those adders.
+// the adder tree, the two window-sum adders, and the state beyond the two registers packed into those adders: per
+// group w column costs (columnCostBits each) and a window sum (costBits), one window sum being the packed one.
 long long unitFormula(const stereo::PipelineConfig& c) {
-  const int w = c.sad.window, g = c.sweeps(), cb = c.costBits();
+  const int w = c.sad.window, g = c.sweeps(), cb = c.costBits(), ccb = c.columnCostBits();
   const long long select = g > 1 ? 8LL * w * ((2LL * (g - 1) + 2) / 3) : 0;
-  const long long state = static_cast<long long>(g) * w * cb + static_cast<long long>(g - 1) * cb;
+  const long long state = static_cast<long long>(g) * w * ccb + static_cast<long long>(g - 1) * cb;
   return select + 17LL * w + rtl::cost::adderTree(w, 8, true).logic_elements + 2LL * cb + state;
 }
 
@@ -99,40 +104,46 @@ TEST(SadUnitEstimate, FollowsTheFormulaForEveryWindowAndGroupCount) {
       EXPECT_EQ(r.registers, unit.registerBits(c)) << "w " << w << " P " << p;
     }
   }
-  // w = 9, P = D (one group): 153 + 79 + 30 + 135 = 397 LEs. P = 16 (four groups): + a 4:1 select of 72 bits
-  // (144) and three more groups of state (450): 991.
+  // w = 9, P = D (one group): 153 + 79 + 30 + the 9 x 12-bit column-cost history (108) = 370 LEs (the netlist of
+  // hdl/sad_unit.v has the same 370). P = 16 (four groups): + a 4:1 select of 72 bits (144), three more groups of
+  // state (3 x (108 + 15) = 369): 883.
   const stereo::PipelineConfig one_group = testcfg::pipeline(9, 64, 64, 1024);
-  EXPECT_EQ(rtl::SadUnit(sc_core::sc_gen_unique_name("unit"), one_group, 0).estimate().logic_elements, 397);
+  EXPECT_EQ(rtl::SadUnit(sc_core::sc_gen_unique_name("unit"), one_group, 0).estimate().logic_elements, 370);
+  EXPECT_EQ(rtl::SadUnit(sc_core::sc_gen_unique_name("unit"), one_group, 0).estimate().registers, 12 + 15 + 108);
   const stereo::PipelineConfig four_groups = testcfg::pipeline(9, 64, 16, 1024);
-  EXPECT_EQ(rtl::SadUnit(sc_core::sc_gen_unique_name("unit"), four_groups, 0).estimate().logic_elements, 991);
+  EXPECT_EQ(rtl::SadUnit(sc_core::sc_gen_unique_name("unit"), four_groups, 0).estimate().logic_elements, 883);
 }
 
 // w = 9, D = 64, P = 64, 1024-pixel lines, block by block (the derivations follow the code's comments).
 TEST(TopEstimate, ReferenceConfigurationByHand) {
   const rtl::ResourceEstimate e = estimateOf(testcfg::pipeline(9, 64, 64, 1024));
-  // FrameController: FIFOs 90 + pointers 6 + head muxes 16 + 29, frame size 25, counters 10 + 13 + 23,
-  // last-pixel equalities 7 + 9, size checks 2 x 11 + 2 x 14, lag adder 13, emit/sop 23 + 16, validity 13 + 10,
-  // swept pixel 14, group counter 1 + 1, flush counter 13 + 2 x 5, credits 5 + 5, slot 33, status 7, glue 24.
-  EXPECT_EQ(block(e, "controller").resources.logic_elements, 466);
-  EXPECT_EQ(block(e, "controller").resources.multipliers, 1);
+  // FrameController (11-bit width, 14-bit height, 10-bit column, 13-bit row and lag, 5-bit credits): FIFOs
+  // 2 x 52 + head mux 52 + counts 2 x 6, size checks 4 x 17, frame registers 25, position 23 + 10 + 13,
+  // end of row 11 + 8 and of frame 14 + 9, tag comparisons 2 x 14 + 2 x 11 + 5 + 4, swept pixel 30, group 1 + 2,
+  // flush 13 + 13 + 13 + 2 x 5, credits 5 + 5 + 6, slot 33, status 5, glue 24. The lag r W + r is a constant
+  // product: no multiplier.
+  EXPECT_EQ(block(e, "controller").resources.logic_elements,
+            104 + 52 + 12 + 68 + 25 + 46 + 19 + 23 + 59 + 30 + 3 + 49 + 16 + 33 + 5 + 24);
+  EXPECT_EQ(block(e, "controller").resources.multipliers, 0);
   // Line buffer: stage 1 = 7 control + 10 address + 8 pixel, stage 2 = 72 column + 7 control; 1024 x 64 bits.
   EXPECT_EQ(block(e, "left_lines").resources.logic_elements, 104);
   EXPECT_EQ(block(e, "left_lines").resources.memory_bits, 65536);
   EXPECT_EQ(block(e, "left_lines").resources.m4k_blocks, 16);
-  // SadArray: window registers 8 x 9 x 65 = 4,680, 64 units x 397, three 7-bit slot stages.
+  // SadArray: window registers 8 x 9 x 65 = 4,680, 64 units x 370, three 7-bit slot stages.
   EXPECT_EQ(block(e, "sad_array.window").resources.logic_elements, 4680);
   EXPECT_EQ(block(e, "sad_array.unit").instances, 64);
-  EXPECT_EQ(block(e, "sad_array.unit").resources.logic_elements, 64 * 397);
-  EXPECT_EQ(block(e, "sad_array").resources.logic_elements, 4680 + 64 * 397 + 21);
-  // WtaTree: 63 nodes x (15-bit comparator + 21-bit registered mux), 6 levels x 7 slot bits, the running
-  // winner's 21 + 7 register bits.
-  EXPECT_EQ(block(e, "wta").resources.logic_elements, 63 * 36 + 42 + 28);
+  EXPECT_EQ(block(e, "sad_array.unit").resources.logic_elements, 64 * 370);
+  EXPECT_EQ(block(e, "sad_array").resources.logic_elements, 4680 + 64 * 370 + 21);
+  // WtaTree: a node of level l = a 16-LE comparator (15-bit costs) + a registered mux of the cost and the l - 1
+  // index bits from below: 32 x 31 + 16 x 32 + 8 x 33 + 4 x 34 + 2 x 35 + 1 x 36; 6 levels x 7 slot bits; the
+  // running winner's 15 + 6 + 7 register bits.
+  EXPECT_EQ(block(e, "wta").resources.logic_elements, 992 + 512 + 264 + 136 + 70 + 36 + 42 + 28);
   // DisparityOutput: 19 x 9 entry bits, 19 write decodes of 3, a 19:1 read mux of 9 bits (108), valid, two
   // pointers (5 + 3 each), occupancy 5, full 3, credit and overflow 2.
   EXPECT_EQ(block(e, "output").resources.logic_elements, 171 + 57 + 108 + 1 + 16 + 5 + 3 + 2);
-  EXPECT_EQ(e.total.logic_elements, 466 + 2 * 104 + 30109 + 2338 + 363);
+  EXPECT_EQ(e.total.logic_elements, 568 + 2 * 104 + 28381 + 2080 + 363);
   EXPECT_EQ(e.total.m4k_blocks, 32);
-  EXPECT_EQ(e.total.multipliers, 1);
+  EXPECT_EQ(e.total.multipliers, 0);
   // The detail lines are not counted twice.
   rtl::Resources sum;
   for (const rtl::BlockResources& b : e.blocks)
@@ -196,7 +207,7 @@ TEST(TopEstimate, GrowsWithTheParallelUnits) {
     previous = e.total.logic_elements;
     EXPECT_EQ(block(e, "sad_array.unit").resources.logic_elements, p * unitFormula(c)) << "P " << p;
     EXPECT_EQ(block(e, "sad_array.unit").resources.registers,
-              p * 12LL + 64LL * (9 + 1) * 15) << "P " << p;
+              p * 12LL + 64LL * (15 + 9 * 12)) << "P " << p;
   }
 }
 
@@ -277,14 +288,15 @@ TEST(Cyclone2Fit, FlipsAtEachCapacity) {
 }
 
 TEST(Cyclone2Fit, ReferenceDesignFlipsWhereTheArithmeticSays) {
-  // w = 9, D = 64, P = 64, 1024-pixel lines: 33,484 LEs (ReferenceConfigurationByHand) > EP2C35's 33,216, so it
-  // needs an EP2C50; P = 32 halves the tree and the per-unit datapath and fits the EP2C35.
+  // w = 9, D = 64, P = 64, 1024-pixel lines: 31,600 LEs (ReferenceConfigurationByHand) > EP2C20's 18,752 and
+  // <= EP2C35's 33,216; P = 32 halves the tree and the per-unit datapath, still too much for the EP2C20.
   const rtl::Resources p64 = estimateOf(testcfg::pipeline(9, 64, 64, 1024)).total;
   const rtl::Resources p32 = estimateOf(testcfg::pipeline(9, 64, 32, 1024)).total;
-  EXPECT_FALSE(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C35")).fits);
-  EXPECT_TRUE(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C50")).fits);
+  EXPECT_FALSE(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C20")).fits);
+  EXPECT_TRUE(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C35")).fits);
+  EXPECT_FALSE(rtl::Cyclone2::fit(p32, rtl::Cyclone2::find("EP2C20")).fits);
   EXPECT_TRUE(rtl::Cyclone2::fit(p32, rtl::Cyclone2::find("EP2C35")).fits);
-  EXPECT_NEAR(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C70")).le_utilisation, 33484.0 / 68416.0, 1e-12);
+  EXPECT_NEAR(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C70")).le_utilisation, 31600.0 / 68416.0, 1e-12);
   // Memory flips on the M4K count: 4096-pixel lines take 2 x 64 blocks, 8192-pixel lines 2 x 128 > 250.
   EXPECT_TRUE(rtl::Cyclone2::fit(estimateOf(testcfg::pipeline(9, 16, 16, 4096)).total, rtl::Cyclone2::find("EP2C70")).fits);
   const rtl::Resources wide = estimateOf(testcfg::pipeline(9, 16, 16, 8192)).total;
