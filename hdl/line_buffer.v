@@ -4,7 +4,8 @@
 // At column x the RAM word holds rows y - w + 1 .. y - 1 (oldest in the low byte). The word read for the slot's
 // column and the arriving pixel form the column (oldest row in byte 0, current row in byte w - 1); the column
 // shifted by one row (oldest dropped) is written back to the same address, which the next line reads W cycles
-// later. The read (column x) and the write (column x - 1, one slot behind) never hit the same address.
+// later. The RAM reads the slot's column every cycle; the word is used only for a slot with a new pixel, whose
+// read (column x) and the write of the pixel before it (column x - 1) never hit the same address.
 //
 // Parameters: WINDOW (3 .. 31, odd), MAX_WIDTH (RAM depth), COLUMN_BITS = bitsFor(MAX_WIDTH - 1),
 // GROUP_BITS (width of the slot's group field).

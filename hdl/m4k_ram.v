@@ -3,7 +3,7 @@
 // read address registered inside the block and the word on q one clock edge later.
 //
 // Read-during-write of the same address returns the old word (Quartus' default for this template); the line
-// buffer never reads the address it writes in the same edge.
+// buffer never uses a word read from the address it writes in the same edge.
 // No reset: block RAM contents cannot be cleared by a reset; nothing downstream depends on them before they are
 // written (docs/architecture.md).
 //
