@@ -12,21 +12,27 @@ DisparityOutput::DisparityOutput(sc_core::sc_module_name name, int fifo_depth)
 
 Resources DisparityOutput::estimate(int disparity_bits) const {
   using stereo::PipelineConfig;
+  using namespace cost;
   const int depth = fifoDepth();
   const int entry_bits = disparity_bits + 3;  // data, invalid, startofpacket, endofpacket
   const int pointer_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(depth - 1));
+  const int count_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(depth));
   Resources r;
-  // Entries with a write enable each (the tail pointer decoded), read through a depth:1 mux into the port
-  // registers; valid beside them.
-  r += cost::registerBits(static_cast<long long>(depth) * entry_bits);
-  r += cost::equality(pointer_bits, true) * depth;
-  r += cost::mux(depth, entry_bits, true) + cost::registerBits(1);
-  // Head and tail pointers (counters wrapping at depth), the occupancy (up/down) and its full flag.
-  r += (cost::counter(pointer_bits) + cost::equality(pointer_bits, true)) * 2;
-  r += cost::counter(PipelineConfig::bitsFor(static_cast<std::uint32_t>(depth)));
-  r += cost::equality(PipelineConfig::bitsFor(static_cast<std::uint32_t>(depth)), true);
-  // credit_return and the sticky overflow.
-  r += cost::registerBits(2);
+  // The pushed pixel (its disparity forced to 0 when invalid), written into the entry the tail points at: each
+  // entry's write enable decodes the tail and the push.
+  r += glue(disparity_bits + 1);
+  r += registerBits(static_cast<long long>(depth) * entry_bits);
+  r += equality(pointer_bits + 1, true) * depth;
+  // The port register loads the entry at the next head, or the pushed pixel straight when the FIFO runs empty: a
+  // (depth + 1):1 mux.
+  r += mux(depth + 1, entry_bits, true);
+  // The next head (+ 1, wrapping at depth, when the sink takes a beat), the tail (a wrapping counter), the
+  // occupancy (- taken + pushed) and its empty and full flags.
+  r += adder(pointer_bits, false) + equality(pointer_bits, true) + mux(2, pointer_bits, true);
+  r += counter(pointer_bits) + equality(pointer_bits, true);
+  r += adder(count_bits, false) + adder(count_bits, true) + equality(count_bits, true) * 3;
+  // valid, credit_return and the sticky overflow.
+  r += registerBits(3);
   return r;
 }
 

@@ -1,7 +1,9 @@
 #include "report.hpp"
 
 #include <algorithm>
+#include <fstream>
 
+#include "stereo/errors.hpp"
 #include "timing.hpp"
 
 namespace tb {
@@ -125,6 +127,32 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                       sim.wall_seconds > 0 ? static_cast<double>(sim.simulated_cycles) / sim.wall_seconds : 0.0}};
   if (sim.hdl_widths) j["simulation"]["hdl_build_seconds"] = sim.hdl_build_seconds;
   return j;
+}
+
+nlohmann::json synthesisSummary(const std::string& synth_json, const stereo::PipelineConfig& config) {
+  std::ifstream in(synth_json);
+  if (!in) throw stereo::InputError("cannot read synthesis report '" + synth_json + "'");
+  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+  if (s.is_discarded() || !s.is_object() || s.value("tool", std::string()) != "stereo_synth" ||
+      !s.contains("config") || !s.contains("total") || !s.contains("estimate"))
+    throw stereo::InputError("'" + synth_json + "' is not a synth.json of stereo_synth");
+  const nlohmann::json& c = s["config"];
+  const auto field = [&](const char* key) { return c.contains(key) && c[key].is_number_integer() ? c[key].get<int>() : -1; };
+  if (config.openCvMode() || field("window") != config.sad.window || field("disparities") != config.sad.disparities ||
+      field("parallel_units") != config.parallel_units || field("max_width") != config.max_width)
+    throw stereo::ConfigError("synthesis report '" + synth_json + "' is of w " + std::to_string(field("window")) +
+                              ", D " + std::to_string(field("disparities")) + ", P " +
+                              std::to_string(field("parallel_units")) + ", max width " +
+                              std::to_string(field("max_width")) + " (SAD mode), not of this run's configuration");
+  nlohmann::json out{{"file", synth_json}, {"device", s["device"]["name"]}};
+  for (const char* key : {"logic_elements", "logic_elements_packed", "lut_les", "arith_les", "flip_flops",
+                          "memory_bits", "m4k_blocks", "multipliers", "fmax_mhz"})
+    out[key] = s["total"][key];
+  out["estimate_logic_elements"] = s["estimate"]["logic_elements"];
+  out["ratio_to_estimate"] = s["estimate"]["ratio"]["logic_elements"];
+  out["le_utilisation"] = s["fit"]["synthesis"]["le_utilisation"];
+  out["fits"] = s["fit"]["synthesis"]["fits"];
+  return out;
 }
 
 }  // namespace tb

@@ -30,6 +30,11 @@ struct Accuracy {
 
 nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, const std::optional<Accuracy>& accuracy);
 
+// report.json's hardware.synthesis: the netlist figures of a stereo_synth synth.json, which must be of `config`
+// (SAD mode; window, disparities, parallel units and line width equal). Throws stereo::InputError when the file
+// is not a readable synth.json, stereo::ConfigError when it is of another configuration.
+nlohmann::json synthesisSummary(const std::string& synth_json, const stereo::PipelineConfig& config);
+
 // fps = clock / steady-state cycles per frame.
 double framesPerSecond(double clock_mhz, long long cycles_per_frame);
 

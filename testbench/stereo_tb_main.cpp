@@ -50,6 +50,7 @@ struct Options {
   stereo::ModeOptions matching;
   bool window_given = false;
   std::string model = "systemc";
+  std::string synthesis;  // a stereo_synth synth.json of this configuration
 };
 
 std::string defaultScene(const std::string& file) {
@@ -154,6 +155,7 @@ int run(const Options& o) {
   config.validate();
   if (model != tb::Model::kSystemC) tb::hdl::checkSupported(config, tb::hdl::defaultToolchain());
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
+  const nlohmann::json synthesis = o.synthesis.empty() ? nlohmann::json() : tb::synthesisSummary(o.synthesis, config);
 
   const cv::Mat1b left = stereo::loadGray(run.left);
   const cv::Mat1b right = stereo::loadGray(run.right);
@@ -253,6 +255,7 @@ int run(const Options& o) {
                                   {"m4k_utilisation", fit.m4k_utilisation},
                                   {"fits", fit.fits}};
   if (accuracy) report["simulation"]["opencv_bm_seconds"] = acc.opencv_bm_seconds;
+  if (!synthesis.is_null()) report["hardware"]["synthesis"] = synthesis;
 
   if (stage) {
     if (!pfm_tmp.empty()) {
@@ -308,6 +311,8 @@ int sc_main(int argc, char* argv[]) {
       ->capture_default_str();
   app.add_option("--device", o.device, "Cyclone II part the resource estimate is checked against")
       ->capture_default_str();
+  app.add_option("--synthesis", o.synthesis,
+                 "synth.json of stereo_synth for this configuration: its netlist figures join the report");
   stereo::addModeOptions(app, o.matching);
   return stereo::runTool("stereo_tb", app, argc, argv, [&] {
     o.window_given = window->count() > 0;

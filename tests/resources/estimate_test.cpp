@@ -138,10 +138,11 @@ TEST(TopEstimate, ReferenceConfigurationByHand) {
   // index bits from below: 32 x 31 + 16 x 32 + 8 x 33 + 4 x 34 + 2 x 35 + 1 x 36; 6 levels x 7 slot bits; the
   // running winner's 15 + 6 + 7 register bits.
   EXPECT_EQ(block(e, "wta").resources.logic_elements, 992 + 512 + 264 + 136 + 70 + 36 + 42 + 28);
-  // DisparityOutput: 19 x 9 entry bits, 19 write decodes of 3, a 19:1 read mux of 9 bits (108), valid, two
-  // pointers (5 + 3 each), occupancy 5, full 3, credit and overflow 2.
-  EXPECT_EQ(block(e, "output").resources.logic_elements, 171 + 57 + 108 + 1 + 16 + 5 + 3 + 2);
-  EXPECT_EQ(e.total.logic_elements, 568 + 2 * 104 + 28381 + 2080 + 363);
+  // DisparityOutput (19 entries of 9 bits, 5-bit pointers and occupancy): pushed-data gating 7, entries 171, 19
+  // write decodes of 6 bits (3 LUTs each), a 20:1 port mux of 9 bits (13 LUTs a bit), next head 5 + 3 + 5, tail
+  // 5 + 3, occupancy 5 + 5 and three flags of 3, valid / credit / overflow 3.
+  EXPECT_EQ(block(e, "output").resources.logic_elements, 7 + 171 + 57 + 117 + 13 + 8 + 10 + 9 + 3);
+  EXPECT_EQ(e.total.logic_elements, 568 + 2 * 104 + 28381 + 2080 + 395);
   EXPECT_EQ(e.total.m4k_blocks, 32);
   EXPECT_EQ(e.total.multipliers, 0);
   // The detail lines are not counted twice.
@@ -288,7 +289,7 @@ TEST(Cyclone2Fit, FlipsAtEachCapacity) {
 }
 
 TEST(Cyclone2Fit, ReferenceDesignFlipsWhereTheArithmeticSays) {
-  // w = 9, D = 64, P = 64, 1024-pixel lines: 31,600 LEs (ReferenceConfigurationByHand) > EP2C20's 18,752 and
+  // w = 9, D = 64, P = 64, 1024-pixel lines: 31,632 LEs (ReferenceConfigurationByHand) > EP2C20's 18,752 and
   // <= EP2C35's 33,216; P = 32 halves the tree and the per-unit datapath, still too much for the EP2C20.
   const rtl::Resources p64 = estimateOf(testcfg::pipeline(9, 64, 64, 1024)).total;
   const rtl::Resources p32 = estimateOf(testcfg::pipeline(9, 64, 32, 1024)).total;
@@ -296,7 +297,7 @@ TEST(Cyclone2Fit, ReferenceDesignFlipsWhereTheArithmeticSays) {
   EXPECT_TRUE(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C35")).fits);
   EXPECT_FALSE(rtl::Cyclone2::fit(p32, rtl::Cyclone2::find("EP2C20")).fits);
   EXPECT_TRUE(rtl::Cyclone2::fit(p32, rtl::Cyclone2::find("EP2C35")).fits);
-  EXPECT_NEAR(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C70")).le_utilisation, 31600.0 / 68416.0, 1e-12);
+  EXPECT_NEAR(rtl::Cyclone2::fit(p64, rtl::Cyclone2::find("EP2C70")).le_utilisation, 31632.0 / 68416.0, 1e-12);
   // Memory flips on the M4K count: 4096-pixel lines take 2 x 64 blocks, 8192-pixel lines 2 x 128 > 250.
   EXPECT_TRUE(rtl::Cyclone2::fit(estimateOf(testcfg::pipeline(9, 16, 16, 4096)).total, rtl::Cyclone2::find("EP2C70")).fits);
   const rtl::Resources wide = estimateOf(testcfg::pipeline(9, 16, 16, 8192)).total;

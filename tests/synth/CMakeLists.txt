@@ -6,9 +6,9 @@ stereo_add_gtest(test_synth_netlist
   LABELS unit
   TIMEOUT 60)
 stereo_add_gtest(test_synth_flow
-  SOURCES synth_flow_test.cpp
+  SOURCES synth_flow_test.cpp stereo_synth_test.cpp
   LIBS stereo_synth_lib GTest::gtest_main
   LABELS hdl
   TIMEOUT 120)
 target_compile_definitions(test_synth_flow PRIVATE STEREO_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(test_synth_flow stereo_synth)
+add_dependencies(test_synth_flow stereo_synth stereo_tb)

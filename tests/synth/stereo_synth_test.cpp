@@ -1,0 +1,218 @@
+// stereo_synth on the Verilog twin: bad input, a missing Yosys, and a small configuration whose netlist checks
+// the resource estimator's tolerance and whose flip-flop count an independent Yosys run confirms.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "../support/tool_run.hpp"
+#include "synth_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path stereoSynth() { return tooltest::toolPath("stereo_synth"); }
+
+bool noFilesIn(const fs::path& dir) { return !fs::exists(dir) || fs::is_empty(dir); }
+
+TEST(StereoSynthCli, BadConfigurationExitsTwoWithOneLineAndNoFiles) {
+  synthtest::Scratch scratch;
+  const fs::path out = scratch.path() / "out";
+  // P must divide D.
+  const tooltest::ToolRun r = tooltest::runTool(
+      stereoSynth(), {"--window", "5", "--disparities", "16", "--parallel-units", "3", "--out-dir", out.string()},
+      scratch.path());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(tooltest::countLines(r.err.substr(r.err.find("stereo_synth:"))), 1) << r.err;
+  EXPECT_TRUE(noFilesIn(out));
+}
+
+TEST(StereoSynthCli, UnknownDeviceExitsTwo) {
+  synthtest::Scratch scratch;
+  const tooltest::ToolRun r = tooltest::runTool(
+      stereoSynth(), {"--device", "EP2C99", "--out-dir", (scratch.path() / "out").string()}, scratch.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("EP2C99"), std::string::npos) << r.err;
+}
+
+TEST(StereoSynthCli, MissingYosysExitsTwoSayingSo) {
+  synthtest::Scratch scratch;
+  const fs::path out = scratch.path() / "out";
+  const tooltest::ToolRun r = tooltest::runTool(
+      stereoSynth(), {"--yosys", (scratch.path() / "no-yosys").string(), "--out-dir", out.string()},
+      scratch.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("yosys not found"), std::string::npos) << r.err;
+  EXPECT_TRUE(noFilesIn(out));
+}
+
+// The independent count: Yosys' generic front end only (no techmaps, no LUT mapping), flip-flop bits read off
+// the word-level register cells, plus the memories that cannot be M4K (asynchronous read, or under 16 words).
+long long independentFlipFlops(const std::string& yosys, const fs::path& dir, const std::vector<std::string>& sources,
+                               const std::vector<std::pair<std::string, long long>>& params) {
+  std::string script;
+  for (const std::string& f : sources)
+    script += "read_verilog -sv -I" + (synthtest::sourceDir() / "hdl").string() + " " + f + "\n";
+  script += "hierarchy -top stereo_top";
+  for (const auto& [name, value] : params) script += " -chparam " + name + " " + std::to_string(value);
+  script += "\nproc\nopt -full\nmemory -nomap\nopt -full\nwrite_json plain.json\n";
+  synthtest::runScript(yosys, dir, script);
+  const json n = synthtest::readJson(dir / "plain.json");
+  static const std::set<std::string> kRegisters{"$dff",  "$dffe",  "$sdff",   "$sdffe",  "$sdffce",
+                                                "$adff", "$adffe", "$aldff",  "$aldffe", "$dffsr",
+                                                "$dffsre", "$ff",  "$dlatch", "$adlatch"};
+  const auto number = [](const json& v) {
+    if (v.is_number()) return v.get<long long>();
+    long long x = 0;
+    for (char c : v.get<std::string>()) x = 2 * x + (c - '0');
+    return x;
+  };
+  // Per module, then weighted by how often it is instantiated under stereo_top.
+  std::map<std::string, long long> own;
+  std::map<std::string, std::map<std::string, long long>> children;
+  for (auto m = n["modules"].begin(); m != n["modules"].end(); ++m) {
+    for (auto c = m.value()["cells"].begin(); c != m.value()["cells"].end(); ++c) {
+      const std::string type = c.value()["type"];
+      const json& p = c.value()["parameters"];
+      if (kRegisters.count(type) != 0) {
+        own[m.key()] += number(p["WIDTH"]);
+      } else if (type == "$mem_v2") {
+        if (number(p["RD_CLK_ENABLE"]) == 0 || number(p["SIZE"]) < 16) own[m.key()] += number(p["SIZE"]) * number(p["WIDTH"]);
+      } else if (n["modules"].contains(type)) {
+        ++children[m.key()][type];
+      }
+    }
+  }
+  const std::function<long long(const std::string&)> total = [&](const std::string& m) {
+    long long sum = own[m];
+    for (const auto& [child, count] : children[m]) sum += count * total(child);
+    return sum;
+  };
+  return total("stereo_top");
+}
+
+std::vector<std::string> hdlSources() {
+  std::vector<std::string> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(synthtest::sourceDir() / "hdl"))
+    if (e.path().extension() == ".v") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Tolerances the estimator is calibrated to (docs/architecture.md): each block within 10 %, the total within 5 %.
+constexpr double kBlockTolerance = 0.10;
+constexpr double kTotalTolerance = 0.05;
+
+// One stereo_synth run of a small configuration, shared by the tests below: w 5, D 16, P 4 (four groups: the
+// time-multiplexed form), lines up to 320 pixels (the default scene's width, so stereo_tb can run it too).
+class SmallSynthesis : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    yosys_ = new std::string(synthtest::yosysOrEmpty());
+    if (yosys_->empty()) return;
+    scratch_ = new synthtest::Scratch;
+    const fs::path out = scratch_->path() / "out";
+    const tooltest::ToolRun r =
+        tooltest::runTool(stereoSynth(), {"--window", "5", "--disparities", "16", "--parallel-units", "4",
+                                          "--max-width", "320", "--out-dir", out.string()},
+                          scratch_->path());
+    status_ = r.status;
+    error_ = new std::string(r.err);
+    report_ = new json(synthtest::readJson(out / "synth.json"));
+  }
+  static void TearDownTestSuite() {
+    delete report_;
+    delete error_;
+    delete scratch_;
+    delete yosys_;
+  }
+  void SetUp() override {
+    if (yosys_->empty()) GTEST_SKIP() << "yosys not installed (tools/setup.sh)";
+    ASSERT_EQ(status_, 0) << *error_;
+    ASSERT_TRUE(report_->is_object());
+  }
+  static fs::path out() { return scratch_->path() / "out"; }
+  static const std::vector<std::pair<std::string, long long>>& parameters() {
+    static const std::vector<std::pair<std::string, long long>> kParams{
+        {"WINDOW", 5}, {"DISPARITIES", 16}, {"PARALLEL_UNITS", 4}, {"MAX_WIDTH", 320}};
+    return kParams;
+  }
+
+  static std::string* yosys_;
+  static synthtest::Scratch* scratch_;
+  static int status_;
+  static std::string* error_;
+  static json* report_;
+};
+std::string* SmallSynthesis::yosys_ = nullptr;
+synthtest::Scratch* SmallSynthesis::scratch_ = nullptr;
+int SmallSynthesis::status_ = -1;
+std::string* SmallSynthesis::error_ = nullptr;
+json* SmallSynthesis::report_ = nullptr;
+
+TEST_F(SmallSynthesis, WritesItsFilesAndConsistentTotals) {
+  for (const char* f : {"synth.json", "synth.md", "yosys.log", "netlist.json", "synth.ys", "yosys_stat.txt"})
+    EXPECT_TRUE(fs::is_regular_file(out() / f)) << f;
+  const json& s = *report_;
+  EXPECT_EQ(s["config"]["window"], 5);
+  EXPECT_EQ(s["config"]["parallel_units"], 4);
+  EXPECT_TRUE(s["unmapped_cells"].empty());
+  const json& t = s["total"];
+  EXPECT_GE(t["logic_elements"].get<long long>(), t["logic_elements_packed"].get<long long>());
+  EXPECT_EQ(t["logic_elements_packed"].get<long long>(),
+            std::max(t["lut_les"].get<long long>() + t["arith_les"].get<long long>(), t["flip_flops"].get<long long>()));
+  // Two line buffers of 320 x (w - 1) x 8 = 10,240 bits, each in 3 M4K blocks of 128 x 32.
+  EXPECT_EQ(t["memory_bits"].get<long long>(), 2 * 320 * 4 * 8);
+  EXPECT_EQ(t["m4k_blocks"].get<long long>(), 2 * 3);
+  EXPECT_GT(t["fmax_mhz"].get<double>(), 0.0);
+}
+
+TEST_F(SmallSynthesis, FlipFlopsAgreeWithAnIndependentYosysRun) {
+  // Confirmed by a plain Yosys run that shares no pass after the front end.
+  EXPECT_EQ((*report_)["total"]["flip_flops"].get<long long>(),
+            independentFlipFlops(*yosys_, scratch_->path(), hdlSources(), parameters()));
+}
+
+TEST_F(SmallSynthesis, EstimatorIsWithinItsTolerance) {
+  const json& s = *report_;
+  for (auto m = s["modules"].begin(); m != s["modules"].end(); ++m) {
+    if (m.value()["estimate"].is_null() || m.key() == "stereo_top") continue;
+    const double ratio = m.value()["ratio"]["logic_elements"];
+    EXPECT_NEAR(ratio, 1.0, kBlockTolerance) << m.key() << ": synthesis " << m.value()["logic_elements"]
+                                             << " LEs, estimate " << m.value()["estimate"]["logic_elements"];
+  }
+  const double total_ratio = s["estimate"]["ratio"]["logic_elements"];
+  EXPECT_NEAR(total_ratio, 1.0, kTotalTolerance) << "synthesis " << s["total"]["logic_elements"] << " LEs, estimate "
+                                                 << s["estimate"]["logic_elements"];
+}
+
+TEST_F(SmallSynthesis, StereoTbReportsItForItsConfigurationOnly) {
+  const fs::path report = scratch_->path() / "report.json";
+  const std::vector<std::string> config{"--window", "5", "--disparities", "16", "--parallel-units", "4",
+                                        "--frames", "1", "--quiet", "--synthesis", (out() / "synth.json").string()};
+  std::vector<std::string> args = config;
+  args.insert(args.end(), {"--max-width", "320", "--report", report.string()});
+  const tooltest::ToolRun ok = tooltest::runTool(tooltest::toolPath("stereo_tb"), args, scratch_->path());
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  const json r = synthtest::readJson(report);
+  ASSERT_TRUE(r["hardware"].contains("synthesis"));
+  EXPECT_EQ(r["hardware"]["synthesis"]["flip_flops"], (*report_)["total"]["flip_flops"]);
+  EXPECT_EQ(r["hardware"]["synthesis"]["logic_elements"], (*report_)["total"]["logic_elements"]);
+  // Another line width is another design: exit 2, one line, no report.
+  const fs::path other = scratch_->path() / "other.json";
+  args = config;
+  args.insert(args.end(), {"--max-width", "640", "--report", other.string()});
+  const tooltest::ToolRun bad = tooltest::runTool(tooltest::toolPath("stereo_tb"), args, scratch_->path());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("not of this run's configuration"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(other));
+}
+
+}  // namespace
