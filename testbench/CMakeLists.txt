@@ -3,13 +3,14 @@ add_library(stereo_tb_lib STATIC
   pixel_source.cpp
   disparity_sink.cpp
   scoreboard.cpp
+  fault_injector.cpp
   testbench.cpp
   report.cpp
   hdl_model.cpp
   hdl_cosim.cpp)
 target_include_directories(stereo_tb_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stereo_tb_lib PUBLIC stereo_rtl stereo_golden_lib stereo_eval nlohmann_json::nlohmann_json
-  ${CMAKE_DL_LIBS})
+target_link_libraries(stereo_tb_lib PUBLIC stereo_rtl stereo_golden_lib stereo_eval stereo_cli
+  nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # Co-simulation with the Verilog twin (hdl/): each configuration's Verilated stereo_top is built on first use into
 # a plugin under hdl-cache/ (hdl_model.cpp). Without verilator the build still works; --model hdl then says why not.

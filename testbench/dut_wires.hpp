@@ -34,7 +34,13 @@ struct DutWires {
         disp_eop((prefix + "disp_eop").c_str()),
         status_error((prefix + "status_error").c_str()),
         status_code((prefix + "status_code").c_str()),
-        no_flag((prefix + "no_flag").c_str()) {}
+        no_flag((prefix + "no_flag").c_str()),
+        dut_disp_data((prefix + "dut_disp_data").c_str()),
+        dut_disp_invalid((prefix + "dut_disp_invalid").c_str()),
+        dut_disp_valid((prefix + "dut_disp_valid").c_str()),
+        dut_disp_ready((prefix + "dut_disp_ready").c_str()),
+        dut_disp_sop((prefix + "dut_disp_sop").c_str()),
+        dut_disp_eop((prefix + "dut_disp_eop").c_str()) {}
 
   sc_core::sc_signal<bool> reset;
   sc_core::sc_signal<std::uint8_t> left_data, right_data;
@@ -47,6 +53,9 @@ struct DutWires {
   sc_core::sc_signal<bool> status_error;
   sc_core::sc_signal<std::uint8_t> status_code;
   sc_core::sc_signal<bool> no_flag;
+  // Between the DUT and the testbench's FaultInjector, when a test asks for one (SimOptions::output_fault).
+  sc_core::sc_signal<std::uint16_t> dut_disp_data;
+  sc_core::sc_signal<bool> dut_disp_invalid, dut_disp_valid, dut_disp_ready, dut_disp_sop, dut_disp_eop;
 };
 
 // Binds a DUT with rtl::StereoTop's ports: inputs (and disp_ready) from `in`, outputs to `out`.

@@ -89,9 +89,8 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
               hw["steady_state_cycles_per_frame"].get<long long>());
   std::printf("  frame rate   : %.1f fps at %.1f MHz (target %.1f fps: %s)\n", hw["fps"].get<double>(), o.clock_mhz,
               o.target_fps, hw["meets_target"].get<bool>() ? "met" : "NOT met");
-  std::printf("  memory       : %lld line-buffer bits in %d M4K blocks, %lld register bits\n",
-              hw["line_buffer_bits"].get<long long>(), hw["m4k_blocks"].get<int>(),
-              hw["register_bits"].get<long long>());
+  std::printf("  memory       : %lld line-buffer bits in %d M4K blocks\n", hw["line_buffer_bits"].get<long long>(),
+              hw["m4k_blocks"].get<int>());
   if (hw.contains("resources") && hw.contains("device")) {
     const auto& r = hw["resources"];
     const auto& d = hw["device"];
@@ -230,17 +229,15 @@ int run(const Options& o) {
     opencv_mismatches = stereo::DisparityMap::mismatches(out, opencv_run->map);
   }
   if (truth) {
-    acc.model = stereo::evaluate(out.toFloat(), out.valid, *truth);
+    acc.model = stereo::score(out, *truth).all;
     const golden::BmParams bm =
         config.openCvMode() ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(config.sad);
     const golden::BmResult bm_run = opencv_run ? *opencv_run : golden::runStereoBM(left, right, bm);
-    acc.opencv_bm = stereo::evaluate(bm_run.map.toFloat(), bm_run.map.valid, *truth);
+    acc.opencv_bm = stereo::score(bm_run.map, *truth).all;
     acc.opencv_bm_params = bm.describe();
     acc.opencv_bm_seconds = bm_run.seconds;
     accuracy = acc;
   }
-  if (sim.lockstep.first)
-    std::fprintf(stderr, "stereo_tb: lockstep divergence at %s\n", sim.lockstep.first->describe().c_str());
   nlohmann::json report = tb::buildReport(run, sim, accuracy);
   const bool passed = sim.passed() && opencv_mismatches == 0;
   if (config.openCvMode()) {
@@ -271,7 +268,10 @@ int run(const Options& o) {
       std::printf("  opencv       : %lld of %lld pixels differ from cv::StereoBM (%s)\n", opencv_mismatches,
                   static_cast<long long>(out.value.total()), bm_config.describe().c_str());
   }
-  return passed ? stereo::kExitOk : stereo::kExitVerificationFailed;
+  std::string reason = sim.failureReason();
+  if (opencv_mismatches > 0)
+    reason += (reason.empty() ? "" : "; ") + std::to_string(opencv_mismatches) + " pixel(s) differ from cv::StereoBM";
+  return tb::verdict("stereo_tb", reason);
 }
 
 }  // namespace

@@ -2,12 +2,12 @@
 # out of the sanitizer step; the netlist counting itself runs as a unit test.
 stereo_add_gtest(test_synth_netlist
   SOURCES netlist_stats_test.cpp
-  LIBS stereo_synth_lib GTest::gtest_main
+  LIBS stereo_synth_lib stereo_sc_gtest_main
   LABELS unit
   TIMEOUT 60)
 stereo_add_gtest(test_synth_flow
   SOURCES synth_flow_test.cpp stereo_synth_test.cpp
-  LIBS stereo_synth_lib GTest::gtest_main
+  LIBS stereo_synth_lib stereo_sc_gtest_main
   LABELS hdl
   TIMEOUT 120)
 target_compile_definitions(test_synth_flow PRIVATE STEREO_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
