@@ -41,24 +41,52 @@ module sad_unit #(
   wire [COLUMN-1:0] right_sel;
   generate
     if (GROUPS > 1) begin : g_select
-      assign right_sel = right_i[group_i*COLUMN +: COLUMN];
+      // A G:1 multiplexer (a case over the groups; an indexed part-select would become a barrel shifter).
+      reg [COLUMN-1:0] selected;
+      integer g;
+      always @* begin
+        selected = right_i[0 +: COLUMN];
+        for (g = 1; g < GROUPS; g = g + 1)
+          if (group_i == g[GROUP_BITS-1:0]) selected = right_i[g*COLUMN +: COLUMN];
+      end
+      assign right_sel = selected;
     end else begin : g_direct
       wire unused_group = ^group_i;
       assign right_sel = right_i;
     end
   endgenerate
 
-  reg [COLUMN_COST_BITS-1:0] column_cost_d;
-  reg [7:0]                  diff;
-  integer                    k;
-  always @* begin
-    column_cost_d = {COLUMN_COST_BITS{1'b0}};
-    for (k = 0; k < WINDOW; k = k + 1) begin
-      diff = left_i[8*k +: 8] >= right_sel[8*k +: 8] ? left_i[8*k +: 8] - right_sel[8*k +: 8]
-                                                     : right_sel[8*k +: 8] - left_i[8*k +: 8];
-      column_cost_d = column_cost_d + {{(COLUMN_COST_BITS-8){1'b0}}, diff};
+  // |L - R| per row: one subtraction whose borrow is the sign, then the conditional two's complement
+  // (d ^ s) + s; the w differences summed by a balanced tree of pairwise adders (level by level, an odd one
+  // passing on), each adder as wide as its sum can grow.
+  wire [8*WINDOW-1:0] abs_diff;
+  genvar k;
+  generate
+    for (k = 0; k < WINDOW; k = k + 1) begin : g_abs
+      wire [8:0] d = {1'b0, left_i[8*k +: 8]} - {1'b0, right_sel[8*k +: 8]};
+      assign abs_diff[8*k +: 8] = (d[7:0] ^ {8{d[8]}}) + {7'd0, d[8]};
     end
-  end
+  endgenerate
+  // Tree level t holds ceil(w / 2^t) values of 8 + t bits, at [t][i]; level T = clog2(w) is the column cost.
+  localparam integer TREE_LEVELS = $clog2(WINDOW);
+  wire [COLUMN_COST_BITS-1:0] tree [0:TREE_LEVELS][0:WINDOW-1] /*verilator split_var*/;
+  genvar t, i;
+  generate
+    for (i = 0; i < WINDOW; i = i + 1) begin : g_leaf
+      assign tree[0][i] = {{(COLUMN_COST_BITS-8){1'b0}}, abs_diff[8*i +: 8]};
+    end
+    for (t = 1; t <= TREE_LEVELS; t = t + 1) begin : g_level
+      localparam integer BELOW = (WINDOW + (1 << (t - 1)) - 1) >> (t - 1);
+      for (i = 0; i < (BELOW + 1) / 2; i = i + 1) begin : g_node
+        if (2 * i + 1 < BELOW) begin : g_add
+          assign tree[t][i] = tree[t-1][2*i] + tree[t-1][2*i+1];
+        end else begin : g_pass
+          assign tree[t][i] = tree[t-1][2*i];
+        end
+      end
+    end
+  endgenerate
+  wire [COLUMN_COST_BITS-1:0] column_cost_d = tree[TREE_LEVELS][0];
 
   reg [COLUMN_COST_BITS-1:0] column_cost_q;
   always @(posedge clk_i) begin
