@@ -222,9 +222,11 @@ std::string markdownReport(const json& r) {
       << (rat.is_null() ? "-" : ratioText(rat["logic_elements"])) << " | "
       << (est.is_null() ? "-" : est["registers"].dump()) << " | " << m["memory_bits"] << " | " << m["m4k_blocks"]
       << " (" << (est.is_null() ? "-" : est["m4k_blocks"].dump()) << ") | " << m["multipliers"] << " | "
-      << path["les"] << " LEs (" << path["carry_hops"] << " carry hops), " << fmt("%.1f", path["ns"].get<double>())
-      << " ns in " << path["module"].get<std::string>() << " | " << fmt("%.0f", path["fmax_mhz"].get<double>())
-      << " MHz |\n";
+      << (path["les"].get<int>() == 0
+              ? std::string("no logic | - |\n")
+              : path["les"].dump() + " LEs (" + path["carry_hops"].dump() + " carry hops), " +
+                    fmt("%.1f", path["ns"].get<double>()) + " ns in " + path["module"].get<std::string>() + " | " +
+                    fmt("%.0f", path["fmax_mhz"].get<double>()) + " MHz |\n");
   };
   for (auto it = r["modules"].begin(); it != r["modules"].end(); ++it) {
     if (it.key() == kTop) continue;
