@@ -110,8 +110,9 @@ std::vector<std::string> hdlSources() {
 constexpr double kBlockTolerance = 0.10;
 constexpr double kTotalTolerance = 0.05;
 
-// One stereo_synth run of a small configuration, shared by the tests below: w 5, D 16, P 4 (four groups: the
-// time-multiplexed form), lines up to 320 pixels (the default scene's width, so stereo_tb can run it too).
+// One stereo_synth run of a small configuration, shared by the checks below (one test, so one synthesis): w 5,
+// D 16, P 4 (four groups: the time-multiplexed form), lines up to 320 pixels (the default scene's width, so
+// stereo_tb can run it too).
 class SmallSynthesis : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -145,6 +146,11 @@ class SmallSynthesis : public ::testing::Test {
     return kParams;
   }
 
+  void checkWritesItsFilesAndConsistentTotals();
+  void checkFlipFlopsAgreeWithAnIndependentYosysRun();
+  void checkEstimatorIsWithinItsTolerance();
+  void checkStereoTbReportsItForItsConfigurationOnly();
+
   static std::string* yosys_;
   static synthtest::Scratch* scratch_;
   static int status_;
@@ -157,7 +163,8 @@ int SmallSynthesis::status_ = -1;
 std::string* SmallSynthesis::error_ = nullptr;
 json* SmallSynthesis::report_ = nullptr;
 
-TEST_F(SmallSynthesis, WritesItsFilesAndConsistentTotals) {
+void SmallSynthesis::checkWritesItsFilesAndConsistentTotals() {
+  SCOPED_TRACE("WritesItsFilesAndConsistentTotals");
   for (const char* f : {"synth.json", "synth.md", "yosys.log", "netlist.json", "synth.ys", "yosys_stat.txt"})
     EXPECT_TRUE(fs::is_regular_file(out() / f)) << f;
   const json& s = *report_;
@@ -174,13 +181,15 @@ TEST_F(SmallSynthesis, WritesItsFilesAndConsistentTotals) {
   EXPECT_GT(t["fmax_mhz"].get<double>(), 0.0);
 }
 
-TEST_F(SmallSynthesis, FlipFlopsAgreeWithAnIndependentYosysRun) {
+void SmallSynthesis::checkFlipFlopsAgreeWithAnIndependentYosysRun() {
+  SCOPED_TRACE("FlipFlopsAgreeWithAnIndependentYosysRun");
   // Confirmed by a plain Yosys run that shares no pass after the front end.
   EXPECT_EQ((*report_)["total"]["flip_flops"].get<long long>(),
             independentFlipFlops(*yosys_, scratch_->path(), hdlSources(), parameters()));
 }
 
-TEST_F(SmallSynthesis, EstimatorIsWithinItsTolerance) {
+void SmallSynthesis::checkEstimatorIsWithinItsTolerance() {
+  SCOPED_TRACE("EstimatorIsWithinItsTolerance");
   const json& s = *report_;
   for (auto m = s["modules"].begin(); m != s["modules"].end(); ++m) {
     if (m.value()["estimate"].is_null() || m.key() == "stereo_top") continue;
@@ -193,7 +202,8 @@ TEST_F(SmallSynthesis, EstimatorIsWithinItsTolerance) {
                                                  << s["estimate"]["logic_elements"];
 }
 
-TEST_F(SmallSynthesis, StereoTbReportsItForItsConfigurationOnly) {
+void SmallSynthesis::checkStereoTbReportsItForItsConfigurationOnly() {
+  SCOPED_TRACE("StereoTbReportsItForItsConfigurationOnly");
   const fs::path report = scratch_->path() / "report.json";
   const std::vector<std::string> config{"--window", "5", "--disparities", "16", "--parallel-units", "4",
                                         "--frames", "1", "--quiet", "--synthesis", (out() / "synth.json").string()};
@@ -213,6 +223,15 @@ TEST_F(SmallSynthesis, StereoTbReportsItForItsConfigurationOnly) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("not of this run's configuration"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(other));
+}
+
+// Its files and totals; its flip-flops against an independent Yosys run; the estimator within its tolerance;
+// stereo_tb --synthesis with it, and refusing it for another configuration.
+TEST_F(SmallSynthesis, NetlistEstimateAndReport) {
+  checkWritesItsFilesAndConsistentTotals();
+  checkFlipFlopsAgreeWithAnIndependentYosysRun();
+  checkEstimatorIsWithinItsTolerance();
+  checkStereoTbReportsItForItsConfigurationOnly();
 }
 
 }  // namespace
