@@ -17,11 +17,12 @@
 //
 // Ports: left_*/right_* (Avalon-ST in), cfg_width/cfg_height (sampled with the left startofpacket beat),
 // slot (to the datapath), credit_return (from DisparityOutput), status_error, status_code.
-// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs, left entries 10 + W_b + 14
-// bits (pixel, sop, eop, and the frame size sampled with the beat: width in W_b = bitsFor(max_width) bits, 11 at
-// max_width 1024, height in 14 bits, up to Limits::kMaxHeight = 8192), right entries 10 bits; a column counter of
-// columnBits() = bitsFor(max_width - 1) bits and a 13-bit row counter; the flush counter, a credit counter, the
-// sweep counter, a few comparators (estimate() in frame_controller.cpp).
+// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs, left entries 10 + 32 bits
+// (pixel, sop, eop, and the 16-bit frame size fields sampled with the beat), right entries 10 bits; the frame's
+// width in bitsFor(max_width) bits and height in 14 (up to Limits::kMaxHeight = 8192); a column counter of
+// columnBits() = bitsFor(max_width - 1) bits and a 13-bit row counter; the flush counter (loaded with r W + r, a
+// constant product: no multiplier), a credit counter, the sweep counter, the frame-size and tag comparators
+// (estimate() in frame_controller.cpp).
 #pragma once
 
 #include <array>

@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 
 #include "disparity_sink.hpp"
+#include "dut_wires.hpp"
 #include "fault_injector.hpp"
 #include "pixel_source.hpp"
 #include "timing.hpp"
@@ -23,27 +25,8 @@ constexpr long long kMinStepCycles = 64;
 // After the last expected beat the run goes on for 2 L + this many cycles, so one beat too many is seen.
 constexpr long long kExtraBeatWindowCycles = 64;
 
-// Every signal between the testbench and the DUT, named as the ports they join.
-struct Wires {
-  sc_core::sc_signal<bool> reset{"reset"};
-  sc_core::sc_signal<std::uint8_t> left_data{"left_data"}, right_data{"right_data"};
-  sc_core::sc_signal<bool> left_valid{"left_valid"}, left_ready{"left_ready"}, left_sop{"left_sop"},
-      left_eop{"left_eop"};
-  sc_core::sc_signal<bool> right_valid{"right_valid"}, right_ready{"right_ready"}, right_sop{"right_sop"},
-      right_eop{"right_eop"};
-  sc_core::sc_signal<std::uint16_t> cfg_width{"cfg_width"}, cfg_height{"cfg_height"};
-  sc_core::sc_signal<std::uint16_t> right_cfg_width{"right_cfg_width"}, right_cfg_height{"right_cfg_height"};
-  sc_core::sc_signal<std::uint16_t> disp_data{"disp_data"};
-  sc_core::sc_signal<bool> disp_invalid{"disp_invalid"}, disp_valid{"disp_valid"}, disp_ready{"disp_ready"},
-      disp_sop{"disp_sop"}, disp_eop{"disp_eop"};
-  sc_core::sc_signal<bool> status_error{"status_error"};
-  sc_core::sc_signal<std::uint8_t> status_code{"status_code"};
-  sc_core::sc_signal<bool> no_flag{"no_flag"};
-  // Between the DUT and the FaultInjector, when a test asks for one.
-  sc_core::sc_signal<std::uint16_t> dut_disp_data{"dut_disp_data"};
-  sc_core::sc_signal<bool> dut_disp_invalid{"dut_disp_invalid"}, dut_disp_valid{"dut_disp_valid"},
-      dut_disp_ready{"dut_disp_ready"}, dut_disp_sop{"dut_disp_sop"}, dut_disp_eop{"dut_disp_eop"};
-};
+// Every signal between the testbench and the DUT (dut_wires.hpp).
+using Wires = DutWires;
 
 using Bool = sc_core::sc_signal<bool>;
 
@@ -182,6 +165,11 @@ class Bench {
   StreamMonitor<std::uint8_t> left_monitor_, right_monitor_;
   StreamMonitor<std::uint16_t> disp_monitor_;
   std::unique_ptr<FaultInjector> injector_;  // test-only, see SimOptions::output_fault
+  // --model hdl/lockstep (hdl_cosim.hpp): the Verilated stereo_top; its outputs in lockstep (or the parked SystemC
+  // model's with --model hdl) go to shadow_; parked_clk_ never ticks.
+  Wires shadow_{"shadow_"};
+  sc_core::sc_signal<bool> parked_clk_{"parked_clk"};
+  std::unique_ptr<HdlCoSim> hdl_;
   sc_core::sc_trace_file* vcd_ = nullptr;
 };
 
@@ -209,6 +197,17 @@ StreamMonitor<std::uint8_t>::BeatCallback Bench::inputRecorder(std::vector<std::
 }
 
 void Bench::bindDut() {
+  if (options_.model != Model::kSystemC) {
+    // --model hdl: the Verilated stereo_top drives the testbench; the SystemC model stays elaborated (for its
+    // resource estimate) on a clock that never ticks. --model lockstep: both run on the same inputs.
+    if (injector_) throw std::logic_error("SimOptions::output_fault applies to the SystemC model alone");
+    const bool lockstep = options_.model == Model::kLockstep;
+    if (lockstep) tb::bindDut(dut_, clk_, w_, w_);
+    else tb::bindDut(dut_, parked_clk_, w_, shadow_);
+    hdl_ = std::make_unique<HdlCoSim>(options_.config, clk_, w_, lockstep ? shadow_ : w_, lockstep ? &w_ : nullptr,
+                                      options_.lockstep_tamper, true);
+    return;
+  }
   dut_.clk(clk_);
   dut_.reset(w_.reset);
   dut_.left_data(w_.left_data);
@@ -277,7 +276,8 @@ void Bench::openTrace() {
   if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
   vcd_ = sc_core::sc_create_vcd_trace_file(base.c_str());
   vcd_->set_time_unit(1.0, sc_core::SC_NS);
-  dut_.trace(vcd_);
+  if (options_.model != Model::kHdl) dut_.trace(vcd_);
+  if (hdl_) hdl_->trace(vcd_);
 }
 
 void Bench::advance(long long cycles) {
@@ -330,6 +330,7 @@ bool Bench::run(long long watchdog) {
     if (vcd_ != nullptr && options_.vcd_cycles > 0) step = std::min(step, std::max(1LL, options_.vcd_cycles - cycle_));
     advance(step);
     stopTraceAt(options_.vcd_cycles);
+    if (hdl_ && hdl_->diverged()) break;  // lockstep: the first divergence ends the run
     if (!scoreboard_.complete() && cycle_ - last_activity_ > watchdog) {
       watchdog_fired = true;
       watchdog_cycle_ = cycle_;
@@ -344,7 +345,7 @@ bool Bench::run(long long watchdog) {
       }
     }
   }
-  if (!watchdog_fired) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
+  if (!watchdog_fired && !(hdl_ && hdl_->diverged())) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
   wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (options_.progress) std::fprintf(stderr, "\r%70s\r", "");
   if (vcd_ != nullptr) sc_core::sc_close_vcd_trace_file(vcd_);
@@ -388,6 +389,12 @@ void Bench::collect(SimResult& result) {
   result.dut_error_code = w_.status_code.read();
   result.footprint = dut_.footprint();
   if (injector_) result.fault_cycle = injector_->faultCycle();
+  result.model = options_.model;
+  if (hdl_) {
+    result.lockstep = hdl_->lockstep();
+    result.hdl_widths = hdl_->widths();
+    result.hdl_build_seconds = hdl_->plugin().buildSeconds();
+  }
   for (std::size_t f = 0; f < frames_.size(); ++f) {
     result.outputs.push_back(scoreboard_.output(static_cast<int>(f)));
     result.abandoned.push_back(scoreboard_.abandoned(static_cast<int>(f)));
@@ -453,6 +460,7 @@ std::string SimResult::failureReason() const {
     parts.push_back("watchdog: no beat moved on any interface from cycle " + std::to_string(last_activity_cycle) +
                     " to cycle " + std::to_string(watchdog_cycle));
   if (dut_error) parts.push_back("DUT status_error, code " + std::to_string(dut_error_code));
+  if (lockstep.first) parts.push_back("lockstep: the SystemC model and the HDL diverge at " + lockstep.first->describe());
   if (compared_pixels == 0) parts.push_back("no output pixel compared");
   if (firstCompleteFrame() >= outputs.size()) parts.push_back("no frame came out whole");
   std::string reason;
