@@ -3,6 +3,7 @@
 // from rtl_model/.
 #include "golden/sad.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <cstdlib>
 #include <string>
@@ -11,38 +12,56 @@
 
 namespace golden {
 
-cv::Mat1w absoluteDifference(const cv::Mat1b& left, const cv::Mat1b& right, int d) {
+void absoluteDifference(const cv::Mat1b& left, const cv::Mat1b& right, int d, cv::Mat1w& out) {
   CV_Assert(left.size() == right.size() && d >= 0);
-  cv::Mat1w out(left.size(), 0);
+  out.create(left.size());
   for (int y = 0; y < left.rows; ++y) {
     const uchar* l = left[y];
     const uchar* r = right[y];
     ushort* o = out[y];
-    for (int x = d; x < left.cols; ++x) o[x] = static_cast<ushort>(std::abs(int{l[x]} - int{r[x - d]}));
+    const int first = std::min(d, left.cols);
+    std::fill(o, o + first, ushort{0});
+    for (int x = first; x < left.cols; ++x) o[x] = static_cast<ushort>(std::abs(int{l[x]} - int{r[x - d]}));
   }
+}
+
+cv::Mat1w absoluteDifference(const cv::Mat1b& left, const cv::Mat1b& right, int d) {
+  cv::Mat1w out;
+  absoluteDifference(left, right, d, out);
   return out;
 }
 
-cv::Mat1i windowSum(const cv::Mat1w& cost, int window) {
+void windowSum(const cv::Mat1w& cost, int window, cv::Mat1i& out, cv::Mat1i& column_sum) {
   CV_Assert(window > 0 && window % 2 == 1);
   const int r = window / 2;
   const int rows = cost.rows;
   const int cols = cost.cols;
-  cv::Mat1i out(cost.size(), 0);
-  if (rows < window || cols < window) return out;
+  out.create(cost.size());
+  if (rows < window || cols < window) {
+    out.setTo(0);
+    return;
+  }
 
   // Separable box sum. First, for each row whose window fits vertically, the sum of each column over rows
   // [y - r, y + r]; a running sum moves it down one row at a time (add the row entering, drop the row leaving).
-  cv::Mat1i column_sum(cost.size(), 0);
+  // Rows of column_sum outside [r, rows - r) are not used.
+  column_sum.create(cost.size());
+  for (int x = 0; x < cols; ++x) column_sum(r, x) = 0;
   for (int j = 0; j < window; ++j)
     for (int x = 0; x < cols; ++x) column_sum(r, x) += cost(j, x);
   for (int y = r + 1; y < rows - r; ++y)
     for (int x = 0; x < cols; ++x) column_sum(y, x) = column_sum(y - 1, x) + cost(y + r, x) - cost(y - r - 1, x);
 
-  // Then the same along each row over columns [x - r, x + r].
-  for (int y = r; y < rows - r; ++y) {
-    const int* c = column_sum[y];
+  // Then the same along each row over columns [x - r, x + r]; everything whose window leaves the image is 0.
+  for (int y = 0; y < rows; ++y) {
     int* o = out[y];
+    if (y < r || y >= rows - r) {
+      std::fill(o, o + cols, 0);
+      continue;
+    }
+    const int* c = column_sum[y];
+    std::fill(o, o + r, 0);
+    std::fill(o + cols - r, o + cols, 0);
     int sum = 0;
     for (int i = 0; i < window; ++i) sum += c[i];
     o[r] = sum;
@@ -51,6 +70,11 @@ cv::Mat1i windowSum(const cv::Mat1w& cost, int window) {
       o[x] = sum;
     }
   }
+}
+
+cv::Mat1i windowSum(const cv::Mat1w& cost, int window) {
+  cv::Mat1i out, column_sum;
+  windowSum(cost, window, out, column_sum);
   return out;
 }
 
@@ -90,9 +114,15 @@ stereo::DisparityMap computeSad(const cv::Mat1b& left, const cv::Mat1b& right, c
                              "x" + std::to_string(right.rows));
   config.validateFrame(left.cols, left.rows);
 
+  // The three frame-sized images of a disparity are allocated once and rewritten for each disparity.
   Winner winner(left.size());
-  for (int d = 0; d < config.disparities; ++d)
-    winnerTakeAll(windowSum(absoluteDifference(left, right, d), config.window), d, winner);
+  cv::Mat1w difference;
+  cv::Mat1i column_sum, window_sum;
+  for (int d = 0; d < config.disparities; ++d) {
+    absoluteDifference(left, right, d, difference);
+    windowSum(difference, config.window, window_sum, column_sum);
+    winnerTakeAll(window_sum, d, winner);
+  }
 
   stereo::DisparityMap map;
   map.frac_bits = 0;

@@ -5,7 +5,7 @@
 // Data flow per disparity d = 0 .. D-1:
 //   absoluteDifference(L, R, d) -> windowSum(., w) -> winnerTakeAll(., d, winner)
 // and once per frame validRegion(size, config) masks the winner. Only one disparity's cost image is alive
-// at a time, so memory does not grow with D.
+// at a time, so memory does not grow with D; computeSad allocates its three per-disparity images once per frame.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -18,10 +18,15 @@ namespace golden {
 // Stage 1: |L(x, y) - R(x - d, y)| for one disparity; columns x < d (no right pixel) are set to 0
 // (they never reach a valid output).
 cv::Mat1w absoluteDifference(const cv::Mat1b& left, const cv::Mat1b& right, int d);
+// The same into `out`, which is (re)allocated only when its size or type differs.
+void absoluteDifference(const cv::Mat1b& left, const cv::Mat1b& right, int d, cv::Mat1w& out);
 
 // Stage 2: sum over the window x window neighbourhood centred on each pixel; pixels whose window leaves the
 // image are set to 0 (outside the valid region). window must be odd and positive.
 cv::Mat1i windowSum(const cv::Mat1w& cost, int window);
+// The same into `out`, with `column_sum` as the vertical pass's scratch image; both are (re)allocated only when
+// their size or type differs, so a caller looping over disparities allocates them once.
+void windowSum(const cv::Mat1w& cost, int window, cv::Mat1i& out, cv::Mat1i& column_sum);
 
 // Stage 3: valid region of the definition (255 inside): rows [r, H - r), columns [D - 1 + r, W - r).
 cv::Mat1b validRegion(cv::Size size, const stereo::SadConfig& config);
