@@ -5,16 +5,12 @@
 namespace rtl {
 
 CostVectorStore::CostVectorStore(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : sc_module(name),
+    : ClockedBlock(name, clk),
       parallel_units_(config.parallel_units),
       delay_(static_cast<std::size_t>(config.wtaLevels())),
       delay_texture_(static_cast<std::size_t>(config.wtaLevels()), 0) {
   for (CostBeat& b : delay_) b.cost.assign(static_cast<std::size_t>(config.parallel_units), 0);
   out_.cost.assign(static_cast<std::size_t>(config.sad.disparities), 0);
-  SC_HAS_PROCESS(CostVectorStore);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
 }
 
 long long CostVectorStore::registerBits(const stereo::PipelineConfig& config) const {

@@ -13,13 +13,14 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
 
 namespace rtl {
 
-class CostVectorStore : public sc_core::sc_module {
+class CostVectorStore : public ClockedBlock {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
@@ -28,13 +29,12 @@ class CostVectorStore : public sc_core::sc_module {
   sc_core::sc_out<PixelCostsBeat> pixel_costs{"pixel_costs"};
 
   CostVectorStore(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   long long registerBits(const stereo::PipelineConfig& config) const;
   Resources estimate(const stereo::PipelineConfig& config) const;
 
  private:
-  void tick();
-
   const int parallel_units_;
   std::vector<CostBeat> delay_;                 // the tree's levels
   std::vector<std::uint32_t> delay_texture_;

@@ -3,12 +3,7 @@
 namespace rtl {
 
 DisparityOutput::DisparityOutput(sc_core::sc_module_name name, int fifo_depth)
-    : sc_module(name), fifo_(static_cast<std::size_t>(fifo_depth)) {
-  SC_HAS_PROCESS(DisparityOutput);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
-}
+    : ClockedBlock(name, clk), fifo_(static_cast<std::size_t>(fifo_depth)) {}
 
 Resources DisparityOutput::estimate(int disparity_bits) const {
   using stereo::PipelineConfig;

@@ -14,13 +14,14 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
 
 namespace rtl {
 
-class DisparityOutput : public sc_core::sc_module {
+class DisparityOutput : public ClockedBlock {
  public:
   static constexpr int kLatency = 1;
 
@@ -37,6 +38,7 @@ class DisparityOutput : public sc_core::sc_module {
   sc_core::sc_out<bool> overflow{"overflow"};  // sticky: a push found the FIFO full (never expected)
 
   DisparityOutput(sc_core::sc_module_name name, int fifo_depth);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   int fifoDepth() const { return static_cast<int>(fifo_.size()); }
   int occupancy() const { return count_; }
@@ -53,7 +55,6 @@ class DisparityOutput : public sc_core::sc_module {
     bool sop = false;
     bool eop = false;
   };
-  void tick();
   void drive();
 
   std::vector<Pixel> fifo_;

@@ -4,15 +4,11 @@ namespace rtl {
 
 FrameController::FrameController(sc_core::sc_module_name name, const stereo::PipelineConfig& config,
                                  int output_fifo_depth)
-    : sc_module(name),
+    : ClockedBlock(name, clk),
       config_(config),
       sweeps_(config.sweeps()),
       radius_(config.sad.radius()),
       output_fifo_depth_(output_fifo_depth) {
-  SC_HAS_PROCESS(FrameController);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
 }
 
 void FrameController::trace(sc_core::sc_trace_file* tf) const {

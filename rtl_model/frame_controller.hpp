@@ -26,6 +26,7 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -44,7 +45,7 @@ enum class ProtocolError : std::uint8_t {
   kUpstreamError = 6,         // a block before the controller (OpenCV mode: a prefilter) saw a bad stream
 };
 
-class FrameController : public sc_core::sc_module {
+class FrameController : public ClockedBlock {
  public:
   static constexpr int kLatency = 2;
   static constexpr int kInputFifoDepth = 2;
@@ -71,6 +72,7 @@ class FrameController : public sc_core::sc_module {
   sc_core::sc_out<std::uint8_t> status_code{"status_code"};
 
   FrameController(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int output_fifo_depth);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   void trace(sc_core::sc_trace_file* tf) const;
   // Estimated cost on a Cyclone II (resources.hpp); formula in frame_controller.cpp.
@@ -106,7 +108,6 @@ class FrameController : public sc_core::sc_module {
     bool eop = false;
   };
 
-  void tick();
   void clear();
   void raise(ProtocolError e);
   // Takes the pair at the FIFO heads into the frame: returns false when it was dropped (outside a frame).

@@ -5,16 +5,12 @@
 namespace rtl {
 
 LineBuffer::LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfig& config, Image image)
-    : sc_module(name),
+    : ClockedBlock(name, clk),
       window_(config.sad.window),
       image_(image),
       slot_control_bits_(cost::slotControlBits(config)),
       column_bits_(config.columnBits()),
       ram_(config.max_width, config.sad.window - 1) {
-  SC_HAS_PROCESS(LineBuffer);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
 }
 
 MemoryFootprint LineBuffer::footprint() const { return packIntoM4k(ram_.depth(), ram_.wordBytes() * 8); }

@@ -14,6 +14,7 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "m4k_ram.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
@@ -23,7 +24,7 @@ namespace rtl {
 
 enum class Image { kLeft, kRight };
 
-class LineBuffer : public sc_core::sc_module {
+class LineBuffer : public ClockedBlock {
  public:
   static constexpr int kLatency = 2;
 
@@ -33,6 +34,7 @@ class LineBuffer : public sc_core::sc_module {
   sc_core::sc_out<ColumnBeat> column_out{"column_out"};
 
   LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfig& config, Image image);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   MemoryFootprint footprint() const;
   // Estimated cost on a Cyclone II (resources.hpp): the M4K RAM and the registers around it.
@@ -40,8 +42,6 @@ class LineBuffer : public sc_core::sc_module {
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:
-  void tick();
-
   const int window_;
   const Image image_;
   const int slot_control_bits_;  // for estimate()

@@ -12,12 +12,8 @@ int lane(long long row) { return static_cast<int>(row % kLanes); }
 }  // namespace
 
 PrefilterXSobel::PrefilterXSobel(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : sc_module(name), config_(config), cap_(config.bm.prefilter_cap) {
+    : ClockedBlock(name, clk), config_(config), cap_(config.bm.prefilter_cap) {
   for (int l = 0; l < kLanes; ++l) lanes_.emplace_back(config.max_width, 1);
-  SC_HAS_PROCESS(PrefilterXSobel);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
 }
 
 MemoryFootprint PrefilterXSobel::footprint() const {

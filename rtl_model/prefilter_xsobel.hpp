@@ -26,13 +26,14 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "m4k_ram.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 
 namespace rtl {
 
-class PrefilterXSobel : public sc_core::sc_module {
+class PrefilterXSobel : public ClockedBlock {
  public:
   static constexpr int kLatency = 2;
   static constexpr int kFifoDepth = 4;
@@ -56,6 +57,7 @@ class PrefilterXSobel : public sc_core::sc_module {
   sc_core::sc_out<bool> status_error{"status_error"};
 
   PrefilterXSobel(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   // Three lanes of max_width x 8 bits, one M4K memory each.
   MemoryFootprint footprint() const;
@@ -83,7 +85,6 @@ class PrefilterXSobel : public sc_core::sc_module {
     int width = 0, height = 0;
     long long base = 0;  // rows received before its row 0: row y is in lane (base + y) mod 3
   };
-  void tick();
   void clear();
   std::uint8_t sobel() const;
   // The output of index out_index_ of the output frame, as a step (advances the output bookkeeping).

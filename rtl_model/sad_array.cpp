@@ -2,23 +2,28 @@
 
 #include <algorithm>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace rtl {
 
 SadArray::SadArray(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : sc_module(name),
+    : ClockedBlock(name, clk),
       window("window", config),
       units("unit", static_cast<std::size_t>(config.parallel_units),
             [&config](const char* unit_name, std::size_t i) {
               return new SadUnit(unit_name, config, static_cast<int>(i));  // sc_vector owns its elements
             }),
       config_(config),
-      history_address_(static_cast<std::size_t>(config.sweeps()), 0) {
-  for (SadUnit& u : units) unit_.push_back(&u);
+      parallel_units_(config.parallel_units),
+      lanes_(config.sad.window <= kNarrowLanes ? kNarrowLanes : kColumnLanes),
+      cost_mask_(config.costBits() >= 32 ? 0xFFFFFFFFu : ((1u << config.costBits()) - 1u)),
+      history_address_(static_cast<std::size_t>(config.sweeps()), 0),
+      column_cost_(static_cast<std::size_t>(config.parallel_units), 0),
+      state_(static_cast<std::size_t>(config.sweeps()) * (config.sad.window + 1) * config.parallel_units, 0) {
   out_.cost.assign(static_cast<std::size_t>(config.parallel_units), 0);
-  SC_HAS_PROCESS(SadArray);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
+  for (std::size_t u = 0; u < units.size(); ++u) units[u].attachRegisters(&column_cost_[u], &state_[u]);
 }
 
 long long SadArray::registerBits() const {
@@ -37,30 +42,85 @@ void SadArray::trace(sc_core::sc_trace_file* tf) const {
   for (const SadUnit& u : units) u.trace(tf);
 }
 
+namespace {
+
+// Sum of |a[k] - b[k]| over 16 lanes: one SSE2 instruction (psadbw) where the compiler targets x86-64, else the
+// plain loop.
+inline std::uint32_t sad16(const std::uint8_t* a, const std::uint8_t* b) {
+#if defined(__SSE2__)
+  const __m128i s = _mm_sad_epu8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a)),
+                                 _mm_loadu_si128(reinterpret_cast<const __m128i*>(b)));
+  return static_cast<std::uint32_t>(_mm_cvtsi128_si32(s) + _mm_extract_epi16(s, 4));
+#else
+  std::uint32_t sum = 0;
+  for (int k = 0; k < kNarrowLanes; ++k) {
+    const int diff = static_cast<int>(a[k]) - static_cast<int>(b[k]);
+    sum += static_cast<std::uint32_t>(diff < 0 ? -diff : diff);
+  }
+  return sum;
+#endif
+}
+
+// Column costs of `units` consecutive disparities from first_disparity: for each, the sum over the column's lanes
+// of |L - R| (lanes beyond the window are 0 on both sides, so they add nothing).
+template <int Lanes>
+void columnCostsOver(const std::uint8_t* left, const WindowRegisters& window, int first_disparity, int units,
+                     std::uint32_t* out) {
+  static_assert(Lanes % kNarrowLanes == 0, "lanes come in groups of 16");
+  for (int u = 0; u < units; ++u) {
+    const std::uint8_t* right = window.rightColumn(first_disparity + u);
+    std::uint32_t sum = 0;
+    for (int k = 0; k < Lanes; k += kNarrowLanes) sum += sad16(left + k, right + k);
+    out[u] = sum;
+  }
+}
+
+}  // namespace
+
+void SadArray::clear() {
+  window.clear();
+  std::fill(history_address_.begin(), history_address_.end(), 0);
+  std::fill(column_cost_.begin(), column_cost_.end(), 0);
+  std::fill(state_.begin(), state_.end(), 0);
+  stage1_slot_ = stage2_slot_ = Slot{};
+  out_.slot = Slot{};
+}
+
+void SadArray::computeColumnCosts(int first_disparity) {
+  if (lanes_ == kNarrowLanes)
+    columnCostsOver<kNarrowLanes>(window.leftColumn(), window, first_disparity, parallel_units_, column_cost_.data());
+  else
+    columnCostsOver<kColumnLanes>(window.leftColumn(), window, first_disparity, parallel_units_, column_cost_.data());
+}
+
+void SadArray::accumulate(int group) {
+  // Every unit of the group: S = S + C(x) - C(x - w), and C(x) replaces C(x - w) in the history ring.
+  const std::size_t p = static_cast<std::size_t>(parallel_units_);
+  int& address = history_address_[static_cast<std::size_t>(group)];
+  std::uint32_t* sum = &state_[static_cast<std::size_t>(group) * (config_.sad.window + 1) * p];
+  std::uint32_t* oldest = sum + (1 + static_cast<std::size_t>(address)) * p;
+  const std::uint32_t* column = column_cost_.data();
+  std::uint32_t* cost = out_.cost.data();
+  for (std::size_t u = 0; u < p; ++u) {
+    const std::uint32_t s = (sum[u] + column[u] - oldest[u]) & cost_mask_;
+    sum[u] = s;
+    oldest[u] = column[u];
+    cost[u] = s;
+  }
+  address = address + 1 == config_.sad.window ? 0 : address + 1;
+}
+
 void SadArray::tick() {
-  const std::size_t p = units.size();
   if (reset.read()) {
-    for (SadUnit& u : units) u.clear();
-    window.clear();
-    std::fill(history_address_.begin(), history_address_.end(), 0);
-    stage1_slot_ = stage2_slot_ = Slot{};
-    out_.slot = Slot{};
+    clear();
     costs.write(out_);
     return;
   }
   // Stage 3: window sums from the column costs registered at the previous edge.
   out_.slot = stage2_slot_;
-  if (stage2_slot_.work) {
-    int& address = history_address_[stage2_slot_.group];
-    std::uint32_t* cost = out_.cost.data();
-    for (std::size_t u = 0; u < p; ++u) cost[u] = unit_[u]->accumulate(stage2_slot_.group, address);
-    address = address + 1 == config_.sad.window ? 0 : address + 1;
-  }
+  if (stage2_slot_.work) accumulate(stage2_slot_.group);
   // Stage 2: column costs from the window registers loaded at the previous edge.
-  if (stage1_slot_.work) {
-    const int base = stage1_slot_.group * static_cast<int>(p);
-    for (std::size_t u = 0; u < p; ++u) unit_[u]->computeColumnCost(window, base + static_cast<int>(u));
-  }
+  if (stage1_slot_.work) computeColumnCosts(stage1_slot_.group * parallel_units_);
   stage2_slot_ = stage1_slot_;
   // Stage 1: window registers.
   const ColumnBeat& left = left_column.read();

@@ -1,5 +1,7 @@
-// SadArray: the window registers and the P parallel SAD units, all clocked by one process (the units are
-// registers and adders inside this block; one process keeps the simulation kernel's work per cycle small).
+// SadArray: the window registers and the P parallel SAD units, all clocked by one edge function (the units are
+// registers and adders inside this block). The units' registers are kept as arrays across units (element u of
+// each array is unit u's register), so each pipeline stage is one loop over P that the compiler vectorises; the
+// column cost sums only the lanes that can hold the window (16 for w <= 16), the others being 0.
 //
 // Ports: left_column, right_column (from the two LineBuffers, same slot), costs (P window costs + slot).
 // Pipeline, 3 register stages = latency 3 cycles:
@@ -12,6 +14,7 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "resources.hpp"
 #include "sad_unit.hpp"
 #include "stereo/config.hpp"
@@ -20,7 +23,7 @@
 
 namespace rtl {
 
-class SadArray : public sc_core::sc_module {
+class SadArray : public ClockedBlock {
  public:
   static constexpr int kLatency = 3;
 
@@ -34,6 +37,7 @@ class SadArray : public sc_core::sc_module {
   sc_core::sc_vector<SadUnit> units;
 
   SadArray(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   long long registerBits() const;
   // Estimated cost on a Cyclone II: the window registers, the P units and the slot's three pipeline stages.
@@ -41,13 +45,21 @@ class SadArray : public sc_core::sc_module {
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:
-  void tick();
+  void clear();
+  void computeColumnCosts(int first_disparity);
+  void accumulate(int group);
 
   stereo::PipelineConfig config_;
+  const int parallel_units_;
+  const int lanes_;                    // column-bus lanes the column cost adds: 16 or kColumnLanes
+  const std::uint32_t cost_mask_;      // window sums wrap at costBits, like the hardware's registers
   Slot stage1_slot_;
   Slot stage2_slot_;
-  std::vector<int> history_address_;  // per group: the units' shared column-cost history address
-  std::vector<SadUnit*> unit_;        // the units, for the per-cycle loops
+  std::vector<int> history_address_;   // per group: the units' shared column-cost history address
+  // The units' registers, unit u at element u of each array of P:
+  std::vector<std::uint32_t> column_cost_;  // stage 2: column-cost register
+  std::vector<std::uint32_t> state_;        // per group g: window-sum register, then its w column costs (a ring):
+                                            // state_[(g (w + 1) + 0) P + u] and state_[(g (w + 1) + 1 + k) P + u]
   CostBeat out_;  // stage-3 register (drives costs)
 };
 

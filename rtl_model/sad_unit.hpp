@@ -7,8 +7,9 @@
 // The running sums wrap at costBits like the hardware's registers: the sum of the last w column costs is exact
 // once the window holds w real columns, whatever came before.
 // Registers: column-cost register, window-sum register per group, w column costs per group (a shift register
-// on the FPGA, a ring with a shared address counter here).
-// Latency: 2 cycles (column cost register, then window sum register), driven by SadArray's process.
+// on the FPGA, a ring with a shared address counter here). The simulation keeps them in SadArray, as arrays
+// across the P units (unit u's register is element u), so that one loop over P updates every unit.
+// Latency: 2 cycles (column cost register, then window sum register), driven by SadArray's clock edge.
 // Cost: w 8-bit absolute differences, a w-input adder tree (columnCostBits wide), one add and one subtract of
 // costBits; (D / P) x (w + 1) x costBits bits of storage.
 #pragma once
@@ -20,7 +21,6 @@
 
 #include "resources.hpp"
 #include "stereo/config.hpp"
-#include "window_registers.hpp"
 
 namespace rtl {
 
@@ -28,29 +28,12 @@ class SadUnit : public sc_core::sc_module {
  public:
   SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int index);
 
-  // Clock edge, stage 1: the column cost of disparity d from the window registers.
-  void computeColumnCost(const WindowRegisters& window, int d) {
-    const std::uint8_t* l = window.leftColumn();
-    const std::uint8_t* r = window.rightColumn(d);
-    // All lanes of the column bus: lanes beyond the window are 0 on both sides (and vectorise well).
-    std::uint32_t sum = 0;
-    for (int k = 0; k < kColumnLanes; ++k) {
-      const int diff = static_cast<int>(l[k]) - static_cast<int>(r[k]);
-      sum += static_cast<std::uint32_t>(diff < 0 ? -diff : diff);
-    }
-    column_cost_ = sum;
+  // The unit's registers live in SadArray's arrays across units (one loop over P updates every unit's copy at
+  // the edge); SadArray tells the unit where its own two are, for the trace.
+  void attachRegisters(const std::uint32_t* column_cost, const std::uint32_t* window_sum_group0) {
+    column_cost_ = column_cost;
+    window_sum_group0_ = window_sum_group0;
   }
-  // Clock edge, stage 2: fold the registered column cost into group g's window sum; returns the new sum.
-  // `oldest` is the history address of the column cost leaving the window: every unit's history of group g is
-  // written in the same slots, so SadArray keeps the one address counter they share.
-  std::uint32_t accumulate(int group, int oldest) {
-    std::uint32_t* state = &state_[static_cast<std::size_t>(group) * stride_];  // [sum, history 0 .. w - 1]
-    std::uint32_t& history = state[1 + oldest];
-    state[0] = (state[0] + column_cost_ - history) & cost_mask_;
-    history = column_cost_;
-    return state[0];
-  }
-  void clear();
 
   int index() const { return index_; }
   long long registerBits(const stereo::PipelineConfig& config) const;
@@ -60,11 +43,8 @@ class SadUnit : public sc_core::sc_module {
 
  private:
   int index_;
-  int window_;
-  std::uint32_t cost_mask_;
-  std::uint32_t column_cost_ = 0;
-  int stride_;                          // window + 1
-  std::vector<std::uint32_t> state_;    // per group: the window-sum register, then the w column costs (a ring)
+  const std::uint32_t* column_cost_ = nullptr;
+  const std::uint32_t* window_sum_group0_ = nullptr;
   stereo::PipelineConfig config_;       // for estimate()
 };
 

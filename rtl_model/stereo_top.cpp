@@ -1,6 +1,7 @@
 #include "stereo_top.hpp"
 
 #include <initializer_list>
+#include <vector>
 
 #include "timing.hpp"
 
@@ -156,7 +157,10 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
 
   output.clk(clk);
   output.reset(reset);
-  output.winner(opencv ? opencv->coded : winner_);
+  if (opencv)
+    output.winner(opencv->coded);
+  else
+    output.winner(winner_);
   output.disp_data(disp_data);
   output.disp_invalid(disp_invalid);
   output.disp_valid(disp_valid);
@@ -165,6 +169,44 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
   output.disp_eop(disp_eop);
   output.credit_return(credit_return_);
   output.overflow(output_overflow_);
+
+  // One clocked process for the whole design: the blocks' edges in reverse pipeline order (ClockedBlock).
+  for (ClockedBlock* block : clockedBlocks()) block->clockedByParent();
+  SC_HAS_PROCESS(StereoTop);
+  SC_METHOD(tick);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+std::vector<ClockedBlock*> StereoTop::clockedBlocks() {
+  std::vector<ClockedBlock*> blocks{&controller, &left_lines, &right_lines, &sad_array, &wta, &output};
+  if (opencv) {
+    OpenCvBlocks& o = *opencv;
+    blocks.insert(blocks.end(), {&o.left_prefilter, &o.right_prefilter, &o.texture, &o.store, &o.checker,
+                                 &o.subpixel});
+  }
+  return blocks;
+}
+
+void StereoTop::tick() {
+  // Each block reads its inputs from its ports (last edge's values) whatever the order; reverse pipeline order
+  // is the order a reader of the hardware expects.
+  output.tick();
+  if (opencv) {
+    opencv->subpixel.tick();
+    opencv->checker.tick();
+    opencv->store.tick();
+  }
+  wta.tick();
+  if (opencv) opencv->texture.tick();
+  sad_array.tick();
+  right_lines.tick();
+  left_lines.tick();
+  controller.tick();
+  if (opencv) {
+    opencv->right_prefilter.tick();
+    opencv->left_prefilter.tick();
+  }
 }
 
 int StereoTop::outputDataBits() const {

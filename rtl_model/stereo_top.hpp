@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include <systemc>
 
@@ -84,6 +85,9 @@ class StereoTop : public sc_core::sc_module {
 
  private:
   static const stereo::PipelineConfig& validated(const stereo::PipelineConfig& config);
+  // The design's clocked blocks, which this module clocks from its one process, tick().
+  std::vector<ClockedBlock*> clockedBlocks();
+  void tick();
   void combineUpstreamErrors();
   // Bits of disp_data's value: the disparity, or the CV_16S code in the OpenCV mode.
   int outputDataBits() const;
@@ -123,13 +127,16 @@ class StereoTop : public sc_core::sc_module {
   DisparityOutput output;
 
  private:
-  sc_core::sc_signal<Slot> slot_{"slot"};
-  sc_core::sc_signal<ColumnBeat> left_column_{"left_column"};
-  sc_core::sc_signal<ColumnBeat> right_column_{"right_column"};
-  sc_core::sc_signal<CostBeat> costs_{"costs"};
-  sc_core::sc_signal<WinnerBeat> winner_{"winner"};
-  sc_core::sc_signal<bool> credit_return_{"credit_return"};
-  sc_core::sc_signal<bool> output_overflow_{"output_overflow"};
+  // The internal buses: one output port drives each, so the kernel's writer check is skipped.
+  template <typename T>
+  using Bus = sc_core::sc_signal<T, sc_core::SC_UNCHECKED_WRITERS>;
+  Bus<Slot> slot_{"slot"};
+  Bus<ColumnBeat> left_column_{"left_column"};
+  Bus<ColumnBeat> right_column_{"right_column"};
+  Bus<CostBeat> costs_{"costs"};
+  Bus<WinnerBeat> winner_{"winner"};
+  Bus<bool> credit_return_{"credit_return"};
+  Bus<bool> output_overflow_{"output_overflow"};
   sc_core::sc_signal<bool> upstream_error_{"upstream_error"};
   sc_core::sc_signal<bool> no_error_{"no_error"};
 };

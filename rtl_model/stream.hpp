@@ -49,6 +49,8 @@ struct Slot {
 // A column bus is kColumnLanes pixels wide; lanes beyond the window are tied to 0 (they add nothing to a SAD).
 constexpr int kColumnLanes = 32;
 static_assert(kColumnLanes >= stereo::Limits::kMaxWindow, "the column bus must carry the largest window");
+// The lanes a window of up to 16 rows occupies (the SAD units then add only these).
+constexpr int kNarrowLanes = 16;
 
 // Line-buffer output: one image column of `window` pixels, oldest row first, current row last.
 struct ColumnBeat {

@@ -3,12 +3,7 @@
 namespace rtl {
 
 SubpixelUnit::SubpixelUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : sc_module(name), config_(config), disparities_(config.sad.disparities) {
-  SC_HAS_PROCESS(SubpixelUnit);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
-}
+    : ClockedBlock(name, clk), config_(config), disparities_(config.sad.disparities) {}
 
 int SubpixelUnit::fraction(std::uint32_t prev, std::uint32_t best, std::uint32_t next) {
   const long long p = prev, m = best, n = next;

@@ -14,13 +14,14 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
 
 namespace rtl {
 
-class SubpixelUnit : public sc_core::sc_module {
+class SubpixelUnit : public ClockedBlock {
  public:
   static constexpr int kQuotientBits = 8;
   static constexpr int kLatency = kQuotientBits + 2;
@@ -31,6 +32,7 @@ class SubpixelUnit : public sc_core::sc_module {
   sc_core::sc_out<WinnerBeat> winner{"winner"};
 
   SubpixelUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
   Resources estimate() const;
 
   // The same arithmetic, combinational, for tests.
@@ -46,7 +48,6 @@ class SubpixelUnit : public sc_core::sc_module {
     std::uint64_t divisor = 0;    // den (0: frac = 0)
     int quotient = 0;
   };
-  void tick();
   const stereo::PipelineConfig config_;
   const int disparities_;
   std::array<Stage, kQuotientBits + 1> stage_{};  // [0] operands, [1..8] after quotient bits 7..0

@@ -6,17 +6,13 @@
 namespace rtl {
 
 TextureAccumulator::TextureAccumulator(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : sc_module(name),
+    : ClockedBlock(name, clk),
       config_(config),
       window_(config.sad.window),
       cap_(config.bm.prefilter_cap),
       mask_(config.bmConfig().textureSumBits() >= 32 ? 0xFFFFFFFFu
                                                       : (1u << config.bmConfig().textureSumBits()) - 1u),
       history_(static_cast<std::size_t>(config.sad.window), 0) {
-  SC_HAS_PROCESS(TextureAccumulator);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
 }
 
 void TextureAccumulator::tick() {

@@ -13,13 +13,14 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
 
 namespace rtl {
 
-class TextureAccumulator : public sc_core::sc_module {
+class TextureAccumulator : public ClockedBlock {
  public:
   static constexpr int kLatency = 3;
 
@@ -29,11 +30,10 @@ class TextureAccumulator : public sc_core::sc_module {
   sc_core::sc_out<TextureBeat> texture{"texture"};
 
   TextureAccumulator(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
   Resources estimate() const;
 
  private:
-  void tick();
-
   const stereo::PipelineConfig config_;
   const int window_;
   const int cap_;

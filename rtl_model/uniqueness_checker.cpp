@@ -3,12 +3,7 @@
 namespace rtl {
 
 UniquenessChecker::UniquenessChecker(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : sc_module(name), config_(config), bm_(config.bmConfig()) {
-  SC_HAS_PROCESS(UniquenessChecker);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
-}
+    : ClockedBlock(name, clk), config_(config), bm_(config.bmConfig()) {}
 
 void UniquenessChecker::tick() {
   if (reset.read()) {

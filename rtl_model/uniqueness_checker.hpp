@@ -12,13 +12,14 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
 
 namespace rtl {
 
-class UniquenessChecker : public sc_core::sc_module {
+class UniquenessChecker : public ClockedBlock {
  public:
   static constexpr int kLatency = 1;
 
@@ -29,10 +30,10 @@ class UniquenessChecker : public sc_core::sc_module {
   sc_core::sc_out<CheckedBeat> checked{"checked"};
 
   UniquenessChecker(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
   Resources estimate() const;
 
  private:
-  void tick();
   const stereo::PipelineConfig config_;
   const stereo::BmConfig bm_;
   CheckedBeat out_;

@@ -9,23 +9,13 @@ Candidate wtaReduce(const Candidate* c, int n) {
 }
 
 WtaTree::WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : sc_module(name),
+    : ClockedBlock(name, clk),
       parallel_units_(config.parallel_units),
       levels_(config.wtaLevels()),
-      level_(static_cast<std::size_t>(levels_)),
+      level_key_(static_cast<std::size_t>(levels_), 0),
       level_slot_(static_cast<std::size_t>(levels_)),
       leaves_(static_cast<std::size_t>(config.parallel_units)),
-      config_(config) {
-  std::size_t n = leaves_.size();
-  for (auto& level : level_) {
-    n = (n + 1) / 2;
-    level.resize(n);
-  }
-  SC_HAS_PROCESS(WtaTree);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
-}
+      config_(config) {}
 
 int WtaTree::comparatorNodes() const {
   int nodes = 0;
@@ -80,9 +70,10 @@ void WtaTree::tick() {
   const CostBeat& in = costs.read();
   const int base = in.slot.group * parallel_units_;
   // The tree's root: the last level's register, or the input itself for a single unit.
+  const std::size_t head = static_cast<std::size_t>(head_);
   const Candidate root =
-      levels_ > 0 ? wtaCandidate(level_.back()[0]) : Candidate{in.cost[0], static_cast<std::uint16_t>(base)};
-  const Slot& root_slot = levels_ > 0 ? level_slot_.back() : in.slot;
+      levels_ > 0 ? wtaCandidate(level_key_[head]) : Candidate{in.cost[0], static_cast<std::uint16_t>(base)};
+  const Slot root_slot = levels_ > 0 ? level_slot_[head] : in.slot;
   // Running-winner register: a pixel's first group loads it, later groups (higher disparities) compete.
   if (root_slot.work) {
     const Candidate running{out_.cost, out_.disparity};
@@ -91,20 +82,11 @@ void WtaTree::tick() {
     out_.disparity = best.disparity;
   }
   out_.slot = root_slot;
-  // Tree levels, last first so each reads its predecessor's value from before this edge.
-  for (int l = levels_ - 1; l >= 1; --l) {
-    const std::vector<std::uint64_t>& below = level_[static_cast<std::size_t>(l - 1)];
-    wtaReduceKeys(below.data(), static_cast<int>(below.size()), level_[static_cast<std::size_t>(l)].data());
-    level_slot_[static_cast<std::size_t>(l)] = level_slot_[static_cast<std::size_t>(l - 1)];
-  }
   if (levels_ > 0) {
-    // Idle slots leave the tree's registers as they are (no toggling, and no work in the simulation).
-    if (in.slot.work) {
-      const std::uint32_t* cost = in.cost.data();
-      for (std::size_t u = 0; u < leaves_.size(); ++u) leaves_[u] = wtaKey(cost[u], base + static_cast<int>(u));
-      wtaReduceKeys(leaves_.data(), static_cast<int>(leaves_.size()), level_[0].data());
-    }
-    level_slot_[0] = in.slot;
+    // The slot enters the tree; idle slots leave the key registers as they are (no toggling, no work).
+    if (in.slot.work) level_key_[head] = wtaMinKey(in.cost.data(), parallel_units_, base);
+    level_slot_[head] = in.slot;
+    head_ = head_ + 1 == levels_ ? 0 : head_ + 1;
   }
   winner.write(out_);
 }

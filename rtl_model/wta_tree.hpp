@@ -8,6 +8,11 @@
 // (groups arrive in increasing disparity), so with P < D it keeps the winner across sweeps.
 //
 // Ports: costs (from SadArray), winner (best disparity so far for the slot's pixel, its cost, the slot).
+// Simulation: the tree has no stall and each level is a pure function of the one below, so the root register
+// holds, ceil(log2 P) edges after a slot entered, the minimum over that slot's P candidates (the keys below: the
+// same choice every node makes). The model computes that minimum once at the input and carries it with the slot
+// down a delay line of ceil(log2 P) registers: the same winners at the same cycles as a level-by-level tree, for
+// a fraction of the work.
 // Latency: ceil(log2 P) + 1 cycles. Cost per node: a costBits comparator and a (costBits + disparityBits) 2:1
 // mux plus its register; P - 1 nodes, plus the running-winner comparator and register.
 #pragma once
@@ -17,6 +22,7 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -58,8 +64,17 @@ inline int wtaReduceKeys(const std::uint64_t* in, int n, std::uint64_t* out) {
   if (n % 2 != 0) out[i++] = in[n - 1];
   return i;
 }
+// The whole tree's choice over n costs of disparities first, first + 1, ...: the lowest cost, the largest
+// disparity among equals (what wtaReduce returns), as a key.
+inline std::uint64_t wtaMinKey(const std::uint32_t* cost, int n, int first) {
+  std::uint32_t best = cost[0];
+  for (int u = 1; u < n; ++u) best = cost[u] < best ? cost[u] : best;
+  int u = n - 1;
+  while (cost[u] != best) --u;
+  return wtaKey(best, first + u);
+}
 
-class WtaTree : public sc_core::sc_module {
+class WtaTree : public ClockedBlock {
  public:
   static int latency(const stereo::PipelineConfig& config) { return config.wtaLevels() + 1; }
 
@@ -69,6 +84,7 @@ class WtaTree : public sc_core::sc_module {
   sc_core::sc_out<WinnerBeat> winner{"winner"};
 
   WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   int comparatorNodes() const;
   // Estimated cost on a Cyclone II (resources.hpp); formula in wta_tree.cpp.
@@ -76,13 +92,14 @@ class WtaTree : public sc_core::sc_module {
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:
-  void tick();
-
   int parallel_units_;
   int levels_;
-  std::vector<std::vector<std::uint64_t>> level_;  // level_[l - 1]: registers of level l (wtaKey encoding)
+  // The delay line standing for the tree's levels: entry i holds a slot and the minimum key of its costs, a ring
+  // whose entry at head_ is the root register (written levels_ edges ago).
+  std::vector<std::uint64_t> level_key_;
   std::vector<Slot> level_slot_;
-  std::vector<std::uint64_t> leaves_;              // wiring: the input costs as keys
+  int head_ = 0;
+  std::vector<std::uint64_t> leaves_;              // the tree's P inputs (sizes the estimate)
   WinnerBeat out_;                             // running-winner register (drives winner)
   stereo::PipelineConfig config_;              // for estimate()
 };

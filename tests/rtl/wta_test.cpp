@@ -67,6 +67,12 @@ TEST(WtaTreeFunction, EqualsReferenceOnRandomCostsWithManyTies) {
       }
       ASSERT_EQ(rtl::wtaCandidate(keys[0]).disparity, expect.disparity) << "n=" << n;
       ASSERT_EQ(rtl::wtaCandidate(keys[0]).cost, expect.cost);
+      // The one-step minimum the simulated tree computes at its input, for candidates of disparities 40 ...
+      std::vector<std::uint32_t> costs;
+      for (const rtl::Candidate& x : c) costs.push_back(x.cost);
+      const rtl::Candidate once = rtl::wtaCandidate(rtl::wtaMinKey(costs.data(), n, 40));
+      ASSERT_EQ(once.disparity, 40 + expect.disparity) << "n=" << n;
+      ASSERT_EQ(once.cost, expect.cost);
     }
   }
 }
