@@ -4,6 +4,7 @@ add_library(stereo_tb_lib STATIC
   disparity_sink.cpp
   scoreboard.cpp
   testbench.cpp
+  frame_files.cpp
   report.cpp)
 target_include_directories(stereo_tb_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stereo_tb_lib PUBLIC stereo_rtl stereo_golden_lib stereo_eval nlohmann_json::nlohmann_json)

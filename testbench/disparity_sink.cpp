@@ -3,13 +3,9 @@
 namespace tb {
 
 DisparitySink::DisparitySink(sc_core::sc_module_name name, double stall_probability, std::uint64_t seed)
-    : sc_module(name), stall_probability_(stall_probability), rng_(seed) {
-  // Without stalls ready is simply held high: no process needed (one less per simulated cycle).
-  if (stall_probability_ <= 0.0) return;
-  SC_HAS_PROCESS(DisparitySink);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
+    : ClockedBlock(name, clk), stall_probability_(stall_probability), rng_(seed) {
+  // Without stalls ready is simply held high: no clocked process at all (one less per simulated cycle).
+  if (!stalls()) clockedByParent();
 }
 
 void DisparitySink::start_of_simulation() { ready.write(stall_probability_ <= 0.0); }

@@ -7,18 +7,22 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
+
 namespace tb {
 
-class DisparitySink : public sc_core::sc_module {
+class DisparitySink : public rtl::ClockedBlock {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_out<bool> ready{"ready"};
 
   DisparitySink(sc_core::sc_module_name name, double stall_probability, std::uint64_t seed);
+  // One rising edge of clk: draws this cycle's ready (only with stalls; else ready stays high and no process runs).
+  void tick() override;
+  bool stalls() const { return stall_probability_ > 0.0; }
 
  private:
   void start_of_simulation() override;
-  void tick();
   double stall_probability_;
   std::mt19937_64 rng_;
 };

@@ -2,17 +2,17 @@
 
 namespace tb {
 
-PixelSource::PixelSource(sc_core::sc_module_name name, std::vector<SourceFrame> frames, double gap_probability,
+PixelSource::PixelSource(sc_core::sc_module_name name, const SourceFrames& frames, double gap_probability,
                          std::uint64_t seed)
-    : sc_module(name), frames_(std::move(frames)), gap_probability_(gap_probability), rng_(seed) {
-  SC_HAS_PROCESS(PixelSource);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
+    : ClockedBlock(name, clk), frames_(frames), gap_probability_(gap_probability), rng_(seed) {}
+
+const SourceFrame& PixelSource::current() {
+  if (current_.pixels == nullptr) current_ = frames_.frame(frame_);
+  return current_;
 }
 
 void PixelSource::present() {
-  const SourceFrame& f = frames_[frame_];
+  const SourceFrame& f = current();
   const long long last = static_cast<long long>(f.width) * f.height - 1;
   data.write(f.pixels[index_]);
   // The framing and size signals change rarely: write them only then (a write costs the kernel even when equal).
@@ -33,10 +33,11 @@ void PixelSource::tick() {
   const bool holding = valid.read();
   if (holding && !ready.read()) return;  // rule 2: hold the beat until it moves
   if (holding) {
-    const SourceFrame& f = frames_[frame_];
+    const SourceFrame& f = current();
     if (++index_ == static_cast<long long>(f.width) * f.height) {
       index_ = 0;
       ++frame_;
+      current_ = SourceFrame{};
     }
   }
   const bool gap = gap_probability_ > 0.0 &&

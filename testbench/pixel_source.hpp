@@ -11,6 +11,8 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
+
 namespace tb {
 
 struct SourceFrame {
@@ -19,7 +21,15 @@ struct SourceFrame {
   int height = 0;
 };
 
-class PixelSource : public sc_core::sc_module {
+// Where a source takes its frames from: frame(i) stays readable until the source has moved past frame i.
+class SourceFrames {
+ public:
+  virtual ~SourceFrames() = default;
+  virtual std::size_t count() const = 0;
+  virtual SourceFrame frame(std::size_t i) const = 0;
+};
+
+class PixelSource : public rtl::ClockedBlock {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
@@ -31,24 +41,30 @@ class PixelSource : public sc_core::sc_module {
   sc_core::sc_out<std::uint16_t> cfg_width{"cfg_width"};
   sc_core::sc_out<std::uint16_t> cfg_height{"cfg_height"};
 
-  PixelSource(sc_core::sc_module_name name, std::vector<SourceFrame> frames, double gap_probability,
-              std::uint64_t seed);
+  PixelSource(sc_core::sc_module_name name, const SourceFrames& frames, double gap_probability, std::uint64_t seed);
+  void tick() override;  // one rising edge of clk (own process, or the testbench's, see rtl::ClockedBlock)
 
-  bool finished() const { return frame_ >= frames_.size(); }
+  bool finished() const { return frame_ >= frames_.count(); }
+  // The frame being streamed and its next pixel.
+  std::size_t frame() const { return frame_; }
+  long long pixel() const { return index_; }
   // The first frame not yet begun: the current one if none of its beats has moved, else the next.
   std::size_t nextWholeFrame() const { return index_ > 0 ? frame_ + 1 : frame_; }
   // Continue with frame f from its first beat (called between simulation steps, while reset is asserted).
   void restartAt(std::size_t f) {
     frame_ = f;
     index_ = 0;
+    current_ = SourceFrame{};
   }
 
  private:
-  void tick();
   void present();
 
-  std::vector<SourceFrame> frames_;
+  const SourceFrame& current();
+
+  const SourceFrames& frames_;
   std::size_t frame_ = 0;
+  SourceFrame current_;  // frames_.frame(frame_), fetched when the source begins it
   long long index_ = 0;  // next pixel of the current frame
   double gap_probability_;
   std::mt19937_64 rng_;

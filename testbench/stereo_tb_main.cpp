@@ -16,6 +16,7 @@
 #include <systemc>
 
 #include "cyclone2.hpp"
+#include "frame_files.hpp"
 #include "golden/bm.hpp"
 #include "golden/opencv_bm.hpp"
 #include "golden/sad.hpp"
@@ -49,6 +50,7 @@ struct Options {
   std::string device = rtl::Cyclone2::kDefaultDevice;
   stereo::ModeOptions matching;
   bool window_given = false;
+  bool frames_given = false;
 };
 
 std::string defaultScene(const std::string& file) {
@@ -61,6 +63,72 @@ double defaultGtScale(const std::string& gt, double given) {
   if (ext == ".pfm" || ext == ".PFM") return 1.0;
   throw stereo::InputError("--gt-scale is required for ground truth '" + gt + "' (only PFM defaults to 1)");
 }
+
+// The pairs a run streams, loaded one at a time: --frames copies of one pair, or the frames of two sequences. Each
+// frame's expected map is computed as it is loaded; the last pair loaded is kept, so copies of one pair cost one
+// load and one golden run.
+class PairSequence : public tb::FrameSequence {
+ public:
+  PairSequence(std::vector<std::string> left, std::vector<std::string> right, const stereo::PipelineConfig& config)
+      : left_(std::move(left)), right_(std::move(right)), config_(config) {
+    hardware_bm_ = config.bmConfig();
+    hardware_bm_.speckle_window_size = 0;
+    cached_ = read(0);
+    size_ = cached_.left.size();
+    config_.validateFrame(size_.width, size_.height);
+  }
+  std::size_t count() const override { return left_.size(); }
+  cv::Size frameSize(std::size_t) const override { return size_; }
+  tb::Frame load(std::size_t i) override {
+    if (left_[i] != left_[cached_index_] || right_[i] != right_[cached_index_]) {
+      cached_ = read(i);
+      if (cached_.left.size() != size_)
+        throw stereo::InputError("frame " + std::to_string(i) + " (" + left_[i] + ") is " +
+                                 std::to_string(cached_.left.cols) + "x" + std::to_string(cached_.left.rows) +
+                                 ", not the first frame's " + std::to_string(size_.width) + "x" +
+                                 std::to_string(size_.height));
+    }
+    cached_index_ = i;
+    return cached_;
+  }
+  const std::string& left(std::size_t i) const { return left_[i]; }
+  const std::string& right(std::size_t i) const { return right_[i]; }
+  double goldenSeconds() const { return golden_seconds_; }
+
+ private:
+  tb::Frame read(std::size_t i) {
+    tb::Frame f;
+    f.left = stereo::loadGray(left_[i]);
+    f.right = stereo::loadGray(right_[i]);
+    if (f.left.size() != f.right.size())
+      throw stereo::InputError("left " + left_[i] + " is " + std::to_string(f.left.cols) + "x" +
+                               std::to_string(f.left.rows) + " but right is " + std::to_string(f.right.cols) + "x" +
+                               std::to_string(f.right.rows));
+    // The scoreboard's reference is the hardware's own output: in the OpenCV mode that is cv::StereoBM's algorithm
+    // before the speckle filter, a software step applied to the hardware's map afterwards.
+    const auto g0 = std::chrono::steady_clock::now();
+    f.expected = config_.openCvMode() ? golden::computeBm(f.left, f.right, hardware_bm_)
+                                      : golden::computeSad(f.left, f.right, config_.sad);
+    golden_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
+    return f;
+  }
+
+  std::vector<std::string> left_, right_;
+  stereo::PipelineConfig config_;
+  stereo::BmConfig hardware_bm_;
+  cv::Size size_;
+  tb::Frame cached_;
+  std::size_t cached_index_ = 0;
+  double golden_seconds_ = 0.0;
+};
+
+// One line of report.json's per-frame table.
+struct FrameRow {
+  tb::FrameOutcome outcome;  // output and frame pointers cleared: they do not outlive the callback
+  long long opencv_mismatches = -1;  // OpenCV mode: pixels of the delivered map that differ from cv::StereoBM
+  std::optional<stereo::Metrics> model, opencv_bm;
+  bool passed = false;
+};
 
 void printSummary(const Options& o, const tb::RunDescription& run, const tb::SimResult& sim,
                   const std::optional<tb::Accuracy>& acc, const nlohmann::json& report) {
@@ -144,22 +212,50 @@ int run(const Options& o) {
   config.validate();
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
 
-  const cv::Mat1b left = stereo::loadGray(run.left);
-  const cv::Mat1b right = stereo::loadGray(run.right);
-  if (left.size() != right.size())
-    throw stereo::InputError("left " + run.left + " is " + std::to_string(left.cols) + "x" +
-                             std::to_string(left.rows) + " but right is " + std::to_string(right.cols) + "x" +
-                             std::to_string(right.rows));
-  config.validateFrame(left.cols, left.rows);
-  run.width = left.cols;
-  run.height = left.rows;
-
-  std::optional<stereo::GroundTruth> truth;
-  if (!run.gt.empty()) {
-    truth = stereo::loadGroundTruth(run.gt, defaultGtScale(run.gt, o.gt_scale));
-    if (truth->disparity.size() != left.size())
-      throw stereo::InputError("ground truth " + run.gt + " is not the size of the images");
+  // The frames: --frames copies of one pair, or the frames of two sequences (pattern or folder; --frames limits).
+  const bool sequence = tb::isFrameSequence(run.left) || tb::isFrameSequence(run.right);
+  if (sequence && !(tb::isFrameSequence(run.left) && tb::isFrameSequence(run.right)))
+    throw stereo::InputError("--left and --right must both name sequences (pattern or folder) or both one image");
+  std::vector<std::string> left_files, right_files, gt_files;
+  if (sequence) {
+    const std::size_t limit = o.frames_given ? static_cast<std::size_t>(o.frames) : 0;
+    left_files = tb::frameFiles(run.left, limit);
+    right_files = tb::frameFiles(run.right, limit);
+    if (left_files.size() != right_files.size())
+      throw stereo::InputError("--left names " + std::to_string(left_files.size()) + " frames but --right " +
+                               std::to_string(right_files.size()));
+    if (!run.gt.empty()) {
+      if (!tb::isFrameSequence(run.gt))
+        throw stereo::InputError("--gt must name a sequence (pattern or folder) when the inputs do");
+      gt_files = tb::frameFiles(run.gt, left_files.size());
+      if (gt_files.size() != left_files.size())
+        throw stereo::InputError("--gt names " + std::to_string(gt_files.size()) + " frames but the inputs " +
+                                 std::to_string(left_files.size()));
+    }
+    run.frames = static_cast<int>(left_files.size());
+  } else {
+    left_files.assign(static_cast<std::size_t>(o.frames), run.left);
+    right_files.assign(static_cast<std::size_t>(o.frames), run.right);
+    if (!run.gt.empty()) gt_files.assign(static_cast<std::size_t>(o.frames), run.gt);
   }
+  PairSequence pairs(left_files, right_files, config);
+  run.width = pairs.frameSize(0).width;
+  run.height = pairs.frameSize(0).height;
+
+  // Ground truth: checked before the run (the first frame's; a sequence's others as their frames finish).
+  const double gt_scale = gt_files.empty() ? 0.0 : defaultGtScale(gt_files.front(), o.gt_scale);
+  std::optional<stereo::GroundTruth> truth;
+  std::string truth_file;
+  const auto groundTruth = [&](std::size_t i) -> const stereo::GroundTruth& {
+    if (truth_file != gt_files[i]) {
+      truth = stereo::loadGroundTruth(gt_files[i], gt_scale);
+      truth_file = gt_files[i];
+      if (truth->disparity.size() != pairs.frameSize(i))
+        throw stereo::InputError("ground truth " + gt_files[i] + " is not the size of the images");
+    }
+    return *truth;
+  };
+  if (!gt_files.empty()) groundTruth(0);
   // Check the output places before the run, so a bad folder costs nothing and leaves nothing.
   std::optional<stereo::OutputStage> stage;
   if (!o.out_dir.empty() || !o.report.empty()) stage.emplace(o.out_dir.empty() ? "." : o.out_dir);
@@ -172,16 +268,6 @@ int run(const Options& o) {
     json_tmp = stage->stage(o.report.empty() ? "report.json" : o.report);
   }
 
-  tb::Accuracy acc;
-  const auto g0 = std::chrono::steady_clock::now();
-  // The scoreboard's reference is the hardware's own output: in the OpenCV mode that is cv::StereoBM's algorithm
-  // before the speckle filter, a software step applied to the hardware's map afterwards.
-  stereo::BmConfig hardware_bm = config.bmConfig();
-  hardware_bm.speckle_window_size = 0;
-  const stereo::DisparityMap expected = config.openCvMode() ? golden::computeBm(left, right, hardware_bm)
-                                                            : golden::computeSad(left, right, config.sad);
-  acc.golden_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
-
   run.options.config = config;
   run.options.clock_mhz = o.clock_mhz;
   run.options.seed = o.seed;
@@ -191,47 +277,100 @@ int run(const Options& o) {
   run.options.input_gap_probability = o.input_gap_prob;
   run.options.output_stall_probability = o.output_stall_prob;
   run.options.reset_at_cycle = o.reset_at_cycle;
-  std::vector<tb::Frame> frames(static_cast<std::size_t>(o.frames), tb::Frame{left, right, expected});
   if (!o.quiet) std::fprintf(stderr, "stereo_tb: seed %llu\n", static_cast<unsigned long long>(o.seed));
-  const tb::SimResult sim = tb::runSimulation(run.options, frames);
 
+  // Each frame as its outputs are checked: the delivered map (the hardware's, with the speckle filter after it
+  // when asked for), cv::StereoBM on the same pair (the OpenCV mode must equal it at every pixel), accuracy against
+  // the frame's ground truth. The first complete frame's map is the one written out and summarised.
+  const stereo::BmConfig bm_config = config.bmConfig();
+  const golden::BmParams bm_params =
+      config.openCvMode() ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(config.sad);
+  std::vector<FrameRow> rows;
+  std::optional<stereo::DisparityMap> delivered;
+  tb::Accuracy acc;
   std::optional<tb::Accuracy> accuracy;
-  if (sim.firstCompleteFrame() >= sim.outputs.size())
+  long long opencv_mismatches = 0, opencv_compared = 0;
+  const tb::SimResult sim = tb::runSimulation(run.options, pairs, [&](const tb::FrameOutcome& f) {
+    FrameRow row;
+    row.outcome = f;
+    row.outcome.frame = nullptr;
+    row.outcome.output = nullptr;
+    row.passed = !f.abandoned && f.value_mismatches == 0 && f.validity_mismatches == 0 &&
+                 f.compared_pixels == static_cast<long long>(f.output->value.total());
+    if (!f.abandoned) {
+      stereo::DisparityMap out = *f.output;
+      if (config.openCvMode() && bm_config.speckleFilter()) {
+        const cv::Mat1b speckles =
+            golden::speckleRejects(out.value, out.valid, bm_config.speckle_window_size, bm_config.speckle_range);
+        out.valid.setTo(0, speckles);
+        out.value.setTo(stereo::BmConfig::kFiltered, speckles);
+      }
+      std::optional<golden::BmResult> opencv_run;
+      if (config.openCvMode()) {
+        opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params);
+        row.opencv_mismatches = stereo::DisparityMap::mismatches(out, opencv_run->map);
+        opencv_mismatches += row.opencv_mismatches;
+        opencv_compared += static_cast<long long>(out.value.total());
+        row.passed = row.passed && row.opencv_mismatches == 0;
+      }
+      if (!gt_files.empty()) {
+        const stereo::GroundTruth& gt = groundTruth(f.index);
+        row.model = stereo::evaluate(out.toFloat(), out.valid, gt);
+        if (!opencv_run) opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params);
+        row.opencv_bm = stereo::evaluate(opencv_run->map.toFloat(), opencv_run->map.valid, gt);
+      }
+      if (!delivered) {
+        delivered = std::move(out);
+        if (row.model) {
+          acc.model = *row.model;
+          acc.opencv_bm = row.opencv_bm;
+          acc.opencv_bm_params = bm_params.describe();
+          acc.opencv_bm_seconds = opencv_run->seconds;
+          accuracy = acc;
+        }
+      }
+    }
+    rows.push_back(row);
+  });
+  acc.golden_seconds = pairs.goldenSeconds();
+  if (accuracy) accuracy->golden_seconds = acc.golden_seconds;
+
+  if (!delivered)
     throw stereo::ConfigError("--reset-at-cycle " + std::to_string(o.reset_at_cycle) +
                               " cut every frame: stream more --frames or reset later");
-  // The map the tool delivers: the hardware's, with the speckle filter after it when asked for.
-  stereo::DisparityMap out = sim.outputs[sim.firstCompleteFrame()];
-  const stereo::BmConfig bm_config = config.bmConfig();
-  if (config.openCvMode() && bm_config.speckleFilter()) {
-    const cv::Mat1b speckles =
-        golden::speckleRejects(out.value, out.valid, bm_config.speckle_window_size, bm_config.speckle_range);
-    out.valid.setTo(0, speckles);
-    out.value.setTo(stereo::BmConfig::kFiltered, speckles);
-  }
-  // In the OpenCV mode the delivered map must equal cv::StereoBM's at every pixel.
-  std::optional<golden::BmResult> opencv_run;
-  long long opencv_mismatches = 0;
-  if (config.openCvMode()) {
-    opencv_run = golden::runStereoBM(left, right, golden::toBmParams(bm_config));
-    opencv_mismatches = stereo::DisparityMap::mismatches(out, opencv_run->map);
-  }
-  if (truth) {
-    acc.model = stereo::evaluate(out.toFloat(), out.valid, *truth);
-    const golden::BmParams bm =
-        config.openCvMode() ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(config.sad);
-    const golden::BmResult bm_run = opencv_run ? *opencv_run : golden::runStereoBM(left, right, bm);
-    acc.opencv_bm = stereo::evaluate(bm_run.map.toFloat(), bm_run.map.valid, *truth);
-    acc.opencv_bm_params = bm.describe();
-    acc.opencv_bm_seconds = bm_run.seconds;
-    accuracy = acc;
-  }
+  const stereo::DisparityMap& out = *delivered;
   nlohmann::json report = tb::buildReport(run, sim, accuracy);
   const bool passed = sim.passed() && opencv_mismatches == 0;
   if (config.openCvMode()) {
-    report["verification"]["opencv_compared_pixels"] = static_cast<long long>(out.value.total());
+    report["verification"]["opencv_compared_pixels"] = opencv_compared;
     report["verification"]["opencv_mismatches"] = opencv_mismatches;
     report["verification"]["passed"] = passed;
   }
+  if (sequence) report["input"]["sequence"] = {{"left", left_files.front()}, {"right", right_files.front()}};
+  // The per-frame table (docs/report.md).
+  report["frames"] = nlohmann::json::array();
+  for (const FrameRow& r : rows) {
+    const tb::FrameOutcome& f = r.outcome;
+    nlohmann::json j{{"frame", f.index},
+                     {"left", pairs.left(f.index)},
+                     {"right", pairs.right(f.index)},
+                     {"passed", r.passed},
+                     {"abandoned", f.abandoned},
+                     {"compared_pixels", f.compared_pixels},
+                     {"golden_mismatches", f.value_mismatches},
+                     {"validity_mismatches", f.validity_mismatches},
+                     {"first_input_cycle", f.timing.first_input},
+                     {"last_output_cycle", f.timing.last_output},
+                     {"cycles", f.timing.last_output - f.timing.first_input},
+                     {"latency_cycles", f.timing.latency_max}};
+    if (r.opencv_mismatches >= 0) j["opencv_mismatches"] = r.opencv_mismatches;
+    if (!gt_files.empty()) j["gt"] = gt_files[f.index];
+    if (r.model) j["accuracy"] = {{"bad1", r.model->bad1}, {"bad2", r.model->bad2}, {"avg_err", r.model->avg_err},
+                                  {"coverage", r.model->coverage}};
+    if (r.opencv_bm) j["accuracy"]["opencv_bm_bad1"] = r.opencv_bm->bad1;
+    report["frames"].push_back(j);
+  }
+  report["simulation"]["peak_frames_held"] = sim.peak_frames_held;
   report["simulation"]["golden_seconds"] = acc.golden_seconds;
   const rtl::DeviceFit fit = rtl::Cyclone2::fit(sim.footprint.resources.total, device);
   report["hardware"]["device"] = {{"name", device.name},
@@ -252,7 +391,7 @@ int run(const Options& o) {
     printSummary(o, run, sim, accuracy, report);
     if (config.openCvMode())
       std::printf("  opencv       : %lld of %lld pixels differ from cv::StereoBM (%s)\n", opencv_mismatches,
-                  static_cast<long long>(out.value.total()), bm_config.describe().c_str());
+                  opencv_compared, bm_config.describe().c_str());
   }
   return passed ? stereo::kExitOk : stereo::kExitVerificationFailed;
 }
@@ -264,9 +403,11 @@ int sc_main(int argc, char* argv[]) {
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   Options o;
   CLI::App app{"Cycle-accurate SystemC model of an FPGA SAD stereo pipeline: run, verify, report.", "stereo_tb"};
-  app.add_option("--left", o.left, "left image (default: the embedded scene)");
-  app.add_option("--right", o.right, "right image");
-  app.add_option("--gt", o.gt, "left ground truth (PFM, or 8/16-bit PNG/PGM with --gt-scale)");
+  app.add_option("--left", o.left,
+                 "left image, or a sequence: a printf pattern (left_%04d.png) or a folder (default: the embedded scene)");
+  app.add_option("--right", o.right, "right image, or a sequence like --left's");
+  app.add_option("--gt", o.gt,
+                 "left ground truth (PFM, or 8/16-bit PNG/PGM with --gt-scale); a pattern or folder for a sequence");
   app.add_option("--gt-scale", o.gt_scale, "ground-truth value / scale = disparity (PFM: 1)")->check(CLI::PositiveNumber);
   CLI::Option* window = app.add_option("--window", o.window, "SAD window, odd, 3..31 (opencv-bm: 5..31, default 21)")
                             ->capture_default_str();
@@ -275,7 +416,9 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--max-width", o.max_width, "widest line the line buffers hold")->capture_default_str();
   app.add_option("--clock-mhz", o.clock_mhz, "FPGA clock")->capture_default_str();
   app.add_option("--target-fps", o.target_fps, "frame-rate target")->capture_default_str();
-  app.add_option("--frames", o.frames, "frames streamed back to back")->capture_default_str();
+  CLI::Option* frames =
+      app.add_option("--frames", o.frames, "frames streamed back to back: copies of one pair, or at most N of a sequence")
+          ->capture_default_str();
   app.add_option("--out-dir", o.out_dir, "writes disparity.pfm, disparity.png, report.json");
   app.add_option("--report", o.report, "report.json path (default: <out-dir>/report.json)");
   app.add_option("--vcd", o.vcd, "VCD trace of ports and key internals");
@@ -292,6 +435,7 @@ int sc_main(int argc, char* argv[]) {
   stereo::addModeOptions(app, o.matching);
   return stereo::runTool("stereo_tb", app, argc, argv, [&] {
     o.window_given = window->count() > 0;
+    o.frames_given = frames->count() > 0;
     return run(o);
   });
 }

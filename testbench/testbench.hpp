@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct Frame {
 };
 
 struct FrameTiming {
+  int width = 0, height = 0;    // the frame's size
   long long first_input = -1;   // cycle the frame's first pixel pair was accepted (both inputs)
   long long last_input = -1;
   long long first_output = -1;
@@ -61,10 +63,13 @@ struct SimResult {
   long long simulated_cycles = 0;
   double wall_seconds = 0.0;
   rtl::Footprint footprint;
+  // The most frames the run held at once (loaded and not yet checked to their last output beat): a few, whatever
+  // the number of frames streamed.
+  std::size_t peak_frames_held = 0;
 
   bool passed() const {
     return golden_mismatches == 0 && validity_mismatches == 0 && missing_pixels == 0 && violations.empty() &&
-           !dut_error && !watchdog_fired && compared_pixels > 0 && firstCompleteFrame() < outputs.size();
+           !dut_error && !watchdog_fired && compared_pixels > 0 && firstCompleteFrame() < timing.size();
   }
   // Steady-state cycles per frame: distance between consecutive frames' last outputs (mean over the run) when
   // there are several frames of the same size and none was cut by a reset; else cycles per frame of the first
@@ -78,7 +83,39 @@ struct SimResult {
 };
 
 // Streams the frames back to back through a StereoTop elaborated from options.config and checks every output
-// pixel against Frame::expected. Throws stereo::ConfigError for a frame the configuration cannot take.
+// pixel against Frame::expected; SimResult::outputs holds every frame's output. Throws stereo::ConfigError for a
+// frame the configuration cannot take.
 SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& frames);
+
+// A sequence of frames that a run loads only as its sources reach them.
+class FrameSequence {
+ public:
+  virtual ~FrameSequence() = default;
+  virtual std::size_t count() const = 0;
+  // Frame i's size, known before it is loaded (the monitors count each frame's beats from it).
+  virtual cv::Size frameSize(std::size_t i) const = 0;
+  // Frame i with its expected map, called once per frame, in order; throws stereo::InputError when the frame cannot
+  // be read or is not the size frameSize(i) said.
+  virtual Frame load(std::size_t i) = 0;
+};
+
+// One frame's verdict, handed over as soon as its last output beat has been checked.
+struct FrameOutcome {
+  std::size_t index = 0;
+  const Frame* frame = nullptr;                   // the frame as loaded; valid during the call only
+  const stereo::DisparityMap* output = nullptr;   // the DUT's output map; valid during the call only
+  FrameTiming timing;
+  bool abandoned = false;                         // cut by the reset: output incomplete, not expected
+  long long compared_pixels = 0;
+  long long value_mismatches = 0;
+  long long validity_mismatches = 0;
+};
+using FrameCallback = std::function<void(const FrameOutcome&)>;
+
+// As above for a sequence loaded frame by frame: a frame is loaded shortly before the sources reach it and dropped
+// once its outputs have been checked and handed to on_frame, so the run holds a few frames whatever the sequence's
+// length; SimResult::outputs stays empty (on_frame sees each output). Frame::expected is the scoreboard's
+// reference as above.
+SimResult runSimulation(const SimOptions& options, FrameSequence& frames, const FrameCallback& on_frame);
 
 }  // namespace tb

@@ -1,8 +1,9 @@
 // Frames in sequence: back-to-back frames of one size (no bubble between them, steady state as documented),
-// frames of different sizes one after another (the flush of a wide frame overlapping a narrow one), and the VCD
-// trace.
+// frames of different sizes one after another (the flush of a wide frame overlapping a narrow one), a long
+// sequence streamed frame by frame with bounded memory, and the VCD trace.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -53,6 +54,66 @@ TEST(Sequence, FramesOfDifferentSizesTimeMultiplexed) {
   for (auto [w, h] : sizes) frames.push_back(simtest::makeFrame(simtest::SceneKind::kNoise, w, h, seed++, options.config.sad));
   const tb::SimResult r = tb::runSimulation(options, frames);
   simtest::expectVerified(r);
+}
+
+// A generated sequence that makes each frame only when the run asks for it, and records how many frames were
+// loaded but not yet handed back at each request: what the run holds.
+class GeneratedSequence : public tb::FrameSequence {
+ public:
+  GeneratedSequence(std::size_t frames, const stereo::SadConfig& sad) : frames_(frames), sad_(sad) {}
+  std::size_t count() const override { return frames_; }
+  cv::Size frameSize(std::size_t) const override { return {96, 24}; }
+  tb::Frame load(std::size_t i) override {
+    EXPECT_EQ(i, loaded_) << "frames are loaded once each, in order";
+    ++loaded_;
+    outstanding_.push_back(loaded_ - handed_back_);
+    return simtest::makeFrame(simtest::SceneKind::kSynthetic, 96, 24, 100 + static_cast<std::uint32_t>(i), sad_);
+  }
+  void handedBack() { ++handed_back_; }
+  std::size_t loaded() const { return loaded_; }
+  // Frames held (loaded, not handed back) just after each load.
+  const std::vector<std::size_t>& outstanding() const { return outstanding_; }
+
+ private:
+  std::size_t frames_;
+  stereo::SadConfig sad_;
+  std::size_t loaded_ = 0, handed_back_ = 0;
+  std::vector<std::size_t> outstanding_;
+};
+
+TEST(Sequence, StreamsFrameByFrameWithBoundedMemory) {
+  tb::SimOptions options;
+  options.config = simtest::pipeline(5, 16, 16, 96);
+  constexpr std::size_t kFrames = 24;
+  GeneratedSequence sequence(kFrames, options.config.sad);
+  std::vector<std::size_t> seen;
+  const tb::SimResult r = tb::runSimulation(options, sequence, [&](const tb::FrameOutcome& f) {
+    seen.push_back(f.index);
+    // Per frame: every beat checked, none wrong, and the output equal to the frame's golden map at every pixel.
+    EXPECT_FALSE(f.abandoned);
+    EXPECT_EQ(f.compared_pixels, 96 * 24) << "frame " << f.index;
+    EXPECT_EQ(f.value_mismatches, 0) << "frame " << f.index;
+    EXPECT_EQ(f.validity_mismatches, 0) << "frame " << f.index;
+    EXPECT_EQ(stereo::DisparityMap::mismatches(*f.output, f.frame->expected), 0) << "frame " << f.index;
+    EXPECT_EQ(f.timing.width, 96);
+    EXPECT_GE(f.timing.latency_min, 0);
+    sequence.handedBack();
+  });
+  simtest::expectVerified(r);
+  EXPECT_EQ(r.compared_pixels, static_cast<long long>(kFrames) * 96 * 24);
+  EXPECT_TRUE(r.outputs.empty()) << "a streamed run keeps no outputs";
+  ASSERT_EQ(seen.size(), kFrames);
+  for (std::size_t f = 0; f < kFrames; ++f) EXPECT_EQ(seen[f], f);
+  ASSERT_EQ(sequence.loaded(), kFrames);
+  // The run holds the frame leaving, the frame entering and the one loaded ahead of it: never more, and no more at
+  // the end of the sequence than at its start.
+  const std::vector<std::size_t>& held = sequence.outstanding();
+  EXPECT_LE(*std::max_element(held.begin(), held.end()), 3u);
+  EXPECT_LE(r.peak_frames_held, 3u);
+  EXPECT_EQ(*std::max_element(held.begin() + kFrames / 2, held.end()),
+            *std::max_element(held.begin(), held.begin() + kFrames / 2));
+  // Back to back as one run: the steady state of a sequence of one size, as documented.
+  simtest::expectTimingFormulas(r, options.config, 96, 24);
 }
 
 TEST(Trace, VcdHoldsPortsAndInternals) {

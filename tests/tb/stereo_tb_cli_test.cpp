@@ -3,6 +3,7 @@
 // on stderr and no output left behind.
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -171,6 +172,70 @@ TEST_F(StereoTbCli, BadInputIsRejectedWithOneLineAndNoOutput) {
   { std::ofstream(blocker) << "x"; }
   expectRejected({"--left", left_, "--right", right_, "--out-dir", (blocker / "sub").string()},
                  "unwritable output folder");
+}
+
+// A sequence of three pairs, each shifted by a different amount (3, 4, 5 pixels), with its ground truth, as a
+// printf pattern and as folders: streamed as one run, verified and scored frame by frame, --frames as a limit.
+TEST_F(StereoTbCli, SequenceByPatternAndByFolderWithPerFrameTable) {
+  const fs::path lefts = dir_ / "lefts", rights = dir_ / "rights", truths = dir_ / "truths";
+  for (const fs::path& d : {lefts, rights, truths}) fs::create_directories(d);
+  for (int i = 0; i < 3; ++i) {
+    cv::Mat1b left(41, 97);
+    cv::randu(left, 0, 255);
+    const int shift = 3 + i;
+    cv::Mat1b right(41, 97, std::uint8_t{0});
+    left.colRange(shift, 97).copyTo(right.colRange(0, 97 - shift));
+    char name[32];
+    std::snprintf(name, sizeof name, "f_%02d", i);
+    ASSERT_TRUE(cv::imwrite((lefts / (std::string(name) + ".png")).string(), left));
+    ASSERT_TRUE(cv::imwrite((rights / (std::string(name) + ".png")).string(), right));
+    stereo::writePfm((truths / (std::string(name) + ".pfm")).string(), cv::Mat1f(41, 97, static_cast<float>(shift)));
+  }
+  std::vector<std::string> args{"--left",  (lefts / "f_%02d.png").string(), "--right", (rights / "f_%02d.png").string(),
+                                "--gt",    (truths / "f_%02d.pfm").string(), "--window", "5", "--disparities", "16",
+                                "--out-dir", out_.string()};
+  const tooltest::ToolRun r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  nlohmann::json j = nlohmann::json::parse(tooltest::readText(out_ / "report.json"));
+  EXPECT_EQ(j["config"]["frames"], 3);
+  EXPECT_EQ(j["verification"]["compared_pixels"], 3 * 97 * 41);
+  EXPECT_EQ(j["hardware"]["steady_state_method"], "back_to_back");
+  ASSERT_EQ(j["frames"].size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    const nlohmann::json& f = j["frames"][static_cast<std::size_t>(i)];
+    EXPECT_EQ(f["frame"], i);
+    EXPECT_TRUE(f["passed"].get<bool>()) << i;
+    EXPECT_EQ(f["compared_pixels"], 97 * 41);
+    EXPECT_EQ(f["golden_mismatches"], 0);
+    // Each frame has its own shift: scored against another frame's ground truth it would be off by a pixel.
+    EXPECT_EQ(f["accuracy"]["bad1"], 0.0) << "frame " << i << ": its own ground truth";
+    EXPECT_NE(f["left"].get<std::string>().find("f_0" + std::to_string(i)), std::string::npos);
+  }
+  // Streamed in order, back to back.
+  EXPECT_GT(j["frames"][1]["last_output_cycle"].get<long long>(), j["frames"][0]["last_output_cycle"].get<long long>());
+
+  // The same frames as two folders, at most two of them.
+  args[1] = lefts.string();
+  args[3] = rights.string();
+  args[5] = truths.string();
+  args.insert(args.end(), {"--frames", "2"});
+  fs::remove_all(out_);
+  const tooltest::ToolRun folders = run(args);
+  ASSERT_EQ(folders.status, 0) << folders.err;
+  j = nlohmann::json::parse(tooltest::readText(out_ / "report.json"));
+  ASSERT_EQ(j["frames"].size(), 2u);
+  EXPECT_EQ(j["verification"]["compared_pixels"], 2 * 97 * 41);
+  EXPECT_EQ(j["frames"][1]["accuracy"]["bad1"], 0.0);
+
+  fs::remove_all(out_);
+  expectRejected({"--left", (lefts / "f_%02d.png").string(), "--right", right_, "--out-dir", out_.string()},
+                 "a sequence on one side only");
+  expectRejected({"--left", (lefts / "g_%02d.png").string(), "--right", (rights / "g_%02d.png").string(), "--out-dir",
+                  out_.string()},
+                 "a pattern that matches no file");
+  fs::remove((rights / "f_02.png"));
+  expectRejected({"--left", lefts.string(), "--right", rights.string(), "--out-dir", out_.string()},
+                 "folders of different lengths");
 }
 
 }  // namespace
