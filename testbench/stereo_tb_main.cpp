@@ -155,9 +155,8 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
               hw["steady_state_cycles_per_frame"].get<long long>());
   std::printf("  frame rate   : %.1f fps at %.1f MHz (target %.1f fps: %s)\n", hw["fps"].get<double>(), o.clock_mhz,
               o.target_fps, hw["meets_target"].get<bool>() ? "met" : "NOT met");
-  std::printf("  memory       : %lld line-buffer bits in %d M4K blocks, %lld register bits\n",
-              hw["line_buffer_bits"].get<long long>(), hw["m4k_blocks"].get<int>(),
-              hw["register_bits"].get<long long>());
+  std::printf("  memory       : %lld line-buffer bits in %d M4K blocks\n", hw["line_buffer_bits"].get<long long>(),
+              hw["m4k_blocks"].get<int>());
   if (hw.contains("resources") && hw.contains("device")) {
     const auto& r = hw["resources"];
     const auto& d = hw["device"];
@@ -315,9 +314,9 @@ int run(const Options& o) {
       }
       if (!gt_files.empty()) {
         const stereo::GroundTruth& gt = groundTruth(f.index);
-        row.model = stereo::evaluate(out.toFloat(), out.valid, gt);
+        row.model = stereo::score(out, gt).all;
         if (!opencv_run) opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params);
-        row.opencv_bm = stereo::evaluate(opencv_run->map.toFloat(), opencv_run->map.valid, gt);
+        row.opencv_bm = stereo::score(opencv_run->map, gt).all;
       }
       if (!delivered) {
         delivered = std::move(out);
@@ -393,7 +392,10 @@ int run(const Options& o) {
       std::printf("  opencv       : %lld of %lld pixels differ from cv::StereoBM (%s)\n", opencv_mismatches,
                   opencv_compared, bm_config.describe().c_str());
   }
-  return passed ? stereo::kExitOk : stereo::kExitVerificationFailed;
+  std::string reason = sim.failureReason();
+  if (opencv_mismatches > 0)
+    reason += (reason.empty() ? "" : "; ") + std::to_string(opencv_mismatches) + " pixel(s) differ from cv::StereoBM";
+  return tb::verdict("stereo_tb", reason);
 }
 
 }  // namespace

@@ -16,6 +16,8 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
+
 namespace tb {
 
 struct Violation {
@@ -25,7 +27,7 @@ struct Violation {
 };
 
 template <typename Data>
-class StreamMonitor : public sc_core::sc_module {
+class StreamMonitor : public rtl::ClockedBlock {
  public:
   using BeatCallback =
       std::function<void(long long cycle, int frame, long long index, const Data& data, bool flag)>;
@@ -41,18 +43,12 @@ class StreamMonitor : public sc_core::sc_module {
 
   StreamMonitor(sc_core::sc_module_name name, std::vector<long long> frame_beats, sc_core::sc_time period,
                 BeatCallback on_beat, std::vector<Violation>& violations)
-      : sc_module(name),
+      : ClockedBlock(name, clk),
         frame_beats_(std::move(frame_beats)),
         period_(period),
         on_beat_(std::move(on_beat)),
-        violations_(violations) {
-    SC_HAS_PROCESS(StreamMonitor);
-    SC_METHOD(tick);
-    sensitive << clk.pos();
-    dont_initialize();
-  }
+        violations_(violations) {}
 
-  long long beats() const { return beats_; }
   bool complete() const { return frame_ >= frame_beats_.size(); }
   std::size_t frame() const { return frame_; }
   void resyncTo(std::size_t f) {
@@ -61,10 +57,8 @@ class StreamMonitor : public sc_core::sc_module {
     pending_ = false;
   }
 
- private:
-  void violate(long long cycle, const std::string& rule) { violations_.push_back({cycle, name(), rule}); }
-
-  void tick() {
+  // One rising edge of clk: its own process, or the testbench's (rtl::ClockedBlock).
+  void tick() override {
     const long long cycle = static_cast<long long>(sc_core::sc_time_stamp() / period_);
     if (reset.read()) {
       pending_ = false;
@@ -84,7 +78,6 @@ class StreamMonitor : public sc_core::sc_module {
     held_sop_ = s;
     held_eop_ = e;
     if (!(v && r)) return;
-    ++beats_;
     if (complete()) {
       violate(cycle, "beat after the last expected frame");
       return;
@@ -99,13 +92,15 @@ class StreamMonitor : public sc_core::sc_module {
     }
   }
 
+ private:
+  void violate(long long cycle, const std::string& rule) { violations_.push_back({cycle, name(), rule}); }
+
   std::vector<long long> frame_beats_;
   sc_core::sc_time period_;
   BeatCallback on_beat_;
   std::vector<Violation>& violations_;
   std::size_t frame_ = 0;
   long long index_ = 0;
-  long long beats_ = 0;
   bool pending_ = false;
   Data held_data_{};
   bool held_flag_ = false;

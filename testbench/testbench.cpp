@@ -9,13 +9,26 @@
 
 #include "disparity_sink.hpp"
 #include "edge_clock.hpp"
-#include "stereo/errors.hpp"
+#include "fault_injector.hpp"
 #include "pixel_source.hpp"
+#include "stereo/errors.hpp"
 #include "timing.hpp"
 
 namespace tb {
 
 namespace {
+
+// Cycles of reset before the first frame.
+constexpr int kInitialResetCycles = 2;
+// The simulation advances in steps of at most this many cycles (the watchdog and a mid-run reset are checked
+// between steps), and at least kMinStepCycles unless something is due sooner.
+constexpr long long kMaxStepCycles = 4096;
+constexpr long long kMinStepCycles = 64;
+// After the last expected beat the run goes on for 2 L + this many cycles, so one beat too many is seen.
+constexpr long long kExtraBeatWindowCycles = 64;
+
+// Mismatches listed in SimResult::first_mismatches.
+constexpr std::size_t kKeptMismatches = 10;
 
 // A signal between the testbench and the DUT. Each has one writer by construction (one output port bound to it),
 // so the kernel's check of the writing process is skipped (it costs on every write).
@@ -36,13 +49,18 @@ struct Wires {
   Wire<bool> status_error{"status_error"};
   Wire<std::uint8_t> status_code{"status_code"};
   Wire<bool> no_flag{"no_flag"};
+  // Between the DUT and the FaultInjector, when a test asks for one.
+  Wire<std::uint16_t> dut_disp_data{"dut_disp_data"};
+  Wire<bool> dut_disp_invalid{"dut_disp_invalid"}, dut_disp_valid{"dut_disp_valid"}, dut_disp_ready{"dut_disp_ready"},
+      dut_disp_sop{"dut_disp_sop"}, dut_disp_eop{"dut_disp_eop"};
 };
 
 using Bool = Wire<bool>;
 using Clock = sc_core::sc_signal_in_if<bool>;
 
-// The testbench's clocked blocks (the sources, the sink when it stalls) run from this one process, in a fixed
-// order, instead of one process each (see rtl::ClockedBlock).
+// The testbench's clocked blocks (the sources, the monitors, the sink when it stalls) run from this one process, in
+// a fixed order, instead of one process each (see rtl::ClockedBlock): they talk to each other and to the DUT only
+// through signals, so the order does not change what any of them sees.
 class TestbenchProcess : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
@@ -91,13 +109,27 @@ void watch(StreamMonitor<Data>& monitor, Clock& clk, Bool& reset, Wire<Data>& da
   monitor.eop(eop);
 }
 
-constexpr std::size_t kKeptMismatches = 10;  // mismatches listed in SimResult::first_mismatches
+// The configuration and every frame must be ones the pipeline can take.
+void checkFrames(const stereo::PipelineConfig& config, const std::vector<Frame>& frames) {
+  config.validate();
+  for (const Frame& f : frames) {
+    config.validateFrame(f.left.cols, f.left.rows);
+    if (f.left.size() != f.right.size() || !f.left.isContinuous() || !f.right.isContinuous())
+      throw stereo::ConfigError("left and right frames must have the same size");
+  }
+}
+
+std::vector<long long> beatsPerFrame(const FrameSequence& frames) {
+  std::vector<long long> beats;
+  for (std::size_t f = 0; f < frames.count(); ++f) beats.push_back(static_cast<long long>(frames.frameSize(f).area()));
+  return beats;
+}
 
 // A frame while the run holds it: the images, its checks and the cycle of each of its input pixels.
 struct LiveFrame {
   std::size_t index = 0;
   Frame frame;
-  std::vector<stereo::DisparityMap> expected;  // the frame's expected map alone (the scoreboard refers to it)
+  std::vector<stereo::DisparityMap> expected;  // the frame's expected map alone (its scoreboard refers to it)
   std::unique_ptr<Scoreboard> scoreboard;
   // Cycle at which each input pixel moved, per side; a pixel pair counts from the later one.
   std::vector<long long> left_cycles, right_cycles;
@@ -110,10 +142,10 @@ class FrameWindow {
   explicit FrameWindow(FrameSequence& sequence) : sequence_(sequence) {}
 
   std::size_t count() const { return sequence_.count(); }
-  std::size_t held() const { return live_.size(); }
   std::size_t peakHeld() const { return peak_; }
-  bool holds(std::size_t f) const { return f >= first_ && f < first_ + live_.size(); }
+  bool holds(std::size_t f) const { return f >= first_ && f < end(); }
   LiveFrame& at(std::size_t f) { return *live_[f - first_]; }
+  const LiveFrame& at(std::size_t f) const { return *live_[f - first_]; }
   LiveFrame& front() { return *live_.front(); }
   bool empty() const { return live_.empty(); }
 
@@ -137,7 +169,7 @@ class FrameWindow {
 
  private:
   std::size_t end() const { return first_ + live_.size(); }
-  long long pixelsOf(std::size_t f) { return static_cast<long long>(at(f).frame.left.total()); }
+  long long pixelsOf(std::size_t f) const { return static_cast<long long>(at(f).frame.left.total()); }
   void load(std::size_t f) {
     auto live = std::make_unique<LiveFrame>();
     live->index = f;
@@ -190,11 +222,296 @@ class VectorSequence : public FrameSequence {
   const std::vector<Frame>& frames_;
 };
 
-// The timing figures of a frame whose outputs are all in.
-FrameTiming frameTiming(const LiveFrame& live, const stereo::PipelineConfig& config) {
+// The elaborated testbench: clock, wires, DUT, sources, sink, the three monitors and the frames it holds (each with
+// its scoreboard and the cycle of every input beat, for the latency figures), and the cycle of the last beat on any
+// interface (for the watchdog).
+class Bench {
+ public:
+  Bench(const SimOptions& options, FrameSequence& frames, const FrameCallback& on_frame, SimResult& result)
+      : options_(options),
+        frames_(frames),
+        on_frame_(on_frame),
+        result_(result),
+        period_(1000.0 / options.clock_mhz, sc_core::SC_NS),
+        beats_(beatsPerFrame(frames)),
+        window_(frames),
+        left_frames_(window_, true),
+        right_frames_(window_, false),
+        // Without a waveform to show the clock, a clock of rising edges only saves a time step per cycle.
+        edge_clock_(options.vcd_path.empty() ? std::make_unique<EdgeClock>("clk", period_) : nullptr),
+        traced_clock_(options.vcd_path.empty() ? nullptr
+                                               : std::make_unique<sc_core::sc_clock>("clk", period_, 0.5,
+                                                                                     sc_core::SC_ZERO_TIME, true)),
+        clk_(edge_clock_ ? static_cast<Clock&>(*edge_clock_) : static_cast<Clock&>(*traced_clock_)),
+        dut_("dut", options.config),
+        left_source_("left_source", left_frames_, options.input_gap_probability, options.seed * 2 + 1),
+        right_source_("right_source", right_frames_, options.input_gap_probability, options.seed * 2 + 2),
+        sink_("sink", options.output_stall_probability, options.seed * 2 + 3),
+        left_monitor_("left_monitor", beats_, period_, inputRecorder(true), result.violations),
+        right_monitor_("right_monitor", beats_, period_, inputRecorder(false), result.violations),
+        disp_monitor_(
+            "disp_monitor", beats_, period_,
+            [this](long long cycle, int f, long long i, std::uint16_t data, bool invalid) {
+              window_.at(static_cast<std::size_t>(f)).scoreboard->onOutput(cycle, 0, i, data, invalid);
+              last_activity_ = cycle;
+            },
+            result.violations),
+        tb_process_("tb_process", testbenchBlocks()) {
+    if (options.output_fault.kind != OutputFault::Kind::kNone)
+      injector_ = std::make_unique<FaultInjector>("fault_injector", options.output_fault, period_);
+    for (long long n : beats_) expected_beats_ += n;
+    bindDut();
+    bindTestbench();
+    openTrace();
+  }
+
+  // Runs until every expected beat has come out or the watchdog fires, then long enough for an extra beat to
+  // show; false when the watchdog fired.
+  bool run(long long watchdog);
+  void collect();
+
+ private:
+  StreamMonitor<std::uint8_t>::BeatCallback inputRecorder(bool left);
+  std::vector<rtl::ClockedBlock*> testbenchBlocks();
+  void bindDut();
+  void bindTestbench();
+  void openTrace();
+  void advance(long long cycles);
+  void resetMidRun();
+  void stopTraceAt(long long limit);
+  // The frames the sources may reach within `cycles` cycles are loaded.
+  void loadAhead(long long cycles);
+  // Hands over (and drops) the frames whose every expected beat has been checked, oldest first.
+  void handOverChecked();
+  void handOver(LiveFrame& live);
+  bool allChecked() const { return result_.timing.size() == frames_.count(); }
+  long long received() const;
+  FrameTiming frameTiming(const LiveFrame& live) const;
+
+  const SimOptions& options_;
+  FrameSequence& frames_;
+  const FrameCallback& on_frame_;
+  SimResult& result_;
+  const sc_core::sc_time period_;
+  const std::vector<long long> beats_;
+  long long expected_beats_ = 0;
+  long long checked_beats_ = 0;  // beats of the frames handed over
+  FrameWindow window_;
+  SideView left_frames_, right_frames_;
+  long long last_activity_ = 0;
+  long long cycle_ = 0;
+  long long watchdog_cycle_ = -1;
+  double wall_seconds_ = 0.0;
+
+  std::unique_ptr<EdgeClock> edge_clock_;
+  std::unique_ptr<sc_core::sc_clock> traced_clock_;  // when a waveform is traced
+  Clock& clk_;
+  Wires w_;
+  rtl::StereoTop dut_;
+  PixelSource left_source_, right_source_;
+  DisparitySink sink_;
+  StreamMonitor<std::uint8_t> left_monitor_, right_monitor_;
+  StreamMonitor<std::uint16_t> disp_monitor_;
+  TestbenchProcess tb_process_;
+  std::unique_ptr<FaultInjector> injector_;  // test-only, see SimOptions::output_fault
+  sc_core::sc_trace_file* vcd_ = nullptr;
+};
+
+}  // namespace
+
+long long watchdogLimit(const SimOptions& options, int max_width) {
+  if (options.watchdog_cycles > 0) return options.watchdog_cycles;
+  // The longest silence a correct run can show is the first output's wait, about D / P slots for each of r + 1
+  // lines plus the pipeline, stretched by gaps and stalls.
+  const double slowdown = 1.0 / std::max(kWatchdogMinPassRate, 1.0 - options.input_gap_probability) /
+                          std::max(kWatchdogMinPassRate, 1.0 - options.output_stall_probability);
+  const stereo::PipelineConfig& c = options.config;
+  const double first_output_wait = static_cast<double>(c.sweeps()) * (c.sad.radius() + 2) * max_width +
+                                   static_cast<double>(rtl::Timing::pipelineLatency(c));
+  return static_cast<long long>(slowdown * kWatchdogMargin * first_output_wait) + kWatchdogSlackCycles;
+}
+
+namespace {
+
+StreamMonitor<std::uint8_t>::BeatCallback Bench::inputRecorder(bool left) {
+  return [this, left](long long cycle, int f, long long i, std::uint8_t, bool) {
+    LiveFrame& live = window_.at(static_cast<std::size_t>(f));
+    (left ? live.left_cycles : live.right_cycles)[static_cast<std::size_t>(i)] = cycle;
+    last_activity_ = cycle;
+  };
+}
+
+std::vector<rtl::ClockedBlock*> Bench::testbenchBlocks() {
+  std::vector<rtl::ClockedBlock*> blocks{&left_source_, &right_source_, &left_monitor_, &right_monitor_,
+                                         &disp_monitor_};
+  if (sink_.stalls()) blocks.push_back(&sink_);
+  return blocks;
+}
+
+void Bench::bindDut() {
+  dut_.clk(clk_);
+  dut_.reset(w_.reset);
+  dut_.left_data(w_.left_data);
+  dut_.left_valid(w_.left_valid);
+  dut_.left_ready(w_.left_ready);
+  dut_.left_sop(w_.left_sop);
+  dut_.left_eop(w_.left_eop);
+  dut_.right_data(w_.right_data);
+  dut_.right_valid(w_.right_valid);
+  dut_.right_ready(w_.right_ready);
+  dut_.right_sop(w_.right_sop);
+  dut_.right_eop(w_.right_eop);
+  dut_.cfg_width(w_.cfg_width);
+  dut_.cfg_height(w_.cfg_height);
+  dut_.status_error(w_.status_error);
+  dut_.status_code(w_.status_code);
+  if (!injector_) {
+    dut_.disp_data(w_.disp_data);
+    dut_.disp_invalid(w_.disp_invalid);
+    dut_.disp_valid(w_.disp_valid);
+    dut_.disp_ready(w_.disp_ready);
+    dut_.disp_sop(w_.disp_sop);
+    dut_.disp_eop(w_.disp_eop);
+    return;
+  }
+  dut_.disp_data(w_.dut_disp_data);
+  dut_.disp_invalid(w_.dut_disp_invalid);
+  dut_.disp_valid(w_.dut_disp_valid);
+  dut_.disp_ready(w_.dut_disp_ready);
+  dut_.disp_sop(w_.dut_disp_sop);
+  dut_.disp_eop(w_.dut_disp_eop);
+  FaultInjector& f = *injector_;
+  f.clk(clk_);
+  f.dut_data(w_.dut_disp_data);
+  f.dut_invalid(w_.dut_disp_invalid);
+  f.dut_valid(w_.dut_disp_valid);
+  f.dut_ready(w_.dut_disp_ready);
+  f.dut_sop(w_.dut_disp_sop);
+  f.dut_eop(w_.dut_disp_eop);
+  f.data(w_.disp_data);
+  f.invalid(w_.disp_invalid);
+  f.valid(w_.disp_valid);
+  f.ready(w_.disp_ready);
+  f.sop(w_.disp_sop);
+  f.eop(w_.disp_eop);
+}
+
+void Bench::bindTestbench() {
+  connect(left_source_, clk_, w_.reset, w_.left_data, w_.left_valid, w_.left_ready, w_.left_sop, w_.left_eop,
+          w_.cfg_width, w_.cfg_height);
+  connect(right_source_, clk_, w_.reset, w_.right_data, w_.right_valid, w_.right_ready, w_.right_sop, w_.right_eop,
+          w_.right_cfg_width, w_.right_cfg_height);
+  sink_.clk(clk_);
+  sink_.ready(w_.disp_ready);
+  tb_process_.clk(clk_);
+  watch(left_monitor_, clk_, w_.reset, w_.left_data, w_.no_flag, w_.left_valid, w_.left_ready, w_.left_sop,
+        w_.left_eop);
+  watch(right_monitor_, clk_, w_.reset, w_.right_data, w_.no_flag, w_.right_valid, w_.right_ready, w_.right_sop,
+        w_.right_eop);
+  watch(disp_monitor_, clk_, w_.reset, w_.disp_data, w_.disp_invalid, w_.disp_valid, w_.disp_ready, w_.disp_sop,
+        w_.disp_eop);
+}
+
+void Bench::openTrace() {
+  if (options_.vcd_path.empty()) return;
+  std::string base = options_.vcd_path;
+  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
+  vcd_ = sc_core::sc_create_vcd_trace_file(base.c_str());
+  vcd_->set_time_unit(1.0, sc_core::SC_NS);
+  dut_.trace(vcd_);
+}
+
+void Bench::advance(long long cycles) {
+  sc_core::sc_start(static_cast<double>(cycles) * period_);
+  cycle_ += cycles;
+}
+
+// Tracing stops after `limit` cycles (0 = never).
+void Bench::stopTraceAt(long long limit) {
+  if (vcd_ != nullptr && limit > 0 && cycle_ >= limit) {
+    sc_core::sc_close_vcd_trace_file(vcd_);
+    vcd_ = nullptr;
+  }
+}
+
+// Reset mid-run: every frame whose output is not complete is lost; the sources restart together at the first
+// frame neither had begun, and the monitors expect that frame next.
+void Bench::resetMidRun() {
+  const std::size_t resume = std::max(left_source_.nextWholeFrame(), right_source_.nextWholeFrame());
+  for (std::size_t f = disp_monitor_.frame(); f < std::min(resume, frames_.count()); ++f)
+    window_.at(f).scoreboard->abandon(0);
+  handOverChecked();
+  left_source_.restartAt(resume);
+  right_source_.restartAt(resume);
+  left_monitor_.resyncTo(resume);
+  right_monitor_.resyncTo(resume);
+  disp_monitor_.resyncTo(resume);
+  w_.reset.write(true);
+  advance(options_.reset_cycles);
+  w_.reset.write(false);
+  last_activity_ = cycle_;
+}
+
+bool Bench::run(long long watchdog) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_progress = t0;
+  w_.reset.write(true);
+  advance(kInitialResetCycles);
+  w_.reset.write(false);
+  const long long chunk = std::min(kMaxStepCycles, std::max(kMinStepCycles, watchdog / 4));
+  bool reset_done = options_.reset_at_cycle < 0;
+  bool watchdog_fired = false;
+  while (!allChecked()) {
+    if (!reset_done && cycle_ >= options_.reset_at_cycle) {
+      reset_done = true;
+      resetMidRun();
+      continue;
+    }
+    long long step = chunk;
+    if (!reset_done) step = std::min(step, std::max(1LL, options_.reset_at_cycle - cycle_));
+    if (vcd_ != nullptr && options_.vcd_cycles > 0) step = std::min(step, std::max(1LL, options_.vcd_cycles - cycle_));
+    loadAhead(step);
+    advance(step);
+    handOverChecked();
+    stopTraceAt(options_.vcd_cycles);
+    if (!allChecked() && cycle_ - last_activity_ > watchdog) {
+      watchdog_fired = true;
+      watchdog_cycle_ = cycle_;
+      break;
+    }
+    if (options_.progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_progress > std::chrono::milliseconds(500)) {
+        last_progress = now;
+        std::fprintf(stderr, "\rstereo_tb: %lld cycles, %lld / %lld output pixels", cycle_, received(),
+                     expected_beats_);
+      }
+    }
+  }
+  if (!watchdog_fired) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
+  wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (options_.progress) std::fprintf(stderr, "\r%70s\r", "");
+  if (vcd_ != nullptr) sc_core::sc_close_vcd_trace_file(vcd_);
+  vcd_ = nullptr;
+  return !watchdog_fired;
+}
+
+void Bench::loadAhead(long long cycles) {
+  window_.loadAhead(left_source_.frame(), left_source_.pixel(), cycles);
+  window_.loadAhead(right_source_.frame(), right_source_.pixel(), cycles);
+}
+
+long long Bench::received() const {
+  long long n = checked_beats_;
+  for (std::size_t f = result_.timing.size(); window_.holds(f); ++f) n += window_.at(f).scoreboard->received();
+  return n;
+}
+
+FrameTiming Bench::frameTiming(const LiveFrame& live) const {
   FrameTiming t;
   t.width = live.frame.left.cols;
   t.height = live.frame.left.rows;
+  if (live.scoreboard->abandoned(0)) return t;
   const std::vector<long long>& out = live.scoreboard->outputCycles(0);
   const std::size_t n = out.size();
   auto pair_cycle = [&](std::size_t k) { return std::max(live.left_cycles[k], live.right_cycles[k]); };
@@ -202,7 +519,7 @@ FrameTiming frameTiming(const LiveFrame& live, const stereo::PipelineConfig& con
   t.last_input = pair_cycle(n - 1);
   t.first_output = out.front();
   t.last_output = out.back();
-  const std::size_t lag = static_cast<std::size_t>(rtl::Timing::windowLag(config, t.width));
+  const std::size_t lag = static_cast<std::size_t>(rtl::Timing::windowLag(options_.config, t.width));
   for (std::size_t j = 0; j + lag < n; ++j) {
     if (out[j] < 0 || pair_cycle(j + lag) < 0) continue;
     const long long l = out[j] - pair_cycle(j + lag);
@@ -210,6 +527,66 @@ FrameTiming frameTiming(const LiveFrame& live, const stereo::PipelineConfig& con
     t.latency_max = std::max(t.latency_max, l);
   }
   return t;
+}
+
+// The frame's verdict joins the run's, the caller sees the frame and its output, and the frame is dropped.
+void Bench::handOver(LiveFrame& live) {
+  const Scoreboard& sb = *live.scoreboard;
+  FrameOutcome outcome;
+  outcome.index = live.index;
+  outcome.frame = &live.frame;
+  outcome.output = &sb.output(0);
+  outcome.timing = frameTiming(live);
+  outcome.abandoned = sb.abandoned(0);
+  outcome.compared_pixels = sb.received();
+  outcome.value_mismatches = sb.valueMismatches();
+  outcome.validity_mismatches = sb.validityMismatches();
+  outcome.dirty_invalid_beats = sb.dirtyInvalidBeats();
+  SimResult& r = result_;
+  r.compared_pixels += sb.received();
+  r.golden_mismatches += sb.valueMismatches();
+  r.validity_mismatches += sb.validityMismatches();
+  r.dirty_invalid_beats += sb.dirtyInvalidBeats();
+  if (r.first_dirty_invalid_cycle < 0) r.first_dirty_invalid_cycle = sb.firstDirtyInvalidCycle();
+  r.missing_pixels += sb.expectedBeats() - sb.received();
+  for (Mismatch m : sb.firstMismatches()) {
+    if (r.first_mismatches.size() >= kKeptMismatches) break;
+    m.frame = static_cast<int>(live.index);
+    r.first_mismatches.push_back(m);
+  }
+  r.timing.push_back(outcome.timing);
+  r.abandoned.push_back(outcome.abandoned);
+  checked_beats_ += beats_[live.index];
+  on_frame_(outcome);
+  window_.dropFront();
+}
+
+void Bench::handOverChecked() {
+  while (!window_.empty() && window_.front().scoreboard->complete()) handOver(window_.front());
+}
+
+void Bench::collect() {
+  SimResult& r = result_;
+  // A run cut short (the watchdog): the frames still held are handed over as they are; those never loaded count
+  // as missing.
+  while (!window_.empty()) handOver(window_.front());
+  for (std::size_t f = r.timing.size(); f < frames_.count(); ++f) {
+    r.missing_pixels += beats_[f];
+    FrameTiming t;
+    t.width = frames_.frameSize(f).width;
+    t.height = frames_.frameSize(f).height;
+    r.timing.push_back(t);
+    r.abandoned.push_back(false);
+  }
+  r.peak_frames_held = window_.peakHeld();
+  r.simulated_cycles = static_cast<long long>(sc_core::sc_time_stamp() / period_);
+  r.wall_seconds = wall_seconds_;
+  r.watchdog_cycle = watchdog_cycle_;
+  r.last_activity_cycle = last_activity_;
+  r.dut_error = w_.status_error.read();
+  r.dut_error_code = w_.status_code.read();
+  r.footprint = dut_.footprint();
+  if (injector_) r.fault_cycle = injector_->faultCycle();
 }
 
 }  // namespace
@@ -226,9 +603,7 @@ long long SimResult::cyclesPerFrame() const {
 }
 
 int SimResult::abandonedFrames() const {
-  int n = 0;
-  for (bool a : abandoned) n += a ? 1 : 0;
-  return n;
+  return static_cast<int>(std::count(abandoned.begin(), abandoned.end(), true));
 }
 
 long long SimResult::steadyStateCyclesPerFrame() const {
@@ -243,266 +618,72 @@ bool SimResult::steadyStateMeasuredBackToBack() const {
   return true;
 }
 
+std::string SimResult::failureReason() const {
+  std::vector<std::string> parts;
+  auto first = [&](bool validity) -> std::string {
+    for (const Mismatch& m : first_mismatches) {
+      if (((m.expected < 0) != (m.got < 0)) != validity) continue;
+      auto text = [](int d) { return d < 0 ? std::string("invalid") : std::to_string(d); };
+      return " (first: frame " + std::to_string(m.frame) + " pixel (" + std::to_string(m.x) + ", " +
+             std::to_string(m.y) + ") at cycle " + std::to_string(m.cycle) + ": expected " + text(m.expected) +
+             ", got " + text(m.got) + ")";
+    }
+    return "";
+  };
+  if (golden_mismatches > 0)
+    parts.push_back("scoreboard: " + std::to_string(golden_mismatches) + " wrong value(s)" + first(false));
+  if (validity_mismatches > 0)
+    parts.push_back("scoreboard: " + std::to_string(validity_mismatches) + " wrong validity" + first(true));
+  if (dirty_invalid_beats > 0)
+    parts.push_back("scoreboard: " + std::to_string(dirty_invalid_beats) + " invalid beat(s) with disp_data not 0 (first at cycle " +
+                    std::to_string(first_dirty_invalid_cycle) + ")");
+  if (missing_pixels > 0)
+    parts.push_back("scoreboard: " + std::to_string(missing_pixels) + " expected pixel(s) never came out");
+  if (!violations.empty())
+    parts.push_back(std::to_string(violations.size()) + " protocol violation(s) (first: cycle " +
+                    std::to_string(violations.front().cycle) + " " + violations.front().interface_name + ": " +
+                    violations.front().rule + ")");
+  if (watchdog_fired)
+    parts.push_back("watchdog: no beat moved on any interface from cycle " + std::to_string(last_activity_cycle) +
+                    " to cycle " + std::to_string(watchdog_cycle));
+  if (dut_error) parts.push_back("DUT status_error, code " + std::to_string(dut_error_code));
+  if (compared_pixels == 0) parts.push_back("no output pixel compared");
+  if (firstCompleteFrame() >= timing.size()) parts.push_back("no frame came out whole");
+  std::string reason;
+  for (const std::string& p : parts) reason += (reason.empty() ? "" : "; ") + p;
+  return reason;
+}
+
 SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& frames) {
-  for (const Frame& f : frames)
-    if (f.left.size() != f.right.size() || !f.left.isContinuous() || !f.right.isContinuous())
-      throw stereo::ConfigError("left and right frames must have the same size");
+  checkFrames(options.config, frames);
   VectorSequence sequence(frames);
   std::vector<stereo::DisparityMap> outputs;
   SimResult result =
       runSimulation(options, sequence, [&outputs](const FrameOutcome& f) { outputs.push_back(*f.output); });
   // A run cut short hands over no output for the frames it never reached: all-invalid maps stand for them.
   for (std::size_t f = outputs.size(); f < frames.size(); ++f) {
-    stereo::DisparityMap empty;
-    empty.frac_bits = frames[f].expected.frac_bits;
-    empty.value = cv::Mat1s::zeros(frames[f].left.size());
-    empty.valid = cv::Mat1b::zeros(frames[f].left.size());
-    outputs.push_back(empty);
+    stereo::DisparityMap none;
+    none.frac_bits = frames[f].expected.frac_bits;
+    none.value = cv::Mat1s::zeros(frames[f].left.size());
+    none.valid = cv::Mat1b::zeros(frames[f].left.size());
+    outputs.push_back(none);
   }
   result.outputs = std::move(outputs);
   return result;
 }
 
 SimResult runSimulation(const SimOptions& options, FrameSequence& frames, const FrameCallback& on_frame) {
-  const stereo::PipelineConfig& config = options.config;
-  config.validate();
-  std::vector<long long> beats;
+  options.config.validate();
   int max_width = 0;
   for (std::size_t f = 0; f < frames.count(); ++f) {
     const cv::Size size = frames.frameSize(f);
-    config.validateFrame(size.width, size.height);
-    beats.push_back(static_cast<long long>(size.area()));
+    options.config.validateFrame(size.width, size.height);
     max_width = std::max(max_width, size.width);
   }
-  const sc_core::sc_time period(1000.0 / options.clock_mhz, sc_core::SC_NS);
-
   SimResult result;
-  FrameWindow window(frames);
-  SideView left_frames(window, true), right_frames(window, false);
-  long long checked_beats = 0;  // beats of the frames already handed over
-  long long last_activity = 0;
-
-  // Without a waveform to show the clock, a clock of rising edges only (EdgeClock) saves a time step per cycle.
-  std::unique_ptr<sc_core::sc_clock> traced_clock;
-  std::unique_ptr<EdgeClock> edge_clock;
-  if (options.vcd_path.empty())
-    edge_clock = std::make_unique<EdgeClock>("clk", period);
-  else
-    traced_clock = std::make_unique<sc_core::sc_clock>("clk", period, 0.5, sc_core::SC_ZERO_TIME, true);
-  Clock& clk = edge_clock ? static_cast<Clock&>(*edge_clock) : static_cast<Clock&>(*traced_clock);
-  Wires w;
-  rtl::StereoTop dut("dut", config);
-  PixelSource left_source("left_source", left_frames, options.input_gap_probability, options.seed * 2 + 1);
-  PixelSource right_source("right_source", right_frames, options.input_gap_probability, options.seed * 2 + 2);
-  DisparitySink sink("sink", options.output_stall_probability, options.seed * 2 + 3);
-  StreamMonitor<std::uint8_t> left_monitor(
-      "left_monitor", beats, period,
-      [&](long long cycle, int f, long long i, std::uint8_t, bool) {
-        window.at(static_cast<std::size_t>(f)).left_cycles[static_cast<std::size_t>(i)] = cycle;
-        last_activity = cycle;
-      },
-      result.violations);
-  StreamMonitor<std::uint8_t> right_monitor(
-      "right_monitor", beats, period,
-      [&](long long cycle, int f, long long i, std::uint8_t, bool) {
-        window.at(static_cast<std::size_t>(f)).right_cycles[static_cast<std::size_t>(i)] = cycle;
-        last_activity = cycle;
-      },
-      result.violations);
-  StreamMonitor<std::uint16_t> disp_monitor(
-      "disp_monitor", beats, period,
-      [&](long long cycle, int f, long long i, std::uint16_t data, bool invalid) {
-        window.at(static_cast<std::size_t>(f)).scoreboard->onOutput(cycle, 0, i, data, invalid);
-        last_activity = cycle;
-      },
-      result.violations);
-
-  dut.clk(clk);
-  dut.reset(w.reset);
-  dut.left_data(w.left_data);
-  dut.left_valid(w.left_valid);
-  dut.left_ready(w.left_ready);
-  dut.left_sop(w.left_sop);
-  dut.left_eop(w.left_eop);
-  dut.right_data(w.right_data);
-  dut.right_valid(w.right_valid);
-  dut.right_ready(w.right_ready);
-  dut.right_sop(w.right_sop);
-  dut.right_eop(w.right_eop);
-  dut.cfg_width(w.cfg_width);
-  dut.cfg_height(w.cfg_height);
-  dut.disp_data(w.disp_data);
-  dut.disp_invalid(w.disp_invalid);
-  dut.disp_valid(w.disp_valid);
-  dut.disp_ready(w.disp_ready);
-  dut.disp_sop(w.disp_sop);
-  dut.disp_eop(w.disp_eop);
-  dut.status_error(w.status_error);
-  dut.status_code(w.status_code);
-
-  connect(left_source, clk, w.reset, w.left_data, w.left_valid, w.left_ready, w.left_sop, w.left_eop, w.cfg_width,
-          w.cfg_height);
-  connect(right_source, clk, w.reset, w.right_data, w.right_valid, w.right_ready, w.right_sop, w.right_eop,
-          w.right_cfg_width, w.right_cfg_height);
-  sink.clk(clk);
-  sink.ready(w.disp_ready);
-  std::vector<rtl::ClockedBlock*> tb_blocks{&left_source, &right_source};
-  if (sink.stalls()) tb_blocks.push_back(&sink);
-  TestbenchProcess tb_process("tb_process", tb_blocks);
-  tb_process.clk(clk);
-  watch(left_monitor, clk, w.reset, w.left_data, w.no_flag, w.left_valid, w.left_ready, w.left_sop, w.left_eop);
-  watch(right_monitor, clk, w.reset, w.right_data, w.no_flag, w.right_valid, w.right_ready, w.right_sop,
-        w.right_eop);
-  watch(disp_monitor, clk, w.reset, w.disp_data, w.disp_invalid, w.disp_valid, w.disp_ready, w.disp_sop,
-        w.disp_eop);
-
-  sc_core::sc_trace_file* vcd = nullptr;
-  if (!options.vcd_path.empty()) {
-    std::string base = options.vcd_path;
-    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
-    vcd = sc_core::sc_create_vcd_trace_file(base.c_str());
-    vcd->set_time_unit(1.0, sc_core::SC_NS);
-    dut.trace(vcd);
-  }
-
-  // The watchdog: the longest silence a correct run can show is the first output's wait, about D / P slots for
-  // each of r + 1 lines plus the pipeline, stretched by gaps and stalls.
-  const double slowdown = 1.0 / std::max(0.05, (1.0 - options.input_gap_probability)) /
-                          std::max(0.05, (1.0 - options.output_stall_probability));
-  const long long watchdog =
-      options.watchdog_cycles > 0
-          ? options.watchdog_cycles
-          : static_cast<long long>(slowdown * 4.0 *
-                                   (static_cast<double>(config.sweeps()) * (config.sad.radius() + 2) * max_width +
-                                    rtl::Timing::pipelineLatency(config))) +
-                1000;
-
-  // A frame is handed over (and dropped) once every beat it owes is checked, or at the end of the run.
-  const auto hand_over = [&](LiveFrame& live) {
-    const Scoreboard& sb = *live.scoreboard;
-    FrameOutcome outcome;
-    outcome.index = live.index;
-    outcome.frame = &live.frame;
-    outcome.output = &sb.output(0);
-    outcome.abandoned = sb.abandoned(0);
-    outcome.compared_pixels = sb.received();
-    outcome.value_mismatches = sb.valueMismatches();
-    outcome.validity_mismatches = sb.validityMismatches();
-    if (outcome.abandoned) {
-      outcome.timing.width = live.frame.left.cols;
-      outcome.timing.height = live.frame.left.rows;
-    } else {
-      outcome.timing = frameTiming(live, config);
-    }
-    result.compared_pixels += sb.received();
-    result.golden_mismatches += sb.valueMismatches();
-    result.validity_mismatches += sb.validityMismatches();
-    result.missing_pixels += sb.expectedBeats() - sb.received();
-    for (Mismatch m : sb.firstMismatches()) {
-      if (result.first_mismatches.size() >= kKeptMismatches) break;
-      m.frame = static_cast<int>(live.index);
-      result.first_mismatches.push_back(m);
-    }
-    result.timing.push_back(outcome.timing);
-    result.abandoned.push_back(outcome.abandoned);
-    checked_beats += beats[live.index];
-    on_frame(outcome);
-    window.dropFront();
-  };
-  const auto hand_over_checked = [&] {
-    while (!window.empty() && window.front().scoreboard->complete()) hand_over(window.front());
-  };
-  const auto all_checked = [&] { return result.timing.size() == frames.count(); };
-  const auto received = [&] {
-    long long n = checked_beats;
-    for (std::size_t f = result.timing.size(); window.holds(f); ++f) n += window.at(f).scoreboard->received();
-    return n;
-  };
-  long long expected_beats = 0;
-  for (long long n : beats) expected_beats += n;
-  // Before each step of the run: the frames the sources may reach in `cycles` cycles are loaded.
-  const auto load_ahead = [&](long long cycles) {
-    window.loadAhead(left_source.frame(), left_source.pixel(), cycles);
-    window.loadAhead(right_source.frame(), right_source.pixel(), cycles);
-  };
-
-  const auto t0 = std::chrono::steady_clock::now();
-  auto last_progress = t0;
-  w.reset.write(true);
-  sc_core::sc_start(2 * period);  // two cycles of reset
-  w.reset.write(false);
-  const long long chunk = std::min<long long>(4096, std::max<long long>(64, watchdog / 4));
-  long long cycle = 2;
-  bool reset_done = options.reset_at_cycle < 0;
-  while (!all_checked()) {
-    if (!reset_done && cycle >= options.reset_at_cycle) {
-      // Reset mid-run: every frame whose output is not complete is lost; the sources restart together at the first
-      // frame neither had begun, and the monitors expect that frame next.
-      reset_done = true;
-      const std::size_t resume = std::max(left_source.nextWholeFrame(), right_source.nextWholeFrame());
-      for (std::size_t f = disp_monitor.frame(); f < std::min(resume, frames.count()); ++f)
-        window.at(f).scoreboard->abandon(0);
-      hand_over_checked();
-      left_source.restartAt(resume);
-      right_source.restartAt(resume);
-      left_monitor.resyncTo(resume);
-      right_monitor.resyncTo(resume);
-      disp_monitor.resyncTo(resume);
-      w.reset.write(true);
-      sc_core::sc_start(static_cast<double>(options.reset_cycles) * period);
-      cycle += options.reset_cycles;
-      w.reset.write(false);
-      last_activity = cycle;
-      continue;
-    }
-    long long step = chunk;
-    if (!reset_done) step = std::min(step, std::max(1LL, options.reset_at_cycle - cycle));
-    if (vcd != nullptr && options.vcd_cycles > 0) step = std::min(step, std::max(1LL, options.vcd_cycles - cycle));
-    load_ahead(step);
-    sc_core::sc_start(static_cast<double>(step) * period);
-    cycle += step;
-    hand_over_checked();
-    if (vcd != nullptr && options.vcd_cycles > 0 && cycle >= options.vcd_cycles) {
-      sc_core::sc_close_vcd_trace_file(vcd);
-      vcd = nullptr;
-    }
-    if (!all_checked() && cycle - last_activity > watchdog) {
-      result.watchdog_fired = true;
-      break;
-    }
-    if (options.progress) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_progress > std::chrono::milliseconds(500)) {
-        last_progress = now;
-        std::fprintf(stderr, "\rstereo_tb: %lld cycles, %lld / %lld output pixels", cycle, received(), expected_beats);
-      }
-    }
-  }
-  // Run on long enough for an extra beat to show.
-  if (!result.watchdog_fired) {
-    sc_core::sc_start(static_cast<double>(2 * rtl::Timing::pipelineLatency(config) + 64) * period);
-    cycle += 2 * rtl::Timing::pipelineLatency(config) + 64;
-  }
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (options.progress) std::fprintf(stderr, "\r%70s\r", "");
-  if (vcd != nullptr) sc_core::sc_close_vcd_trace_file(vcd);
-  result.simulated_cycles = static_cast<long long>(sc_core::sc_time_stamp() / period);
-
-  // A run cut short (the watchdog): the frames still held are handed over as they are, those never loaded count
-  // as missing.
-  while (!window.empty()) hand_over(window.front());
-  for (std::size_t f = result.timing.size(); f < frames.count(); ++f) {
-    result.missing_pixels += beats[f];
-    FrameTiming t;
-    t.width = frames.frameSize(f).width;
-    t.height = frames.frameSize(f).height;
-    result.timing.push_back(t);
-    result.abandoned.push_back(false);
-  }
-  result.peak_frames_held = window.peakHeld();
-  result.dut_error = w.status_error.read();
-  result.dut_error_code = w.status_code.read();
-  result.footprint = dut.footprint();
+  Bench bench(options, frames, on_frame, result);
+  result.watchdog_fired = !bench.run(watchdogLimit(options, max_width));
+  bench.collect();
   return result;
 }
 
