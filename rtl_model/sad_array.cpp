@@ -67,10 +67,13 @@ template <int Lanes>
 void columnCostsOver(const std::uint8_t* left, const WindowRegisters& window, int first_disparity, int units,
                      std::uint32_t* out) {
   static_assert(Lanes % kNarrowLanes == 0, "lanes come in groups of 16");
-  for (int u = 0; u < units; ++u) {
-    const std::uint8_t* right = window.rightColumn(first_disparity + u);
+  std::uint8_t l[Lanes];  // a local copy: the compiler keeps it in registers across the loop
+  std::copy(left, left + Lanes, l);
+  // Consecutive disparities' right columns lie kColumnLanes bytes apart, falling (WindowRegisters::rightColumn).
+  const std::uint8_t* right = window.rightColumn(first_disparity);
+  for (int u = 0; u < units; ++u, right -= kColumnLanes) {
     std::uint32_t sum = 0;
-    for (int k = 0; k < Lanes; k += kNarrowLanes) sum += sad16(left + k, right + k);
+    for (int k = 0; k < Lanes; k += kNarrowLanes) sum += sad16(l + k, right + k);
     out[u] = sum;
   }
 }

@@ -1,6 +1,7 @@
 #include "window_registers.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 
 namespace rtl {
 
@@ -9,13 +10,13 @@ WindowRegisters::WindowRegisters(sc_core::sc_module_name name, const stereo::Pip
       window_(config.sad.window),
       depth_(config.sad.disparities),
       left_(kColumnLanes, 0),
-      right_(static_cast<std::size_t>(kColumnLanes) * depth_, 0) {}
+      right_(static_cast<std::size_t>(kColumnLanes) * 2 * depth_, 0) {}
 
 void WindowRegisters::shift(const std::uint8_t* left_column, const std::uint8_t* right_column) {
   std::copy(left_column, left_column + kColumnLanes, left_.begin());
   head_ = head_ + 1 == depth_ ? 0 : head_ + 1;
-  std::copy(right_column, right_column + kColumnLanes,
-            right_.begin() + static_cast<std::ptrdiff_t>(head_) * kColumnLanes);
+  for (const int slot : {head_, head_ + depth_})
+    std::copy(right_column, right_column + kColumnLanes, right_.begin() + static_cast<std::ptrdiff_t>(slot) * kColumnLanes);
 }
 
 void WindowRegisters::clear() {

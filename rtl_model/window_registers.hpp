@@ -1,7 +1,8 @@
 // WindowRegisters: the image columns the SAD units read. On the FPGA: a w-pixel register for the current left
 // column and a shift register of the last D right columns (right column x - d feeds the units for disparity d).
 // Loaded by SadArray's clocked process when a slot brings a new column; no process of its own.
-// Cost: 8 w (D + 1) register bits; the right-column shift register is a ring here (same contents, O(1) shift).
+// Cost: 8 w (D + 1) register bits; the right-column shift register is a ring here (same contents, O(1) shift),
+// stored twice over so that consecutive disparities read consecutive slots.
 // Columns are stored kColumnLanes wide with the lanes beyond the window at 0, as the column bus carries them.
 #pragma once
 
@@ -25,11 +26,11 @@ class WindowRegisters : public sc_core::sc_module {
   void clear();
 
   const std::uint8_t* leftColumn() const { return left_.data(); }
-  // The right column d positions back (d = 0: the column that arrived with the current left column).
+  // The right column d positions back (d = 0: the column that arrived with the current left column), 0 <= d < D.
+  // The ring is stored twice over (slot s and s + D hold the same column), so columns d, d + 1, ... lie at falling
+  // addresses without a wrap.
   const std::uint8_t* rightColumn(int d) const {
-    int slot = head_ - d;
-    if (slot < 0) slot += depth_;
-    return &right_[static_cast<std::size_t>(slot) * kColumnLanes];
+    return &right_[static_cast<std::size_t>(head_ + depth_ - d) * kColumnLanes];
   }
   int window() const { return window_; }
   long long registerBits() const { return 8LL * window_ * (depth_ + 1); }

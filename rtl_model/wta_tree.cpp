@@ -1,5 +1,7 @@
 #include "wta_tree.hpp"
 
+#include "stereo/errors.hpp"
+
 namespace rtl {
 
 Candidate wtaReduce(const Candidate* c, int n) {
@@ -15,7 +17,11 @@ WtaTree::WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& con
       level_key_(static_cast<std::size_t>(levels_), 0),
       level_slot_(static_cast<std::size_t>(levels_)),
       leaves_(static_cast<std::size_t>(config.parallel_units)),
-      config_(config) {}
+      config_(config) {
+  // wtaMinKey's 32-bit keys (stereo::Limits keeps both far inside).
+  if (config.parallel_units > 256 || config.costBits() > 23)
+    throw stereo::ConfigError("WtaTree: at most 256 units and 23-bit costs");
+}
 
 int WtaTree::comparatorNodes() const {
   int nodes = 0;

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <systemc>
@@ -65,13 +66,16 @@ inline int wtaReduceKeys(const std::uint64_t* in, int n, std::uint64_t* out) {
   return i;
 }
 // The whole tree's choice over n costs of disparities first, first + 1, ...: the lowest cost, the largest
-// disparity among equals (what wtaReduce returns), as a key.
+// disparity among equals (what wtaReduce returns), as a key. One pass of 32-bit minimums (which vectorise) over
+// (cost << 8) | (255 - u): needs n <= 256 and costs below 2^23 (the largest window's costs have 18 bits).
 inline std::uint64_t wtaMinKey(const std::uint32_t* cost, int n, int first) {
-  std::uint32_t best = cost[0];
-  for (int u = 1; u < n; ++u) best = cost[u] < best ? cost[u] : best;
-  int u = n - 1;
-  while (cost[u] != best) --u;
-  return wtaKey(best, first + u);
+  std::int32_t best = std::numeric_limits<std::int32_t>::max();
+  for (int u = 0; u < n; ++u) {
+    const auto key = static_cast<std::int32_t>((cost[u] << 8) | static_cast<std::uint32_t>(255 - u));
+    best = key < best ? key : best;
+  }
+  const auto b = static_cast<std::uint32_t>(best);
+  return wtaKey(b >> 8, first + 255 - static_cast<int>(b & 0xFF));
 }
 
 class WtaTree : public ClockedBlock {
