@@ -11,7 +11,7 @@
 // across the P units (unit u's register is element u), so that one loop over P updates every unit.
 // Latency: 2 cycles (column cost register, then window sum register), driven by SadArray's clock edge.
 // Cost: w 8-bit absolute differences, a w-input adder tree (columnCostBits wide), one add and one subtract of
-// costBits; (D / P) x (w + 1) x costBits bits of storage.
+// costBits; (D / P) x (costBits + w x columnCostBits) bits of storage.
 #pragma once
 
 #include <cstdint>

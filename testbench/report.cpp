@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 
 #include "stereo/cli.hpp"
 #include "stereo/metrics_json.hpp"
 
+#include "stereo/errors.hpp"
 #include "timing.hpp"
 
 namespace tb {
@@ -63,6 +65,7 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                  {"output_stall_prob", run.options.output_stall_probability},
                  {"reset_at_cycle", run.options.reset_at_cycle}};
   if (c.openCvMode()) j["config"]["opencv_bm"] = c.bmConfig().describe();
+  j["config"]["model"] = modelName(run.options.model);
 
   const long long steady = sim.steadyStateCyclesPerFrame();
   const double fps = framesPerSecond(run.options.clock_mhz, steady);
@@ -102,6 +105,17 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                        {"dut_status_error", sim.dut_error},
                        {"dut_status_code", sim.dut_error_code},
                        {"watchdog_fired", sim.watchdog_fired}};
+  if (sim.lockstep.enabled) {
+    nlohmann::json first = nullptr;
+    if (sim.lockstep.first)
+      first = {{"cycle", sim.lockstep.first->cycle},
+               {"port", sim.lockstep.first->port},
+               {"systemc", sim.lockstep.first->systemc},
+               {"hdl", sim.lockstep.first->hdl}};
+    j["verification"]["lockstep"] = {{"compared_cycles", sim.lockstep.compared_cycles},
+                                     {"divergences", sim.lockstep.divergences},
+                                     {"first_divergence", first}};
+  }
   if (accuracy) {
     j["accuracy"] = stereo::toJson(accuracy->model);
     if (accuracy->opencv_bm) {
@@ -113,7 +127,34 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
                      {"wall_seconds", sim.wall_seconds},
                      {"cycles_per_second",
                       sim.wall_seconds > 0 ? static_cast<double>(sim.simulated_cycles) / sim.wall_seconds : 0.0}};
+  if (sim.hdl_widths) j["simulation"]["hdl_build_seconds"] = sim.hdl_build_seconds;
   return j;
+}
+
+nlohmann::json synthesisSummary(const std::string& synth_json, const stereo::PipelineConfig& config) {
+  std::ifstream in(synth_json);
+  if (!in) throw stereo::InputError("cannot read synthesis report '" + synth_json + "'");
+  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+  if (s.is_discarded() || !s.is_object() || s.value("tool", std::string()) != "stereo_synth" ||
+      !s.contains("config") || !s.contains("total") || !s.contains("estimate"))
+    throw stereo::InputError("'" + synth_json + "' is not a synth.json of stereo_synth");
+  const nlohmann::json& c = s["config"];
+  const auto field = [&](const char* key) { return c.contains(key) && c[key].is_number_integer() ? c[key].get<int>() : -1; };
+  if (config.openCvMode() || field("window") != config.sad.window || field("disparities") != config.sad.disparities ||
+      field("parallel_units") != config.parallel_units || field("max_width") != config.max_width)
+    throw stereo::ConfigError("synthesis report '" + synth_json + "' is of w " + std::to_string(field("window")) +
+                              ", D " + std::to_string(field("disparities")) + ", P " +
+                              std::to_string(field("parallel_units")) + ", max width " +
+                              std::to_string(field("max_width")) + " (SAD mode), not of this run's configuration");
+  nlohmann::json out{{"file", synth_json}, {"device", s["device"]["name"]}};
+  for (const char* key : {"logic_elements", "logic_elements_packed", "lut_les", "arith_les", "flip_flops",
+                          "memory_bits", "m4k_blocks", "multipliers", "fmax_mhz"})
+    out[key] = s["total"][key];
+  out["estimate_logic_elements"] = s["estimate"]["logic_elements"];
+  out["ratio_to_estimate"] = s["estimate"]["ratio"]["logic_elements"];
+  out["le_utilisation"] = s["fit"]["synthesis"]["le_utilisation"];
+  out["fits"] = s["fit"]["synthesis"]["fits"];
+  return out;
 }
 
 }  // namespace tb

@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <deque>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "disparity_sink.hpp"
+#include "dut_wires.hpp"
 #include "edge_clock.hpp"
 #include "fault_injector.hpp"
 #include "pixel_source.hpp"
@@ -30,30 +32,10 @@ constexpr long long kExtraBeatWindowCycles = 64;
 // Mismatches listed in SimResult::first_mismatches.
 constexpr std::size_t kKeptMismatches = 10;
 
-// A signal between the testbench and the DUT. Each has one writer by construction (one output port bound to it),
-// so the kernel's check of the writing process is skipped (it costs on every write).
+// Every signal between the testbench and the DUT (dut_wires.hpp).
+using Wires = DutWires;
 template <typename T>
-using Wire = sc_core::sc_signal<T, sc_core::SC_UNCHECKED_WRITERS>;
-
-// Every signal between the testbench and the DUT, named as the ports they join.
-struct Wires {
-  Wire<bool> reset{"reset"};
-  Wire<std::uint8_t> left_data{"left_data"}, right_data{"right_data"};
-  Wire<bool> left_valid{"left_valid"}, left_ready{"left_ready"}, left_sop{"left_sop"}, left_eop{"left_eop"};
-  Wire<bool> right_valid{"right_valid"}, right_ready{"right_ready"}, right_sop{"right_sop"}, right_eop{"right_eop"};
-  Wire<std::uint16_t> cfg_width{"cfg_width"}, cfg_height{"cfg_height"};
-  Wire<std::uint16_t> right_cfg_width{"right_cfg_width"}, right_cfg_height{"right_cfg_height"};
-  Wire<std::uint16_t> disp_data{"disp_data"};
-  Wire<bool> disp_invalid{"disp_invalid"}, disp_valid{"disp_valid"}, disp_ready{"disp_ready"}, disp_sop{"disp_sop"},
-      disp_eop{"disp_eop"};
-  Wire<bool> status_error{"status_error"};
-  Wire<std::uint8_t> status_code{"status_code"};
-  Wire<bool> no_flag{"no_flag"};
-  // Between the DUT and the FaultInjector, when a test asks for one.
-  Wire<std::uint16_t> dut_disp_data{"dut_disp_data"};
-  Wire<bool> dut_disp_invalid{"dut_disp_invalid"}, dut_disp_valid{"dut_disp_valid"}, dut_disp_ready{"dut_disp_ready"},
-      dut_disp_sop{"dut_disp_sop"}, dut_disp_eop{"dut_disp_eop"};
-};
+using Wire = sc_core::sc_signal<T>;
 
 using Bool = Wire<bool>;
 using Clock = sc_core::sc_signal_in_if<bool>;
@@ -222,6 +204,12 @@ class VectorSequence : public FrameSequence {
   const std::vector<Frame>& frames_;
 };
 
+// The rising-edge-only clock serves when no waveform is traced and only SystemC processes watch the clock (a
+// Verilated model evaluates on the clock's level changes, so --model hdl and lockstep keep sc_clock).
+bool edgeClockWillDo(const SimOptions& options) {
+  return options.vcd_path.empty() && options.model == Model::kSystemC;
+}
+
 // The elaborated testbench: clock, wires, DUT, sources, sink, the three monitors and the frames it holds (each with
 // its scoreboard and the cycle of every input beat, for the latency figures), and the cycle of the last beat on any
 // interface (for the watchdog).
@@ -238,8 +226,8 @@ class Bench {
         left_frames_(window_, true),
         right_frames_(window_, false),
         // Without a waveform to show the clock, a clock of rising edges only saves a time step per cycle.
-        edge_clock_(options.vcd_path.empty() ? std::make_unique<EdgeClock>("clk", period_) : nullptr),
-        traced_clock_(options.vcd_path.empty() ? nullptr
+        edge_clock_(edgeClockWillDo(options) ? std::make_unique<EdgeClock>("clk", period_) : nullptr),
+        traced_clock_(edgeClockWillDo(options) ? nullptr
                                                : std::make_unique<sc_core::sc_clock>("clk", period_, 0.5,
                                                                                      sc_core::SC_ZERO_TIME, true)),
         clk_(edge_clock_ ? static_cast<Clock&>(*edge_clock_) : static_cast<Clock&>(*traced_clock_)),
@@ -314,6 +302,11 @@ class Bench {
   StreamMonitor<std::uint16_t> disp_monitor_;
   TestbenchProcess tb_process_;
   std::unique_ptr<FaultInjector> injector_;  // test-only, see SimOptions::output_fault
+  // --model hdl/lockstep (hdl_cosim.hpp): the Verilated stereo_top; its outputs in lockstep (or the parked SystemC
+  // model's with --model hdl) go to shadow_; parked_clk_ never ticks.
+  Wires shadow_{"shadow_"};
+  sc_core::sc_signal<bool> parked_clk_{"parked_clk"};
+  std::unique_ptr<HdlCoSim> hdl_;
   sc_core::sc_trace_file* vcd_ = nullptr;
 };
 
@@ -349,6 +342,17 @@ std::vector<rtl::ClockedBlock*> Bench::testbenchBlocks() {
 }
 
 void Bench::bindDut() {
+  if (options_.model != Model::kSystemC) {
+    // --model hdl: the Verilated stereo_top drives the testbench; the SystemC model stays elaborated (for its
+    // resource estimate) on a clock that never ticks. --model lockstep: both run on the same inputs.
+    if (injector_) throw std::logic_error("SimOptions::output_fault applies to the SystemC model alone");
+    const bool lockstep = options_.model == Model::kLockstep;
+    if (lockstep) tb::bindDut(dut_, clk_, w_, w_);
+    else tb::bindDut(dut_, parked_clk_, w_, shadow_);
+    hdl_ = std::make_unique<HdlCoSim>(options_.config, *traced_clock_, w_, lockstep ? shadow_ : w_, lockstep ? &w_ : nullptr,
+                                      options_.lockstep_tamper, true);
+    return;
+  }
   dut_.clk(clk_);
   dut_.reset(w_.reset);
   dut_.left_data(w_.left_data);
@@ -418,7 +422,8 @@ void Bench::openTrace() {
   if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
   vcd_ = sc_core::sc_create_vcd_trace_file(base.c_str());
   vcd_->set_time_unit(1.0, sc_core::SC_NS);
-  dut_.trace(vcd_);
+  if (options_.model != Model::kHdl) dut_.trace(vcd_);
+  if (hdl_) hdl_->trace(vcd_);
 }
 
 void Bench::advance(long long cycles) {
@@ -474,6 +479,7 @@ bool Bench::run(long long watchdog) {
     advance(step);
     handOverChecked();
     stopTraceAt(options_.vcd_cycles);
+    if (hdl_ && hdl_->diverged()) break;  // lockstep: the first divergence ends the run
     if (!allChecked() && cycle_ - last_activity_ > watchdog) {
       watchdog_fired = true;
       watchdog_cycle_ = cycle_;
@@ -488,7 +494,7 @@ bool Bench::run(long long watchdog) {
       }
     }
   }
-  if (!watchdog_fired) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
+  if (!watchdog_fired && !(hdl_ && hdl_->diverged())) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
   wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (options_.progress) std::fprintf(stderr, "\r%70s\r", "");
   if (vcd_ != nullptr) sc_core::sc_close_vcd_trace_file(vcd_);
@@ -587,6 +593,12 @@ void Bench::collect() {
   r.dut_error_code = w_.status_code.read();
   r.footprint = dut_.footprint();
   if (injector_) r.fault_cycle = injector_->faultCycle();
+  r.model = options_.model;
+  if (hdl_) {
+    r.lockstep = hdl_->lockstep();
+    r.hdl_widths = hdl_->widths();
+    r.hdl_build_seconds = hdl_->plugin().buildSeconds();
+  }
 }
 
 }  // namespace
@@ -647,6 +659,7 @@ std::string SimResult::failureReason() const {
     parts.push_back("watchdog: no beat moved on any interface from cycle " + std::to_string(last_activity_cycle) +
                     " to cycle " + std::to_string(watchdog_cycle));
   if (dut_error) parts.push_back("DUT status_error, code " + std::to_string(dut_error_code));
+  if (lockstep.first) parts.push_back("lockstep: the SystemC model and the HDL diverge at " + lockstep.first->describe());
   if (compared_pixels == 0) parts.push_back("no output pixel compared");
   if (firstCompleteFrame() >= timing.size()) parts.push_back("no frame came out whole");
   std::string reason;

@@ -1,0 +1,126 @@
+// sad_unit: one physical SAD unit. In each work slot it evaluates one disparity d = g P + u (u its index, g the
+// slot's group) in the incremental column-sum form:
+//   column cost C_d(x) = sum over the w rows of |L(x, row) - R(x - d, row)|
+//   window cost S_d(x) = S_d(x - 1) + C_d(x) - C_d(x - w)
+// which is the full w x w SAD of the window centred on column x - r.
+//
+// State: groups are served strictly in turn (0, 1, .., G - 1 for every pixel, G = DISPARITIES / PARALLEL_UNITS),
+// so the G window sums form one G-deep shift chain and the column costs one (G w)-deep shift chain, both
+// advancing with each work slot: the chain's far end is always the current group's sum and the column cost that
+// leaves its window. No address counters and no read multiplexers. The sums wrap at COST_BITS; every chain
+// position keeps sum = (sum of the column costs of its class) mod 2^COST_BITS, so a window sum is exact once
+// its group has seen w columns.
+//
+// Parameters: WINDOW, GROUPS = DISPARITIES / PARALLEL_UNITS, GROUP_BITS = bitsFor(GROUPS - 1),
+// COST_BITS = bitsFor(w^2 255), COLUMN_COST_BITS = bitsFor(w 255).
+// Ports: right_i holds the G right columns this unit can read, column g at [g*8*WINDOW +: 8*WINDOW] (right
+// column x - (g P + u)); group_i selects one with column_en_i (stage 2); sum_en_i advances the chains (stage 3).
+// Latency: 2 cycles (column-cost register, then the window-sum register), within sad_array's 3.
+// Reset: the sum and column-cost chains clear (as rtl::SadUnit::clear()).
+module sad_unit #(
+  parameter integer WINDOW           = 9,
+  parameter integer GROUPS           = 1,
+  parameter integer GROUP_BITS       = 1,
+  parameter integer COST_BITS        = 15,
+  parameter integer COLUMN_COST_BITS = 12
+) (
+  input  wire                       clk_i,
+  input  wire                       rst_i,
+  input  wire                       column_en_i,
+  input  wire [GROUP_BITS-1:0]      group_i,
+  input  wire [8*WINDOW-1:0]        left_i,
+  input  wire [8*WINDOW*GROUPS-1:0] right_i,
+  input  wire                       sum_en_i,
+  output wire [COST_BITS-1:0]       cost_o
+);
+
+  localparam integer COLUMN = 8 * WINDOW;
+  localparam integer HISTORY = GROUPS * WINDOW;
+
+  // Stage 2: select the group's right column, w absolute differences, the adder tree.
+  wire [COLUMN-1:0] right_sel;
+  generate
+    if (GROUPS > 1) begin : g_select
+      // A G:1 multiplexer (a case over the groups; an indexed part-select would become a barrel shifter).
+      reg [COLUMN-1:0] selected;
+      integer g;
+      always @* begin
+        selected = right_i[0 +: COLUMN];
+        for (g = 1; g < GROUPS; g = g + 1)
+          if (group_i == g[GROUP_BITS-1:0]) selected = right_i[g*COLUMN +: COLUMN];
+      end
+      assign right_sel = selected;
+    end else begin : g_direct
+      wire unused_group = ^group_i;
+      assign right_sel = right_i;
+    end
+  endgenerate
+
+  // |L - R| per row: one subtraction whose borrow is the sign, then the conditional two's complement
+  // (d ^ s) + s; the w differences summed by a balanced tree of pairwise adders (level by level, an odd one
+  // passing on), each adder as wide as its sum can grow.
+  wire [8*WINDOW-1:0] abs_diff;
+  genvar k;
+  generate
+    for (k = 0; k < WINDOW; k = k + 1) begin : g_abs
+      wire [8:0] d = {1'b0, left_i[8*k +: 8]} - {1'b0, right_sel[8*k +: 8]};
+      assign abs_diff[8*k +: 8] = (d[7:0] ^ {8{d[8]}}) + {7'd0, d[8]};
+    end
+  endgenerate
+  // Tree level t holds ceil(w / 2^t) values of 8 + t bits, at [t][i]; level T = clog2(w) is the column cost.
+  localparam integer TREE_LEVELS = $clog2(WINDOW);
+  wire [COLUMN_COST_BITS-1:0] tree [0:TREE_LEVELS][0:WINDOW-1] /*verilator split_var*/;
+  genvar t, i;
+  generate
+    for (i = 0; i < WINDOW; i = i + 1) begin : g_leaf
+      assign tree[0][i] = {{(COLUMN_COST_BITS-8){1'b0}}, abs_diff[8*i +: 8]};
+    end
+    for (t = 1; t <= TREE_LEVELS; t = t + 1) begin : g_level
+      localparam integer BELOW = (WINDOW + (1 << (t - 1)) - 1) >> (t - 1);
+      for (i = 0; i < (BELOW + 1) / 2; i = i + 1) begin : g_node
+        if (2 * i + 1 < BELOW) begin : g_add
+          assign tree[t][i] = tree[t-1][2*i] + tree[t-1][2*i+1];
+        end else begin : g_pass
+          assign tree[t][i] = tree[t-1][2*i];
+        end
+      end
+    end
+  endgenerate
+  wire [COLUMN_COST_BITS-1:0] column_cost_d = tree[TREE_LEVELS][0];
+
+  reg [COLUMN_COST_BITS-1:0] column_cost_q;
+  always @(posedge clk_i) begin
+    if (column_en_i) column_cost_q <= column_cost_d;
+  end
+
+  // Stage 3: S + C(x) - C(x - w) from the far ends of the chains.
+  reg  [COST_BITS*GROUPS-1:0]          sum_q;
+  reg  [COLUMN_COST_BITS*HISTORY-1:0]  history_q;
+  wire [COST_BITS-1:0]        sum_far   = sum_q[COST_BITS*GROUPS-1 -: COST_BITS];
+  wire [COLUMN_COST_BITS-1:0] leaving   = history_q[COLUMN_COST_BITS*HISTORY-1 -: COLUMN_COST_BITS];
+  wire [COST_BITS-1:0]        sum_d     = sum_far + {{(COST_BITS-COLUMN_COST_BITS){1'b0}}, column_cost_q}
+                                                  - {{(COST_BITS-COLUMN_COST_BITS){1'b0}}, leaving};
+
+  generate
+    if (GROUPS > 1) begin : g_sum_chain
+      always @(posedge clk_i) begin
+        if (rst_i) sum_q <= {COST_BITS*GROUPS{1'b0}};
+        else if (sum_en_i) sum_q <= {sum_q[COST_BITS*(GROUPS-1)-1:0], sum_d};
+      end
+    end else begin : g_sum_register
+      always @(posedge clk_i) begin
+        if (rst_i) sum_q <= {COST_BITS{1'b0}};
+        else if (sum_en_i) sum_q <= sum_d;
+      end
+    end
+  endgenerate
+
+  always @(posedge clk_i) begin
+    if (rst_i) history_q <= {COLUMN_COST_BITS*HISTORY{1'b0}};
+    else if (sum_en_i) history_q <= {history_q[COLUMN_COST_BITS*(HISTORY-1)-1:0], column_cost_q};
+  end
+
+  // The newest chain entry is the window-sum register of the group just evaluated.
+  assign cost_o = sum_q[COST_BITS-1:0];
+
+endmodule
