@@ -5,6 +5,7 @@ add_library(stereo_tb_lib STATIC
   scoreboard.cpp
   fault_injector.cpp
   testbench.cpp
+  frame_files.cpp
   report.cpp
   hdl_model.cpp
   hdl_cosim.cpp)
