@@ -17,11 +17,12 @@
 //
 // Ports: left_*/right_* (Avalon-ST in), cfg_width/cfg_height (sampled with the left startofpacket beat),
 // slot (to the datapath), credit_return (from DisparityOutput), status_error, status_code.
-// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs, left entries 10 + W_b + 14
-// bits (pixel, sop, eop, and the frame size sampled with the beat: width in W_b = bitsFor(max_width) bits, 11 at
-// max_width 1024, height in 14 bits, up to Limits::kMaxHeight = 8192), right entries 10 bits; a column counter of
-// columnBits() = bitsFor(max_width - 1) bits and a 13-bit row counter; the flush counter, a credit counter, the
-// sweep counter, a few comparators (estimate() in frame_controller.cpp).
+// Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs, left entries 10 + 32 bits
+// (pixel, sop, eop, and the 16-bit frame size fields sampled with the beat), right entries 10 bits; the frame's
+// width in bitsFor(max_width) bits and height in 14 (up to Limits::kMaxHeight = 8192); a column counter of
+// columnBits() = bitsFor(max_width - 1) bits and a 13-bit row counter; the flush counter (loaded with r W + r, a
+// constant product: no multiplier), a credit counter, the sweep counter, the frame-size and tag comparators
+// (estimate() in frame_controller.cpp).
 #pragma once
 
 #include <array>
@@ -29,6 +30,7 @@
 
 #include <systemc>
 
+#include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -47,7 +49,7 @@ enum class ProtocolError : std::uint8_t {
   kUpstreamError = 6,         // a block before the controller (OpenCV mode: a prefilter) saw a bad stream
 };
 
-class FrameController : public sc_core::sc_module {
+class FrameController : public ClockedBlock {
  public:
   static constexpr int kLatency = 2;
   static constexpr int kInputFifoDepth = 2;
@@ -74,6 +76,7 @@ class FrameController : public sc_core::sc_module {
   sc_core::sc_out<std::uint8_t> status_code{"status_code"};
 
   FrameController(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int output_fifo_depth);
+  void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   void trace(sc_core::sc_trace_file* tf) const;
   // Estimated cost on a Cyclone II (resources.hpp); formula in frame_controller.cpp.
@@ -109,7 +112,6 @@ class FrameController : public sc_core::sc_module {
     bool eop = false;
   };
 
-  void tick();
   void clear();
   void raise(ProtocolError e);
   // Takes the pair at the FIFO heads into the frame: returns false when it was dropped (outside a frame).

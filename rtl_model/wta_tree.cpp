@@ -1,5 +1,9 @@
 #include "wta_tree.hpp"
 
+#include <algorithm>
+
+#include "stereo/errors.hpp"
+
 namespace rtl {
 
 Candidate wtaReduce(const Candidate* c, int n) {
@@ -9,22 +13,16 @@ Candidate wtaReduce(const Candidate* c, int n) {
 }
 
 WtaTree::WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : sc_module(name),
+    : ClockedBlock(name, clk),
       parallel_units_(config.parallel_units),
       levels_(config.wtaLevels()),
-      level_(static_cast<std::size_t>(levels_)),
+      level_key_(static_cast<std::size_t>(levels_), 0),
       level_slot_(static_cast<std::size_t>(levels_)),
       leaves_(static_cast<std::size_t>(config.parallel_units)),
       config_(config) {
-  std::size_t n = leaves_.size();
-  for (auto& level : level_) {
-    n = (n + 1) / 2;
-    level.resize(n);
-  }
-  SC_HAS_PROCESS(WtaTree);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
+  // wtaMinKey's 32-bit keys (stereo::Limits keeps both far inside).
+  if (config.parallel_units > 256 || config.costBits() > 23)
+    throw stereo::ConfigError("WtaTree: at most 256 units and 23-bit costs");
 }
 
 int WtaTree::comparatorNodes() const {
@@ -39,25 +37,29 @@ int WtaTree::comparatorNodes() const {
 
 Resources WtaTree::estimate() const {
   const int cost_bits = config_.costBits();
-  const int node_bits = cost_bits + config_.disparityBits();  // a candidate: its cost and its disparity
+  const int index_bits = config_.wtaLevels();  // a candidate's index within the group
   const int control_bits = cost::slotControlBits(config_);
-  const Resources node = cost::comparator(cost_bits) + cost::mux(2, node_bits, true);
   Resources r;
-  // Each level: floor(n / 2) comparator-and-mux nodes into their registers, an odd candidate's register, and
-  // the slot's control bits.
+  // A candidate of level l carries its cost and the l low bits of its index: the leaves' indices are constants,
+  // and each compare node adds one varying bit, its comparator's answer (registered in the comparator's last
+  // LE). So a node of level l is a comparator of costs plus a registered 2:1 mux of the cost and the l - 1
+  // varying index bits from below; an odd candidate passes through in registers; each level carries the slot's
+  // control bits.
+  int level = 0;
   for (std::size_t n = leaves_.size(); n > 1; n = (n + 1) / 2) {
-    r += node * static_cast<long long>(n / 2);
-    if (n % 2 != 0) r += cost::registerBits(node_bits);
+    ++level;
+    const int below = std::min(level - 1, index_bits);
+    r += (cost::comparator(cost_bits, true) + cost::mux(2, cost_bits + below, true)) * static_cast<long long>(n / 2);
+    if (n % 2 != 0) r += cost::registerBits(cost_bits + below);
     r += cost::registerBits(control_bits);
   }
-  // Running winner: with one group it just loads the root; with several a node folds the groups (its select
-  // also loads group 0: one more LUT), and the group's offset g P joins the root's in-group index: wires when
-  // P is a power of two, an adder otherwise.
-  r += cost::registerBits(control_bits);
-  if (config_.sweeps() == 1) {
-    r += cost::registerBits(node_bits);
-  } else {
-    r += node + cost::glue(1);
+  // Running winner: the cost and the disparity g P + index, loaded (clock enable) with the slot's control bits.
+  // With one group it just loads the root; with several a comparator decides, its enable also loads group 0
+  // (one LUT), and the group's offset g P joins the root's index: wires when P is a power of two, an adder
+  // otherwise.
+  r += cost::registerBits(control_bits + cost_bits + config_.disparityBits());
+  if (config_.sweeps() > 1) {
+    r += cost::comparator(cost_bits) + cost::glue(1);
     const bool power_of_two = (parallel_units_ & (parallel_units_ - 1)) == 0;
     if (!power_of_two) r += cost::adder(config_.disparityBits(), false);
   }
@@ -80,9 +82,10 @@ void WtaTree::tick() {
   const CostBeat& in = costs.read();
   const int base = in.slot.group * parallel_units_;
   // The tree's root: the last level's register, or the input itself for a single unit.
+  const std::size_t head = static_cast<std::size_t>(head_);
   const Candidate root =
-      levels_ > 0 ? wtaCandidate(level_.back()[0]) : Candidate{in.cost[0], static_cast<std::uint16_t>(base)};
-  const Slot& root_slot = levels_ > 0 ? level_slot_.back() : in.slot;
+      levels_ > 0 ? wtaCandidate(level_key_[head]) : Candidate{in.cost[0], static_cast<std::uint16_t>(base)};
+  const Slot root_slot = levels_ > 0 ? level_slot_[head] : in.slot;
   // Running-winner register: a pixel's first group loads it, later groups (higher disparities) compete.
   if (root_slot.work) {
     const Candidate running{out_.cost, out_.disparity};
@@ -91,20 +94,11 @@ void WtaTree::tick() {
     out_.disparity = best.disparity;
   }
   out_.slot = root_slot;
-  // Tree levels, last first so each reads its predecessor's value from before this edge.
-  for (int l = levels_ - 1; l >= 1; --l) {
-    const std::vector<std::uint64_t>& below = level_[static_cast<std::size_t>(l - 1)];
-    wtaReduceKeys(below.data(), static_cast<int>(below.size()), level_[static_cast<std::size_t>(l)].data());
-    level_slot_[static_cast<std::size_t>(l)] = level_slot_[static_cast<std::size_t>(l - 1)];
-  }
   if (levels_ > 0) {
-    // Idle slots leave the tree's registers as they are (no toggling, and no work in the simulation).
-    if (in.slot.work) {
-      const std::uint32_t* cost = in.cost.data();
-      for (std::size_t u = 0; u < leaves_.size(); ++u) leaves_[u] = wtaKey(cost[u], base + static_cast<int>(u));
-      wtaReduceKeys(leaves_.data(), static_cast<int>(leaves_.size()), level_[0].data());
-    }
-    level_slot_[0] = in.slot;
+    // The slot enters the tree; idle slots leave the key registers as they are (no toggling, no work).
+    if (in.slot.work) level_key_[head] = wtaMinKey(in.cost.data(), parallel_units_, base);
+    level_slot_[head] = in.slot;
+    head_ = head_ + 1 == levels_ ? 0 : head_ + 1;
   }
   winner.write(out_);
 }

@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <deque>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "disparity_sink.hpp"
+#include "dut_wires.hpp"
+#include "edge_clock.hpp"
 #include "fault_injector.hpp"
 #include "pixel_source.hpp"
+#include "stereo/errors.hpp"
 #include "timing.hpp"
 
 namespace tb {
@@ -23,34 +29,43 @@ constexpr long long kMinStepCycles = 64;
 // After the last expected beat the run goes on for 2 L + this many cycles, so one beat too many is seen.
 constexpr long long kExtraBeatWindowCycles = 64;
 
-// Every signal between the testbench and the DUT, named as the ports they join.
-struct Wires {
-  sc_core::sc_signal<bool> reset{"reset"};
-  sc_core::sc_signal<std::uint8_t> left_data{"left_data"}, right_data{"right_data"};
-  sc_core::sc_signal<bool> left_valid{"left_valid"}, left_ready{"left_ready"}, left_sop{"left_sop"},
-      left_eop{"left_eop"};
-  sc_core::sc_signal<bool> right_valid{"right_valid"}, right_ready{"right_ready"}, right_sop{"right_sop"},
-      right_eop{"right_eop"};
-  sc_core::sc_signal<std::uint16_t> cfg_width{"cfg_width"}, cfg_height{"cfg_height"};
-  sc_core::sc_signal<std::uint16_t> right_cfg_width{"right_cfg_width"}, right_cfg_height{"right_cfg_height"};
-  sc_core::sc_signal<std::uint16_t> disp_data{"disp_data"};
-  sc_core::sc_signal<bool> disp_invalid{"disp_invalid"}, disp_valid{"disp_valid"}, disp_ready{"disp_ready"},
-      disp_sop{"disp_sop"}, disp_eop{"disp_eop"};
-  sc_core::sc_signal<bool> status_error{"status_error"};
-  sc_core::sc_signal<std::uint8_t> status_code{"status_code"};
-  sc_core::sc_signal<bool> no_flag{"no_flag"};
-  // Between the DUT and the FaultInjector, when a test asks for one.
-  sc_core::sc_signal<std::uint16_t> dut_disp_data{"dut_disp_data"};
-  sc_core::sc_signal<bool> dut_disp_invalid{"dut_disp_invalid"}, dut_disp_valid{"dut_disp_valid"},
-      dut_disp_ready{"dut_disp_ready"}, dut_disp_sop{"dut_disp_sop"}, dut_disp_eop{"dut_disp_eop"};
+// Mismatches listed in SimResult::first_mismatches.
+constexpr std::size_t kKeptMismatches = 10;
+
+// Every signal between the testbench and the DUT (dut_wires.hpp).
+using Wires = DutWires;
+template <typename T>
+using Wire = sc_core::sc_signal<T>;
+
+using Bool = Wire<bool>;
+using Clock = sc_core::sc_signal_in_if<bool>;
+
+// The testbench's clocked blocks (the sources, the monitors, the sink when it stalls) run from this one process, in
+// a fixed order, instead of one process each (see rtl::ClockedBlock): they talk to each other and to the DUT only
+// through signals, so the order does not change what any of them sees.
+class TestbenchProcess : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+
+  TestbenchProcess(const sc_core::sc_module_name& name, std::vector<rtl::ClockedBlock*> blocks)
+      : sc_module(name), blocks_(std::move(blocks)) {
+    for (rtl::ClockedBlock* b : blocks_) b->clockedByParent();
+    SC_HAS_PROCESS(TestbenchProcess);
+    SC_METHOD(tick);
+    sensitive << clk.pos();
+    dont_initialize();
+  }
+
+ private:
+  void tick() {
+    for (rtl::ClockedBlock* b : blocks_) b->tick();
+  }
+  std::vector<rtl::ClockedBlock*> blocks_;
 };
 
-using Bool = sc_core::sc_signal<bool>;
-
 // A source drives one pixel interface (and, on the left, the frame size).
-void connect(PixelSource& source, sc_core::sc_clock& clk, Bool& reset, sc_core::sc_signal<std::uint8_t>& data,
-             Bool& valid, Bool& ready, Bool& sop, Bool& eop, sc_core::sc_signal<std::uint16_t>& cfg_width,
-             sc_core::sc_signal<std::uint16_t>& cfg_height) {
+void connect(PixelSource& source, Clock& clk, Bool& reset, Wire<std::uint8_t>& data, Bool& valid, Bool& ready,
+             Bool& sop, Bool& eop, Wire<std::uint16_t>& cfg_width, Wire<std::uint16_t>& cfg_height) {
   source.clk(clk);
   source.reset(reset);
   source.data(data);
@@ -64,8 +79,8 @@ void connect(PixelSource& source, sc_core::sc_clock& clk, Bool& reset, sc_core::
 
 // A monitor watches one interface: its payload (data and flag) and its handshake and framing.
 template <typename Data>
-void watch(StreamMonitor<Data>& monitor, sc_core::sc_clock& clk, Bool& reset, sc_core::sc_signal<Data>& data,
-           Bool& flag, Bool& valid, Bool& ready, Bool& sop, Bool& eop) {
+void watch(StreamMonitor<Data>& monitor, Clock& clk, Bool& reset, Wire<Data>& data, Bool& flag, Bool& valid,
+           Bool& ready, Bool& sop, Bool& eop) {
   monitor.clk(clk);
   monitor.reset(reset);
   monitor.data(data);
@@ -74,15 +89,6 @@ void watch(StreamMonitor<Data>& monitor, sc_core::sc_clock& clk, Bool& reset, sc
   monitor.ready(ready);
   monitor.sop(sop);
   monitor.eop(eop);
-}
-
-std::vector<SourceFrame> sourceFrames(const std::vector<Frame>& frames, bool left) {
-  std::vector<SourceFrame> out;
-  for (const Frame& f : frames) {
-    const cv::Mat1b& img = left ? f.left : f.right;
-    out.push_back({img.ptr<std::uint8_t>(0), img.cols, img.rows});
-  }
-  return out;
 }
 
 // The configuration and every frame must be ones the pipeline can take.
@@ -95,51 +101,153 @@ void checkFrames(const stereo::PipelineConfig& config, const std::vector<Frame>&
   }
 }
 
-std::vector<long long> beatsPerFrame(const std::vector<Frame>& frames) {
+std::vector<long long> beatsPerFrame(const FrameSequence& frames) {
   std::vector<long long> beats;
-  for (const Frame& f : frames) beats.push_back(static_cast<long long>(f.left.total()));
+  for (std::size_t f = 0; f < frames.count(); ++f) beats.push_back(static_cast<long long>(frames.frameSize(f).area()));
   return beats;
 }
 
-std::vector<stereo::DisparityMap> expectedMaps(const std::vector<Frame>& frames) {
-  std::vector<stereo::DisparityMap> expected;
-  for (const Frame& f : frames) expected.push_back(f.expected);
-  return expected;
+// A frame while the run holds it: the images, its checks and the cycle of each of its input pixels.
+struct LiveFrame {
+  std::size_t index = 0;
+  Frame frame;
+  std::vector<stereo::DisparityMap> expected;  // the frame's expected map alone (its scoreboard refers to it)
+  std::unique_ptr<Scoreboard> scoreboard;
+  // Cycle at which each input pixel moved, per side; a pixel pair counts from the later one.
+  std::vector<long long> left_cycles, right_cycles;
+};
+
+// The frames the run holds: loaded from the sequence a little ahead of the sources, dropped (oldest first) once
+// their last output beat has been checked.
+class FrameWindow {
+ public:
+  explicit FrameWindow(FrameSequence& sequence) : sequence_(sequence) {}
+
+  std::size_t count() const { return sequence_.count(); }
+  std::size_t peakHeld() const { return peak_; }
+  bool holds(std::size_t f) const { return f >= first_ && f < end(); }
+  LiveFrame& at(std::size_t f) { return *live_[f - first_]; }
+  const LiveFrame& at(std::size_t f) const { return *live_[f - first_]; }
+  LiveFrame& front() { return *live_.front(); }
+  bool empty() const { return live_.empty(); }
+
+  // Loads frames until at least `pixels` of them lie ahead of pixel `index` of frame `frame` (a source's
+  // position), or the sequence ends: a source moves at most one pixel per cycle, so it cannot run past the loaded
+  // frames within `pixels` cycles.
+  void loadAhead(std::size_t frame, long long index, long long pixels) {
+    long long ahead = 0;  // loaded pixels from the source's position on
+    for (std::size_t f = std::max(frame, first_); f < end(); ++f) ahead += pixelsOf(f);
+    if (holds(frame)) ahead -= index;
+    while (ahead < pixels && end() < count()) {
+      const std::size_t f = end();
+      load(f);
+      if (f >= frame) ahead += pixelsOf(f) - (f == frame ? index : 0);
+    }
+  }
+  void dropFront() {
+    live_.pop_front();
+    ++first_;
+  }
+
+ private:
+  std::size_t end() const { return first_ + live_.size(); }
+  long long pixelsOf(std::size_t f) const { return static_cast<long long>(at(f).frame.left.total()); }
+  void load(std::size_t f) {
+    auto live = std::make_unique<LiveFrame>();
+    live->index = f;
+    live->frame = sequence_.load(f);
+    const cv::Size size = sequence_.frameSize(f);
+    if (live->frame.left.size() != size || live->frame.right.size() != size ||
+        live->frame.expected.value.size() != size)
+      throw stereo::InputError("frame " + std::to_string(f) + " is not the size of the sequence's frames (" +
+                               std::to_string(size.width) + "x" + std::to_string(size.height) + ")");
+    if (!live->frame.left.isContinuous() || !live->frame.right.isContinuous())
+      throw stereo::ConfigError("frame " + std::to_string(f) + ": the images must be continuous in memory");
+    live->expected.push_back(live->frame.expected);
+    live->scoreboard = std::make_unique<Scoreboard>(live->expected);
+    live->left_cycles.assign(live->frame.left.total(), -1);
+    live->right_cycles.assign(live->frame.left.total(), -1);
+    live_.push_back(std::move(live));
+    peak_ = std::max(peak_, live_.size());
+  }
+
+  FrameSequence& sequence_;
+  std::deque<std::unique_ptr<LiveFrame>> live_;
+  std::size_t first_ = 0;  // index of live_.front()
+  std::size_t peak_ = 0;
+};
+
+// One side of the window, as a source reads it.
+class SideView : public SourceFrames {
+ public:
+  SideView(FrameWindow& window, bool left) : window_(window), left_(left) {}
+  std::size_t count() const override { return window_.count(); }
+  SourceFrame frame(std::size_t i) const override {
+    const cv::Mat1b& img = left_ ? window_.at(i).frame.left : window_.at(i).frame.right;
+    return {img.ptr<std::uint8_t>(0), img.cols, img.rows};
+  }
+
+ private:
+  FrameWindow& window_;
+  bool left_;
+};
+
+// The frames of a vector, for the first runSimulation.
+class VectorSequence : public FrameSequence {
+ public:
+  explicit VectorSequence(const std::vector<Frame>& frames) : frames_(frames) {}
+  std::size_t count() const override { return frames_.size(); }
+  cv::Size frameSize(std::size_t i) const override { return frames_[i].left.size(); }
+  Frame load(std::size_t i) override { return frames_[i]; }
+
+ private:
+  const std::vector<Frame>& frames_;
+};
+
+// The rising-edge-only clock serves when no waveform is traced and only SystemC processes watch the clock (a
+// Verilated model evaluates on the clock's level changes, so --model hdl and lockstep keep sc_clock).
+bool edgeClockWillDo(const SimOptions& options) {
+  return options.vcd_path.empty() && options.model == Model::kSystemC;
 }
 
-// The elaborated testbench: clock, wires, DUT, sources, sink, the three monitors and the scoreboard, plus the
-// cycle of every input beat (for the latency figures) and of the last beat on any interface (for the watchdog).
+// The elaborated testbench: clock, wires, DUT, sources, sink, the three monitors and the frames it holds (each with
+// its scoreboard and the cycle of every input beat, for the latency figures), and the cycle of the last beat on any
+// interface (for the watchdog).
 class Bench {
  public:
-  Bench(const SimOptions& options, const std::vector<Frame>& frames, std::vector<Violation>& violations)
+  Bench(const SimOptions& options, FrameSequence& frames, const FrameCallback& on_frame, SimResult& result)
       : options_(options),
         frames_(frames),
+        on_frame_(on_frame),
+        result_(result),
         period_(1000.0 / options.clock_mhz, sc_core::SC_NS),
         beats_(beatsPerFrame(frames)),
-        expected_(expectedMaps(frames)),
-        scoreboard_(expected_),
-        clk_("clk", period_, 0.5, sc_core::SC_ZERO_TIME, true),
+        window_(frames),
+        left_frames_(window_, true),
+        right_frames_(window_, false),
+        // Without a waveform to show the clock, a clock of rising edges only saves a time step per cycle.
+        edge_clock_(edgeClockWillDo(options) ? std::make_unique<EdgeClock>("clk", period_) : nullptr),
+        traced_clock_(edgeClockWillDo(options) ? nullptr
+                                               : std::make_unique<sc_core::sc_clock>("clk", period_, 0.5,
+                                                                                     sc_core::SC_ZERO_TIME, true)),
+        clk_(edge_clock_ ? static_cast<Clock&>(*edge_clock_) : static_cast<Clock&>(*traced_clock_)),
         dut_("dut", options.config),
-        left_source_("left_source", sourceFrames(frames, true), options.input_gap_probability,
-                     options.seed * 2 + 1),
-        right_source_("right_source", sourceFrames(frames, false), options.input_gap_probability,
-                      options.seed * 2 + 2),
+        left_source_("left_source", left_frames_, options.input_gap_probability, options.seed * 2 + 1),
+        right_source_("right_source", right_frames_, options.input_gap_probability, options.seed * 2 + 2),
         sink_("sink", options.output_stall_probability, options.seed * 2 + 3),
-        left_monitor_("left_monitor", beats_, period_, inputRecorder(left_cycles_), violations),
-        right_monitor_("right_monitor", beats_, period_, inputRecorder(right_cycles_), violations),
+        left_monitor_("left_monitor", beats_, period_, inputRecorder(true), result.violations),
+        right_monitor_("right_monitor", beats_, period_, inputRecorder(false), result.violations),
         disp_monitor_(
             "disp_monitor", beats_, period_,
             [this](long long cycle, int f, long long i, std::uint16_t data, bool invalid) {
-              scoreboard_.onOutput(cycle, f, i, data, invalid);
+              window_.at(static_cast<std::size_t>(f)).scoreboard->onOutput(cycle, 0, i, data, invalid);
               last_activity_ = cycle;
             },
-            violations) {
+            result.violations),
+        tb_process_("tb_process", testbenchBlocks()) {
     if (options.output_fault.kind != OutputFault::Kind::kNone)
       injector_ = std::make_unique<FaultInjector>("fault_injector", options.output_fault, period_);
-    for (long long n : beats_) {
-      left_cycles_.emplace_back(static_cast<std::size_t>(n), -1);
-      right_cycles_.emplace_back(static_cast<std::size_t>(n), -1);
-    }
+    for (long long n : beats_) expected_beats_ += n;
     bindDut();
     bindTestbench();
     openTrace();
@@ -148,40 +256,57 @@ class Bench {
   // Runs until every expected beat has come out or the watchdog fires, then long enough for an extra beat to
   // show; false when the watchdog fired.
   bool run(long long watchdog);
-  void collect(SimResult& result);
-  double wallSeconds() const { return wall_seconds_; }
+  void collect();
 
  private:
-  StreamMonitor<std::uint8_t>::BeatCallback inputRecorder(std::vector<std::vector<long long>>& cycles);
+  StreamMonitor<std::uint8_t>::BeatCallback inputRecorder(bool left);
+  std::vector<rtl::ClockedBlock*> testbenchBlocks();
   void bindDut();
   void bindTestbench();
   void openTrace();
   void advance(long long cycles);
   void resetMidRun();
   void stopTraceAt(long long limit);
-  FrameTiming frameTiming(std::size_t f) const;
+  // The frames the sources may reach within `cycles` cycles are loaded.
+  void loadAhead(long long cycles);
+  // Hands over (and drops) the frames whose every expected beat has been checked, oldest first.
+  void handOverChecked();
+  void handOver(LiveFrame& live);
+  bool allChecked() const { return result_.timing.size() == frames_.count(); }
+  long long received() const;
+  FrameTiming frameTiming(const LiveFrame& live) const;
 
   const SimOptions& options_;
-  const std::vector<Frame>& frames_;
+  FrameSequence& frames_;
+  const FrameCallback& on_frame_;
+  SimResult& result_;
   const sc_core::sc_time period_;
   const std::vector<long long> beats_;
-  const std::vector<stereo::DisparityMap> expected_;
-  Scoreboard scoreboard_;
-  // Cycle at which each input pixel of each frame moved, per side; a pixel pair counts from the later one.
-  std::vector<std::vector<long long>> left_cycles_, right_cycles_;
+  long long expected_beats_ = 0;
+  long long checked_beats_ = 0;  // beats of the frames handed over
+  FrameWindow window_;
+  SideView left_frames_, right_frames_;
   long long last_activity_ = 0;
   long long cycle_ = 0;
   long long watchdog_cycle_ = -1;
   double wall_seconds_ = 0.0;
 
-  sc_core::sc_clock clk_;
+  std::unique_ptr<EdgeClock> edge_clock_;
+  std::unique_ptr<sc_core::sc_clock> traced_clock_;  // when a waveform is traced
+  Clock& clk_;
   Wires w_;
   rtl::StereoTop dut_;
   PixelSource left_source_, right_source_;
   DisparitySink sink_;
   StreamMonitor<std::uint8_t> left_monitor_, right_monitor_;
   StreamMonitor<std::uint16_t> disp_monitor_;
+  TestbenchProcess tb_process_;
   std::unique_ptr<FaultInjector> injector_;  // test-only, see SimOptions::output_fault
+  // --model hdl/lockstep (hdl_cosim.hpp): the Verilated stereo_top; its outputs in lockstep (or the parked SystemC
+  // model's with --model hdl) go to shadow_; parked_clk_ never ticks.
+  Wires shadow_{"shadow_"};
+  sc_core::sc_signal<bool> parked_clk_{"parked_clk"};
+  std::unique_ptr<HdlCoSim> hdl_;
   sc_core::sc_trace_file* vcd_ = nullptr;
 };
 
@@ -201,14 +326,33 @@ long long watchdogLimit(const SimOptions& options, int max_width) {
 
 namespace {
 
-StreamMonitor<std::uint8_t>::BeatCallback Bench::inputRecorder(std::vector<std::vector<long long>>& cycles) {
-  return [this, &cycles](long long cycle, int f, long long i, std::uint8_t, bool) {
-    cycles[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)] = cycle;
+StreamMonitor<std::uint8_t>::BeatCallback Bench::inputRecorder(bool left) {
+  return [this, left](long long cycle, int f, long long i, std::uint8_t, bool) {
+    LiveFrame& live = window_.at(static_cast<std::size_t>(f));
+    (left ? live.left_cycles : live.right_cycles)[static_cast<std::size_t>(i)] = cycle;
     last_activity_ = cycle;
   };
 }
 
+std::vector<rtl::ClockedBlock*> Bench::testbenchBlocks() {
+  std::vector<rtl::ClockedBlock*> blocks{&left_source_, &right_source_, &left_monitor_, &right_monitor_,
+                                         &disp_monitor_};
+  if (sink_.stalls()) blocks.push_back(&sink_);
+  return blocks;
+}
+
 void Bench::bindDut() {
+  if (options_.model != Model::kSystemC) {
+    // --model hdl: the Verilated stereo_top drives the testbench; the SystemC model stays elaborated (for its
+    // resource estimate) on a clock that never ticks. --model lockstep: both run on the same inputs.
+    if (injector_) throw std::logic_error("SimOptions::output_fault applies to the SystemC model alone");
+    const bool lockstep = options_.model == Model::kLockstep;
+    if (lockstep) tb::bindDut(dut_, clk_, w_, w_);
+    else tb::bindDut(dut_, parked_clk_, w_, shadow_);
+    hdl_ = std::make_unique<HdlCoSim>(options_.config, *traced_clock_, w_, lockstep ? shadow_ : w_, lockstep ? &w_ : nullptr,
+                                      options_.lockstep_tamper, true);
+    return;
+  }
   dut_.clk(clk_);
   dut_.reset(w_.reset);
   dut_.left_data(w_.left_data);
@@ -263,6 +407,7 @@ void Bench::bindTestbench() {
           w_.right_cfg_width, w_.right_cfg_height);
   sink_.clk(clk_);
   sink_.ready(w_.disp_ready);
+  tb_process_.clk(clk_);
   watch(left_monitor_, clk_, w_.reset, w_.left_data, w_.no_flag, w_.left_valid, w_.left_ready, w_.left_sop,
         w_.left_eop);
   watch(right_monitor_, clk_, w_.reset, w_.right_data, w_.no_flag, w_.right_valid, w_.right_ready, w_.right_sop,
@@ -277,7 +422,8 @@ void Bench::openTrace() {
   if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
   vcd_ = sc_core::sc_create_vcd_trace_file(base.c_str());
   vcd_->set_time_unit(1.0, sc_core::SC_NS);
-  dut_.trace(vcd_);
+  if (options_.model != Model::kHdl) dut_.trace(vcd_);
+  if (hdl_) hdl_->trace(vcd_);
 }
 
 void Bench::advance(long long cycles) {
@@ -297,8 +443,9 @@ void Bench::stopTraceAt(long long limit) {
 // frame neither had begun, and the monitors expect that frame next.
 void Bench::resetMidRun() {
   const std::size_t resume = std::max(left_source_.nextWholeFrame(), right_source_.nextWholeFrame());
-  for (std::size_t f = disp_monitor_.frame(); f < std::min(resume, frames_.size()); ++f)
-    scoreboard_.abandon(static_cast<int>(f));
+  for (std::size_t f = disp_monitor_.frame(); f < std::min(resume, frames_.count()); ++f)
+    window_.at(f).scoreboard->abandon(0);
+  handOverChecked();
   left_source_.restartAt(resume);
   right_source_.restartAt(resume);
   left_monitor_.resyncTo(resume);
@@ -319,7 +466,7 @@ bool Bench::run(long long watchdog) {
   const long long chunk = std::min(kMaxStepCycles, std::max(kMinStepCycles, watchdog / 4));
   bool reset_done = options_.reset_at_cycle < 0;
   bool watchdog_fired = false;
-  while (!scoreboard_.complete()) {
+  while (!allChecked()) {
     if (!reset_done && cycle_ >= options_.reset_at_cycle) {
       reset_done = true;
       resetMidRun();
@@ -328,9 +475,12 @@ bool Bench::run(long long watchdog) {
     long long step = chunk;
     if (!reset_done) step = std::min(step, std::max(1LL, options_.reset_at_cycle - cycle_));
     if (vcd_ != nullptr && options_.vcd_cycles > 0) step = std::min(step, std::max(1LL, options_.vcd_cycles - cycle_));
+    loadAhead(step);
     advance(step);
+    handOverChecked();
     stopTraceAt(options_.vcd_cycles);
-    if (!scoreboard_.complete() && cycle_ - last_activity_ > watchdog) {
+    if (hdl_ && hdl_->diverged()) break;  // lockstep: the first divergence ends the run
+    if (!allChecked() && cycle_ - last_activity_ > watchdog) {
       watchdog_fired = true;
       watchdog_cycle_ = cycle_;
       break;
@@ -339,12 +489,12 @@ bool Bench::run(long long watchdog) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_progress > std::chrono::milliseconds(500)) {
         last_progress = now;
-        std::fprintf(stderr, "\rstereo_tb: %lld cycles, %lld / %lld output pixels", cycle_, scoreboard_.received(),
-                     scoreboard_.expectedBeats());
+        std::fprintf(stderr, "\rstereo_tb: %lld cycles, %lld / %lld output pixels", cycle_, received(),
+                     expected_beats_);
       }
     }
   }
-  if (!watchdog_fired) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
+  if (!watchdog_fired && !(hdl_ && hdl_->diverged())) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
   wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (options_.progress) std::fprintf(stderr, "\r%70s\r", "");
   if (vcd_ != nullptr) sc_core::sc_close_vcd_trace_file(vcd_);
@@ -352,17 +502,30 @@ bool Bench::run(long long watchdog) {
   return !watchdog_fired;
 }
 
-FrameTiming Bench::frameTiming(std::size_t f) const {
+void Bench::loadAhead(long long cycles) {
+  window_.loadAhead(left_source_.frame(), left_source_.pixel(), cycles);
+  window_.loadAhead(right_source_.frame(), right_source_.pixel(), cycles);
+}
+
+long long Bench::received() const {
+  long long n = checked_beats_;
+  for (std::size_t f = result_.timing.size(); window_.holds(f); ++f) n += window_.at(f).scoreboard->received();
+  return n;
+}
+
+FrameTiming Bench::frameTiming(const LiveFrame& live) const {
   FrameTiming t;
-  if (scoreboard_.abandoned(static_cast<int>(f))) return t;
-  const std::vector<long long>& out = scoreboard_.outputCycles(static_cast<int>(f));
+  t.width = live.frame.left.cols;
+  t.height = live.frame.left.rows;
+  if (live.scoreboard->abandoned(0)) return t;
+  const std::vector<long long>& out = live.scoreboard->outputCycles(0);
   const std::size_t n = out.size();
-  auto pair_cycle = [&](std::size_t k) { return std::max(left_cycles_[f][k], right_cycles_[f][k]); };
+  auto pair_cycle = [&](std::size_t k) { return std::max(live.left_cycles[k], live.right_cycles[k]); };
   t.first_input = pair_cycle(0);
   t.last_input = pair_cycle(n - 1);
   t.first_output = out.front();
   t.last_output = out.back();
-  const std::size_t lag = static_cast<std::size_t>(rtl::Timing::windowLag(options_.config, frames_[f].left.cols));
+  const std::size_t lag = static_cast<std::size_t>(rtl::Timing::windowLag(options_.config, t.width));
   for (std::size_t j = 0; j + lag < n; ++j) {
     if (out[j] < 0 || pair_cycle(j + lag) < 0) continue;
     const long long l = out[j] - pair_cycle(j + lag);
@@ -372,26 +535,69 @@ FrameTiming Bench::frameTiming(std::size_t f) const {
   return t;
 }
 
-void Bench::collect(SimResult& result) {
-  result.simulated_cycles = static_cast<long long>(sc_core::sc_time_stamp() / period_);
-  result.wall_seconds = wall_seconds_;
-  result.watchdog_cycle = watchdog_cycle_;
-  result.last_activity_cycle = last_activity_;
-  result.golden_mismatches = scoreboard_.valueMismatches();
-  result.validity_mismatches = scoreboard_.validityMismatches();
-  result.dirty_invalid_beats = scoreboard_.dirtyInvalidBeats();
-  result.first_dirty_invalid_cycle = scoreboard_.firstDirtyInvalidCycle();
-  result.compared_pixels = scoreboard_.received();
-  result.missing_pixels = scoreboard_.expectedBeats() - scoreboard_.received();
-  result.first_mismatches = scoreboard_.firstMismatches();
-  result.dut_error = w_.status_error.read();
-  result.dut_error_code = w_.status_code.read();
-  result.footprint = dut_.footprint();
-  if (injector_) result.fault_cycle = injector_->faultCycle();
-  for (std::size_t f = 0; f < frames_.size(); ++f) {
-    result.outputs.push_back(scoreboard_.output(static_cast<int>(f)));
-    result.abandoned.push_back(scoreboard_.abandoned(static_cast<int>(f)));
-    result.timing.push_back(frameTiming(f));
+// The frame's verdict joins the run's, the caller sees the frame and its output, and the frame is dropped.
+void Bench::handOver(LiveFrame& live) {
+  const Scoreboard& sb = *live.scoreboard;
+  FrameOutcome outcome;
+  outcome.index = live.index;
+  outcome.frame = &live.frame;
+  outcome.output = &sb.output(0);
+  outcome.timing = frameTiming(live);
+  outcome.abandoned = sb.abandoned(0);
+  outcome.compared_pixels = sb.received();
+  outcome.value_mismatches = sb.valueMismatches();
+  outcome.validity_mismatches = sb.validityMismatches();
+  outcome.dirty_invalid_beats = sb.dirtyInvalidBeats();
+  SimResult& r = result_;
+  r.compared_pixels += sb.received();
+  r.golden_mismatches += sb.valueMismatches();
+  r.validity_mismatches += sb.validityMismatches();
+  r.dirty_invalid_beats += sb.dirtyInvalidBeats();
+  if (r.first_dirty_invalid_cycle < 0) r.first_dirty_invalid_cycle = sb.firstDirtyInvalidCycle();
+  r.missing_pixels += sb.expectedBeats() - sb.received();
+  for (Mismatch m : sb.firstMismatches()) {
+    if (r.first_mismatches.size() >= kKeptMismatches) break;
+    m.frame = static_cast<int>(live.index);
+    r.first_mismatches.push_back(m);
+  }
+  r.timing.push_back(outcome.timing);
+  r.abandoned.push_back(outcome.abandoned);
+  checked_beats_ += beats_[live.index];
+  on_frame_(outcome);
+  window_.dropFront();
+}
+
+void Bench::handOverChecked() {
+  while (!window_.empty() && window_.front().scoreboard->complete()) handOver(window_.front());
+}
+
+void Bench::collect() {
+  SimResult& r = result_;
+  // A run cut short (the watchdog): the frames still held are handed over as they are; those never loaded count
+  // as missing.
+  while (!window_.empty()) handOver(window_.front());
+  for (std::size_t f = r.timing.size(); f < frames_.count(); ++f) {
+    r.missing_pixels += beats_[f];
+    FrameTiming t;
+    t.width = frames_.frameSize(f).width;
+    t.height = frames_.frameSize(f).height;
+    r.timing.push_back(t);
+    r.abandoned.push_back(false);
+  }
+  r.peak_frames_held = window_.peakHeld();
+  r.simulated_cycles = static_cast<long long>(sc_core::sc_time_stamp() / period_);
+  r.wall_seconds = wall_seconds_;
+  r.watchdog_cycle = watchdog_cycle_;
+  r.last_activity_cycle = last_activity_;
+  r.dut_error = w_.status_error.read();
+  r.dut_error_code = w_.status_code.read();
+  r.footprint = dut_.footprint();
+  if (injector_) r.fault_cycle = injector_->faultCycle();
+  r.model = options_.model;
+  if (hdl_) {
+    r.lockstep = hdl_->lockstep();
+    r.hdl_widths = hdl_->widths();
+    r.hdl_build_seconds = hdl_->plugin().buildSeconds();
   }
 }
 
@@ -419,8 +625,8 @@ long long SimResult::steadyStateCyclesPerFrame() const {
 
 bool SimResult::steadyStateMeasuredBackToBack() const {
   if (timing.size() < 2 || abandonedFrames() > 0) return false;
-  for (const stereo::DisparityMap& m : outputs)
-    if (m.value.size() != outputs.front().value.size()) return false;
+  for (const FrameTiming& t : timing)
+    if (t.width != timing.front().width || t.height != timing.front().height) return false;
   return true;
 }
 
@@ -453,8 +659,9 @@ std::string SimResult::failureReason() const {
     parts.push_back("watchdog: no beat moved on any interface from cycle " + std::to_string(last_activity_cycle) +
                     " to cycle " + std::to_string(watchdog_cycle));
   if (dut_error) parts.push_back("DUT status_error, code " + std::to_string(dut_error_code));
+  if (lockstep.first) parts.push_back("lockstep: the SystemC model and the HDL diverge at " + lockstep.first->describe());
   if (compared_pixels == 0) parts.push_back("no output pixel compared");
-  if (firstCompleteFrame() >= outputs.size()) parts.push_back("no frame came out whole");
+  if (firstCompleteFrame() >= timing.size()) parts.push_back("no frame came out whole");
   std::string reason;
   for (const std::string& p : parts) reason += (reason.empty() ? "" : "; ") + p;
   return reason;
@@ -462,12 +669,34 @@ std::string SimResult::failureReason() const {
 
 SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& frames) {
   checkFrames(options.config, frames);
+  VectorSequence sequence(frames);
+  std::vector<stereo::DisparityMap> outputs;
+  SimResult result =
+      runSimulation(options, sequence, [&outputs](const FrameOutcome& f) { outputs.push_back(*f.output); });
+  // A run cut short hands over no output for the frames it never reached: all-invalid maps stand for them.
+  for (std::size_t f = outputs.size(); f < frames.size(); ++f) {
+    stereo::DisparityMap none;
+    none.frac_bits = frames[f].expected.frac_bits;
+    none.value = cv::Mat1s::zeros(frames[f].left.size());
+    none.valid = cv::Mat1b::zeros(frames[f].left.size());
+    outputs.push_back(none);
+  }
+  result.outputs = std::move(outputs);
+  return result;
+}
+
+SimResult runSimulation(const SimOptions& options, FrameSequence& frames, const FrameCallback& on_frame) {
+  options.config.validate();
   int max_width = 0;
-  for (const Frame& f : frames) max_width = std::max(max_width, f.left.cols);
+  for (std::size_t f = 0; f < frames.count(); ++f) {
+    const cv::Size size = frames.frameSize(f);
+    options.config.validateFrame(size.width, size.height);
+    max_width = std::max(max_width, size.width);
+  }
   SimResult result;
-  Bench bench(options, frames, result.violations);
+  Bench bench(options, frames, on_frame, result);
   result.watchdog_fired = !bench.run(watchdogLimit(options, max_width));
-  bench.collect(result);
+  bench.collect();
   return result;
 }
 
