@@ -6,9 +6,6 @@
 // Writes sweep.csv, sweep.md and sweep.png into --out-dir.
 // Exit status: 0 done; 1 a simulated point disagreed with the formulas or failed verification; 2 bad usage or
 // input (one line on stderr).
-#include <spawn.h>
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -34,11 +31,10 @@
 #include "stereo/ground_truth.hpp"
 #include "stereo/image_io.hpp"
 #include "stereo/metrics.hpp"
+#include "stereo/process.hpp"
 #include "stereo/scenes.hpp"
 #include "sweep.hpp"
 #include "sweep_report.hpp"
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -53,54 +49,6 @@ struct Options {
   int sim_points = 2;
   std::optional<double> max_bad1;
 };
-
-// A scratch folder removed with everything in it when the run ends.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string templ = (fs::temp_directory_path() / "stereo_dse_XXXXXX").string();
-    if (::mkdtemp(templ.data()) == nullptr) throw stereo::InputError("cannot create a folder in " + templ);
-    path_ = templ;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-// Runs program with args (no shell), stdout and stderr to files; returns the exit status (-1: killed).
-int runChild(const std::string& program, const std::vector<std::string>& args, const fs::path& out,
-             const fs::path& err) {
-  std::vector<std::string> argv_strings{program};
-  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_strings) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  // The child's environment: ours, without SystemC's banner.
-  std::vector<std::string> env_strings{"SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1"};
-  for (char** e = environ; *e != nullptr; ++e) env_strings.emplace_back(*e);
-  std::vector<char*> envp;
-  for (std::string& e : env_strings) envp.push_back(e.data());
-  envp.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw stereo::InputError("cannot run '" + program + "'");
-  int status = 0;
-  if (::waitpid(pid, &status, 0) != pid) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 std::string firstLine(const fs::path& file) {
   std::ifstream in(file);
@@ -147,7 +95,7 @@ bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_t
   if (sample.empty()) return true;
   if (::access(stereo_tb.c_str(), X_OK) != 0)
     throw stereo::InputError("stereo_tb not found at '" + stereo_tb + "' (give --stereo-tb, or --sim-points 0)");
-  const ScratchDir scratch;
+  const stereo::ScratchDir scratch(fs::temp_directory_path(), "stereo_dse_");
   // The cycle count depends on the frame size only; a synthetic pair of that size will do.
   scenegen::Params params;
   params.width = sweep.grid().width;
@@ -175,7 +123,9 @@ bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_t
     std::fprintf(stderr, "stereo_dse: simulating %s (%dx%d, 2 frames)\n", p.label().c_str(), params.width,
                  params.height);
     const fs::path out = scratch.path() / "tb_stdout.txt", err = scratch.path() / "tb_stderr.txt";
-    const int status = runChild(stereo_tb, args, out, err);
+    // The child's environment: ours, without SystemC's banner.
+    const int status = stereo::runProgram(
+        {stereo_tb, args, "", out.string(), err.string(), {"SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1"}});
     if (status != 0 && status != 1)
       throw stereo::InputError("stereo_tb failed on " + p.label() + ": " + firstLine(err));
     const nlohmann::json hw = nlohmann::json::parse(std::ifstream(report))["hardware"];

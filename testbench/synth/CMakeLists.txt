@@ -2,7 +2,7 @@
 # set beside the SystemC model's resource estimate.
 add_library(stereo_synth_lib STATIC netlist_stats.cpp synth_report.cpp yosys_flow.cpp)
 target_include_directories(stereo_synth_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stereo_synth_lib PUBLIC stereo_rtl nlohmann_json::nlohmann_json)
+target_link_libraries(stereo_synth_lib PUBLIC stereo_rtl stereo_cli nlohmann_json::nlohmann_json)
 
 add_executable(stereo_synth stereo_synth_main.cpp)
 target_link_libraries(stereo_synth PRIVATE stereo_synth_lib stereo_cli)

@@ -3,7 +3,6 @@
 // Writes into --out-dir: synth.json, synth.md, the Yosys script (synth.ys), log (yosys.log), statistics
 // (yosys_stat.txt) and netlist (netlist.json).
 // Exit status: 0 done; 2 bad usage or input, or Yosys missing or failing (one line on stderr).
-#include <stdlib.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -20,6 +19,7 @@
 #include "netlist_stats.hpp"
 #include "stereo/cli.hpp"
 #include "stereo/errors.hpp"
+#include "stereo/process.hpp"
 #include "stereo_top.hpp"
 #include "synth_report.hpp"
 #include "yosys_flow.hpp"
@@ -32,26 +32,6 @@ struct Options {
   int window = 9, disparities = 64, parallel_units = 64, max_width = 640;
   std::string device = rtl::Cyclone2::kDefaultDevice;
   std::string out_dir, yosys, hdl_dir = STEREO_HDL_DIR;
-};
-
-// A scratch folder inside `parent`, removed with everything in it when the run ends.
-class ScratchDir {
- public:
-  explicit ScratchDir(const fs::path& parent) {
-    std::string templ = (parent / ".stereo_synth-XXXXXX").string();
-    if (::mkdtemp(templ.data()) == nullptr) throw stereo::InputError("cannot create a folder in " + parent.string());
-    path_ = templ;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
 };
 
 std::vector<std::string> verilogSources(const std::string& hdl_dir) {
@@ -81,7 +61,7 @@ int run(const Options& o, const std::string& command) {
   stereo::OutputStage stage(o.out_dir);
   const fs::path out = fs::absolute(o.out_dir);
   // Yosys runs in a scratch folder inside the output folder; its files move to their final names on success.
-  const ScratchDir work(out);
+  const stereo::ScratchDir work(out, ".stereo_synth-");
   synth::FlowInput flow;
   flow.sources = sources;
   flow.include_dirs = {fs::absolute(o.hdl_dir).string()};

@@ -1,9 +1,6 @@
 // The Yosys script of the carry-aware flow and one Yosys run (yosys_flow.hpp).
 #include "yosys_flow.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -13,8 +10,7 @@
 #include <sstream>
 
 #include "stereo/errors.hpp"
-
-extern char** environ;
+#include "stereo/process.hpp"
 
 namespace synth {
 
@@ -75,24 +71,10 @@ std::string findYosys(const std::string& explicit_path) {
 
 YosysRun runYosys(const std::string& yosys, const std::string& dir, const std::string& script,
                   const std::string& log) {
-  std::vector<std::string> args{yosys, "-q", "-l", log, "-s", script};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   const std::string console = dir + "/" + log + ".console";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  posix_spawn_file_actions_addopen(&actions, 1, console.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
   const auto start = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, yosys.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw stereo::InputError("cannot run '" + yosys + "'");
-  int wait_status = 0;
   YosysRun run;
-  if (::waitpid(pid, &wait_status, 0) == pid && WIFEXITED(wait_status)) run.status = WEXITSTATUS(wait_status);
+  run.status = stereo::runProgram({yosys, {"-q", "-l", log, "-s", script}, dir, console, "", {}});
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::remove(console.c_str());
 

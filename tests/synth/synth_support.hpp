@@ -3,7 +3,6 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "netlist_stats.hpp"
+#include "stereo/process.hpp"
 #include "yosys_flow.hpp"
 
 namespace synthtest {
@@ -35,22 +35,9 @@ inline std::string yosysOrEmpty() {
   }
 }
 
-class Scratch {
- public:
-  Scratch() {
-    std::string templ = (std::filesystem::temp_directory_path() / "stereo_synth_test_XXXXXX").string();
-    if (::mkdtemp(templ.data()) != nullptr) path_ = templ;
-  }
-  ~Scratch() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
+// A scratch folder in the system's temporary folder, removed when the test is done with it.
+struct Scratch : stereo::ScratchDir {
+  Scratch() : stereo::ScratchDir(std::filesystem::temp_directory_path(), "stereo_synth_test_") {}
 };
 
 // Runs `script` (text) with Yosys in dir; fails the test with Yosys' error when it fails.
