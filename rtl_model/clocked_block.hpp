@@ -14,6 +14,13 @@
 
 namespace rtl {
 
+// Loads an output register from value, writing the port only when the value changes: a write costs the
+// simulation kernel an update even when it writes the same value, and the hardware register simply holds.
+template <typename Port, typename T>
+inline void loadOnChange(Port& port, const T& value) {
+  if (port.read() != value) port.write(value);
+}
+
 class ClockedBlock : public sc_core::sc_module {
  public:
   // The block's clocked behaviour: one rising edge of clk.

@@ -38,13 +38,13 @@ void DisparityOutput::trace(sc_core::sc_trace_file* tf) const {
 void DisparityOutput::drive() {
   // The port registers load only when their value changes (a write costs the simulation kernel even when equal).
   const bool valid = count_ > 0;
-  if (disp_valid.read() != valid) disp_valid.write(valid);
+  loadOnChange(disp_valid, valid);
   if (!valid) return;
   const Pixel& p = fifo_[static_cast<std::size_t>(head_)];
   disp_data.write(p.data);
-  if (disp_invalid.read() != p.invalid) disp_invalid.write(p.invalid);
-  if (disp_sop.read() != p.sop) disp_sop.write(p.sop);
-  if (disp_eop.read() != p.eop) disp_eop.write(p.eop);
+  loadOnChange(disp_invalid, p.invalid);
+  loadOnChange(disp_sop, p.sop);
+  loadOnChange(disp_eop, p.eop);
 }
 
 void DisparityOutput::tick() {
@@ -63,7 +63,7 @@ void DisparityOutput::tick() {
     head_ = head_ + 1 == depth ? 0 : head_ + 1;
     --count_;
   }
-  if (credit_return.read() != popped) credit_return.write(popped);
+  loadOnChange(credit_return, popped);
   const WinnerBeat& w = winner.read();
   if (w.slot.emit) {
     if (count_ == depth) {
@@ -77,7 +77,7 @@ void DisparityOutput::tick() {
       ++count_;
     }
   }
-  if (overflow.read() != overflow_) overflow.write(overflow_);
+  loadOnChange(overflow, overflow_);
   drive();
 }
 

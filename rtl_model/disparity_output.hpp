@@ -42,7 +42,6 @@ class DisparityOutput : public ClockedBlock {
 
   int fifoDepth() const { return static_cast<int>(fifo_.size()); }
   int occupancy() const { return count_; }
-  bool overflowed() const { return overflow_; }
   // Estimated cost on a Cyclone II for disparities of disparity_bits (the port carries them in 16 bits; the
   // upper bits are tied to 0 and cost nothing). Formula in disparity_output.cpp.
   Resources estimate(int disparity_bits) const;

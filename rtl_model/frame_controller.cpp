@@ -211,10 +211,8 @@ void FrameController::tick() {
     left_fifo_.push(Beat{left_data.read(), left_sop.read(), left_eop.read(), cfg_width.read(), cfg_height.read()});
   if (right_valid.read() && right_ready.read())
     right_fifo_.push(Beat{right_data.read(), right_sop.read(), right_eop.read(), 0, 0});
-  // Register outputs load only on a change (a write costs the simulation kernel even when equal).
-  if (left_ready.read() != (left_fifo_.count < kInputFifoDepth)) left_ready.write(left_fifo_.count < kInputFifoDepth);
-  if (right_ready.read() != (right_fifo_.count < kInputFifoDepth))
-    right_ready.write(right_fifo_.count < kInputFifoDepth);
+  loadOnChange(left_ready, left_fifo_.count < kInputFifoDepth);
+  loadOnChange(right_ready, right_fifo_.count < kInputFifoDepth);
 
   trace_state_ = static_cast<int>(state_);
   if (status_error.read() != error_) {

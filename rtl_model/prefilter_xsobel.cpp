@@ -180,19 +180,19 @@ void PrefilterXSobel::tick() {
   const bool flush_next = flush_remaining_ > 0;
   const bool ready = in_flight + 1 < kFifoDepth &&
                      (!flush_next || !in_frame_ || next_k < in_.width || (next_k == in_.width && flush_remaining_ == 1));
-  if (in_ready.read() != ready) in_ready.write(ready);
+  loadOnChange(in_ready, ready);
 
   const bool valid = count_ > 0;
-  if (out_valid.read() != valid) out_valid.write(valid);
+  loadOnChange(out_valid, valid);
   if (valid) {
     const OutPixel& o = fifo_[static_cast<std::size_t>(head_)];
     out_data.write(o.value);
-    if (out_sop.read() != o.sop) out_sop.write(o.sop);
-    if (out_eop.read() != o.eop) out_eop.write(o.eop);
-    if (out_cfg_width.read() != o.width) out_cfg_width.write(o.width);
-    if (out_cfg_height.read() != o.height) out_cfg_height.write(o.height);
+    loadOnChange(out_sop, o.sop);
+    loadOnChange(out_eop, o.eop);
+    loadOnChange(out_cfg_width, o.width);
+    loadOnChange(out_cfg_height, o.height);
   }
-  if (status_error.read() != error_) status_error.write(error_);
+  loadOnChange(status_error, error_);
 }
 
 }  // namespace rtl
