@@ -353,6 +353,11 @@ void Bench::bindDut() {
                                       options_.lockstep_tamper, true);
     return;
   }
+  if (!injector_) {
+    tb::bindDut(dut_, clk_, w_, w_);
+    return;
+  }
+  // A FaultInjector between the DUT's disparity port and the testbench's; every other port as tb::bindDut.
   dut_.clk(clk_);
   dut_.reset(w_.reset);
   dut_.left_data(w_.left_data);
@@ -369,15 +374,6 @@ void Bench::bindDut() {
   dut_.cfg_height(w_.cfg_height);
   dut_.status_error(w_.status_error);
   dut_.status_code(w_.status_code);
-  if (!injector_) {
-    dut_.disp_data(w_.disp_data);
-    dut_.disp_invalid(w_.disp_invalid);
-    dut_.disp_valid(w_.disp_valid);
-    dut_.disp_ready(w_.disp_ready);
-    dut_.disp_sop(w_.disp_sop);
-    dut_.disp_eop(w_.disp_eop);
-    return;
-  }
   dut_.disp_data(w_.dut_disp_data);
   dut_.disp_invalid(w_.dut_disp_invalid);
   dut_.disp_valid(w_.dut_disp_valid);
