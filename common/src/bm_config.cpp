@@ -19,6 +19,11 @@ void BmConfig::validate() const {
     throw ConfigError("disparities (numDisparities) must be a positive multiple of " + str(kDisparityStep) +
                       ", got " + str(sad.disparities));
   sad.validate();  // the design's window and disparity limits
+  // Issue 10's stages belong to the plain matcher; cv::StereoBM's own left-right check is disp12-max-diff.
+  if (sad.census()) throw ConfigError("cost census applies to --mode sad only");
+  if (sad.lrCheck())
+    throw ConfigError("lr-check applies to --mode sad only (the OpenCV mode's left-right check is disp12-max-diff)");
+  if (sad.medianFilter()) throw ConfigError("median applies to --mode sad only");
   if (prefilter != BmPrefilter::kXSobel && prefilter != BmPrefilter::kNormalizedResponse)
     throw ConfigError("prefilter must be xsobel or normalized, got " + str(static_cast<int>(prefilter)));
   if (prefilter_cap < 1 || prefilter_cap > kMaxCap)

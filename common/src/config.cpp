@@ -15,11 +15,28 @@ void SadConfig::validate() const {
   if (disparities < Limits::kMinDisparities || disparities > Limits::kMaxDisparities)
     throw ConfigError("disparities must be in [" + str(Limits::kMinDisparities) + ", " +
                       str(Limits::kMaxDisparities) + "], got " + str(disparities));
+  if (cost != CostFunction::kSad && cost != CostFunction::kCensus)
+    throw ConfigError("cost must be sad or census, got " + str(static_cast<int>(cost)));
+  if (census() && (census_window < kMinCensusWindow || census_window > kMaxCensusWindow || census_window % 2 == 0))
+    throw ConfigError("census-window must be odd and in [" + str(kMinCensusWindow) + ", " + str(kMaxCensusWindow) +
+                      "], got " + str(census_window));
+  if (lr_check < kOff) throw ConfigError("lr-check must be >= 0, got " + str(lr_check));
+  if (median != kOff && median != kMedianSize)
+    throw ConfigError("median must be " + str(kMedianSize) + " (a 3x3 median), got " + str(median));
 }
 
 void SadConfig::validateFrame(int width, int height) const {
   validate();
   if (width <= 0 || height <= 0) throw ConfigError("image is empty");
+  if (census()) {
+    // The census valid region: rows [r + k, H - r - k), columns [D - 1 + r + k, W - r - k), k = c / 2.
+    if (width < minWidth())
+      throw ConfigError("image width " + str(width) + " is narrower than disparities + window + census-window - 1 = " +
+                        str(minWidth()));
+    if (height < minHeight())
+      throw ConfigError("image height " + str(height) + " is smaller than window + census-window - 1 = " +
+                        str(minHeight()));
+  }
   if (width < minWidth())
     throw ConfigError("image width " + str(width) + " is narrower than disparities + window = " + str(minWidth()));
   if (height < minHeight())

@@ -54,3 +54,10 @@ stereo_add_gtest(test_golden_cli_bad_input
   LABELS unit
   TIMEOUT 60)
 add_dependencies(test_golden_cli_bad_input stereo_golden)
+
+# Issue 10's matching parameters (cost, census window, left-right check, median) and their shared options.
+stereo_add_gtest(test_golden_matching_config
+  SOURCES matching_config_test.cpp
+  LIBS stereo_cli GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)

@@ -35,9 +35,19 @@ struct PipelineConfig {
 
   // The SAD array evaluates P disparities per cycle, so each pixel takes D / P cycles.
   int sweeps() const { return sad.disparities / parallel_units; }
-  // Bits of one window cost (ceil(log2(maxCost + 1))), one column cost and one disparity index.
-  int costBits() const { return bitsFor(static_cast<std::uint32_t>(sad.window) * sad.window * maxPixel()); }
-  int columnCostBits() const { return bitsFor(static_cast<std::uint32_t>(sad.window) * maxPixel()); }
+  // Largest per-pixel matching cost: |L - R| <= maxPixel(), or a Hamming distance <= c^2 - 1 with census.
+  std::uint32_t maxPixelCost() const { return sad.census() ? sad.maxPixelCost() : maxPixel(); }
+  // Bits of one window cost (ceil(log2(maxCost + 1))), one column cost and one disparity index. With census the
+  // costs are Hamming sums: w^2 (c^2 - 1) and w (c^2 - 1); with SAD w^2 maxPixel() and w maxPixel().
+  int costBits() const { return bitsFor(static_cast<std::uint32_t>(sad.window) * sad.window * maxPixelCost()); }
+  int columnCostBits() const { return bitsFor(static_cast<std::uint32_t>(sad.window) * maxPixelCost()); }
+  // Census (issue 10): bits of one census vector (c^2 - 1; 0 with SAD), of one per-pixel cost (a lane's output:
+  // bitsFor(maxPixelCost())), and of one line-buffer word (a census vector, or a pixel of maxPixel()).
+  int censusBits() const { return sad.censusBits(); }
+  int pixelCostBits() const { return bitsFor(maxPixelCost()); }
+  int bufferedPixelBits() const { return sad.census() ? sad.censusBits() : bitsFor(maxPixel()); }
+  // Rows of grey pixels a CensusTransform block buffers: c - 1 (0 with SAD).
+  int censusLineRows() const { return sad.census() ? sad.census_window - 1 : 0; }
   int disparityBits() const { return bitsFor(static_cast<std::uint32_t>(sad.disparities - 1)); }
   int columnBits() const { return bitsFor(static_cast<std::uint32_t>(max_width - 1)); }
   // Register levels of the winner-take-all comparator tree over P costs: ceil(log2 P) (none for one unit).

@@ -31,27 +31,69 @@ struct Limits {
   static constexpr int kMaxHeight = 8192;     // the row counter is 13 bits wide
 };
 
-// SAD block matching as both models define it: cost(x, y, d) = sum over the w x w window of
-// |L(x + i, y + j) - R(x + i - d, y + j)|, d in [0, disparities), winner-take-all, ties to the
-// larger disparity (cv::StereoBM's rule). Valid output region: rows [r, H - r) and columns
-// [disparities - 1 + r, W - r), r = window / 2 (cv::StereoBM's region with minDisparity 0).
+// The matching cost of one pixel pair: the absolute difference of raw grey levels (the reference design), or the
+// Hamming distance of the two pixels' census vectors.
+enum class CostFunction { kSad, kCensus };
+
+// Block matching as both models define it (the golden model, golden/sad.hpp, is the authority):
+// - cost(x, y, d) = sum over the w x w window of the per-pixel cost of L(x + i, y + j) and R(x + i - d, y + j),
+//   d in [0, disparities), winner-take-all, ties to the larger disparity (cv::StereoBM's rule).
+//   SAD: per-pixel cost |L - R|. Census (c = census_window): per pixel a c^2 - 1 bit vector, bit k = 1 when the k-th
+//   neighbour of the c x c window (raster order, top-left first, centre skipped) is strictly darker than the centre;
+//   per-pixel cost = Hamming distance of the two vectors.
+// - Valid output region: rows [m, H - m) and columns [disparities - 1 + m, W - m), m = margin() = r (+ c / 2 with
+//   census), r = window / 2 (cv::StereoBM's region with minDisparity 0, shrunk so no census window leaves the image).
+// - lr_check N >= 0 (off: kOff): right disparity at right column xr = winner over d of the same window cost at left
+//   column xr + d, only left columns inside the valid region, ties to the larger d; a valid left pixel with
+//   disparity dL stays valid when the right disparity at x - dL exists and |dR - dL| <= N, else it is rejected.
+// - median 3 (off: kOff): after the check, each valid pixel whose 3 x 3 neighbourhood is all valid takes the median of
+//   the nine disparities; every other pixel passes unchanged.
+// cost, census_window, lr_check and median belong to the plain matcher (Mode::kSad) only; BmConfig rejects them.
 struct SadConfig {
+  static constexpr int kOff = -1;            // lr_check and median: the stage is not run
+  static constexpr int kMinCensusWindow = 3;
+  static constexpr int kMaxCensusWindow = 9;  // 80-bit census vectors
+  static constexpr int kMaxCensusBits = kMaxCensusWindow * kMaxCensusWindow - 1;
+  static constexpr int kMedianSize = 3;        // the only median size the design has
+
   int window = 9;
   int disparities = 64;
+  CostFunction cost = CostFunction::kSad;
+  int census_window = 5;  // c, read only with CostFunction::kCensus
+  int lr_check = kOff;    // N: largest |dR - dL| kept
+  int median = kOff;      // kOff or kMedianSize
+
+  bool census() const { return cost == CostFunction::kCensus; }
+  bool lrCheck() const { return lr_check >= 0; }
+  bool medianFilter() const { return median == kMedianSize; }
+  // Anything beyond the reference design's plain SAD (what the OpenCV mode cannot take).
+  bool extended() const { return census() || lrCheck() || medianFilter(); }
 
   int radius() const { return window / 2; }
-  int firstValidColumn() const { return disparities - 1 + radius(); }
+  // c / 2 with census, else 0: how far a census window reaches beyond its centre.
+  int censusRadius() const { return census() ? census_window / 2 : 0; }
+  // How far the valid region stays from the top, bottom and right edges: r + censusRadius().
+  int margin() const { return radius() + censusRadius(); }
+  int firstValidRow() const { return margin(); }
+  int firstValidColumn() const { return disparities - 1 + margin(); }
   // Smallest frame the definition accepts: at least one valid column (and row) plus one column of margin,
-  // i.e. width >= disparities + window, height >= window.
-  int minWidth() const { return disparities + window; }
-  int minHeight() const { return window; }
-  // Largest window SAD: window^2 * 255.
-  std::uint32_t maxCost() const { return static_cast<std::uint32_t>(window) * window * 255u; }
+  // i.e. width >= disparities + window (+ 2 c / 2 with census), height >= window (+ 2 c / 2).
+  int minWidth() const { return disparities + window + 2 * censusRadius(); }
+  int minHeight() const { return window + 2 * censusRadius(); }
 
-  // Throws ConfigError with a one-line reason.
+  // Bits of one census vector: c^2 - 1 (0 with SAD).
+  int censusBits() const { return census() ? census_window * census_window - 1 : 0; }
+  // Largest per-pixel cost: 255 (|L - R|) or c^2 - 1 (Hamming distance).
+  std::uint32_t maxPixelCost() const { return census() ? static_cast<std::uint32_t>(censusBits()) : 255u; }
+  // Largest window cost: window^2 * maxPixelCost() (window^2 * 255 with SAD, window^2 * (c^2 - 1) with census).
+  std::uint32_t maxCost() const { return static_cast<std::uint32_t>(window) * window * maxPixelCost(); }
+
+  // Throws ConfigError with a one-line reason naming the parameter.
   void validate() const;
   // Throws ConfigError when a width x height frame cannot be processed with this definition.
   void validateFrame(int width, int height) const;
+  // "sad" or "census" (the command line's and report.json's spelling).
+  const char* costName() const { return census() ? "census" : "sad"; }
 };
 
 }  // namespace stereo

@@ -1,0 +1,53 @@
+// The matching options on a CLI::App (see stereo/matching_options.hpp).
+#include "stereo/matching_options.hpp"
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "stereo/errors.hpp"
+
+namespace stereo {
+
+void addMatchingOptions(CLI::App& app, MatchingOptions& o) {
+  o.cost_option = app.add_option("--cost", o.cost,
+                                 "matching cost (--mode sad): sad = |L - R| of grey levels, census = Hamming "
+                                 "distance of census vectors")
+                      ->check(CLI::IsMember({"sad", "census"}))
+                      ->capture_default_str();
+  o.census_window_option =
+      app.add_option("--census-window", o.census_window, "census window c (odd, 3..9; needs --cost census)")
+          ->capture_default_str();
+  o.lr_check_option = app.add_option("--lr-check", o.lr_check,
+                                     "left-right consistency check: keep a pixel when |dR - dL| <= N (N >= 0; "
+                                     "default off)");
+  o.median_option =
+      app.add_option("--median", o.median, "3: 3x3 median of the disparities after the check (default off)");
+}
+
+void MatchingOptions::checkGiven(bool opencv_mode) const {
+  if (opencv_mode) {
+    for (const CLI::Option* opt : {cost_option, census_window_option, lr_check_option, median_option})
+      if (opt != nullptr && opt->count() > 0)
+        throw InputError(opt->get_name() + " applies to --mode sad only" +
+                         (opt == lr_check_option ? " (the OpenCV mode's left-right check is --disp12-max-diff)" : ""));
+    return;
+  }
+  if (census_window_option != nullptr && census_window_option->count() > 0 && cost != "census")
+    throw InputError("--census-window has no effect without --cost census");
+}
+
+void MatchingOptions::applyTo(SadConfig& sad) const {
+  // In SadConfig kOff (-1) means "not run"; given on the command line, -1 is as wrong as any other negative N.
+  if (lr_check_option != nullptr && lr_check_option->count() > 0 && lr_check < 0)
+    throw ConfigError("lr-check must be >= 0, got " + std::to_string(lr_check));
+  if (median_option != nullptr && median_option->count() > 0 && median != SadConfig::kMedianSize)
+    throw ConfigError("median must be " + std::to_string(SadConfig::kMedianSize) + " (a 3x3 median), got " +
+                      std::to_string(median));
+  sad.cost = cost == "census" ? CostFunction::kCensus : CostFunction::kSad;
+  sad.census_window = census_window;
+  sad.lr_check = lr_check;
+  sad.median = median;
+}
+
+}  // namespace stereo
