@@ -3,6 +3,10 @@ add_library(stereo_rtl STATIC
   stream.cpp
   m4k_ram.cpp
   line_buffer.cpp
+  matching_cost.cpp
+  census_transform.cpp
+  lr_check.cpp
+  median_filter.cpp
   window_registers.cpp
   sad_unit.cpp
   sad_array.cpp

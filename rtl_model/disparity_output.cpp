@@ -2,8 +2,8 @@
 
 namespace rtl {
 
-DisparityOutput::DisparityOutput(sc_core::sc_module_name name, int fifo_depth)
-    : ClockedBlock(name, clk), fifo_(static_cast<std::size_t>(fifo_depth)) {}
+DisparityOutput::DisparityOutput(sc_core::sc_module_name name, int fifo_depth, bool pixel_valid_gates)
+    : ClockedBlock(name, clk), fifo_(static_cast<std::size_t>(fifo_depth)), pixel_valid_gates_(pixel_valid_gates) {}
 
 Resources DisparityOutput::estimate(int disparity_bits) const {
   using stereo::PipelineConfig;
@@ -70,7 +70,7 @@ void DisparityOutput::tick() {
       overflow_ = true;
     } else {
       Pixel& p = fifo_[static_cast<std::size_t>((head_ + count_) % depth)];
-      p.invalid = w.slot.out_invalid || !w.slot.emit_from_work;
+      p.invalid = w.slot.out_invalid || !w.slot.emit_from_work || (pixel_valid_gates_ && !w.slot.pixel_valid);
       p.data = p.invalid ? 0 : w.disparity;
       p.sop = w.slot.out_sop;
       p.eop = w.slot.out_eop;

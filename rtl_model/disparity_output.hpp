@@ -37,7 +37,9 @@ class DisparityOutput : public ClockedBlock {
   sc_core::sc_out<bool> credit_return{"credit_return"};
   sc_core::sc_out<bool> overflow{"overflow"};  // sticky: a push found the FIFO full (never expected)
 
-  DisparityOutput(sc_core::sc_module_name name, int fifo_depth);
+  // pixel_valid_gates: with delayed output (left-right check, median) a pixel also leaves invalid when its beat's
+  // slot.pixel_valid is low (rejected by the check).
+  DisparityOutput(sc_core::sc_module_name name, int fifo_depth, bool pixel_valid_gates = false);
   void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   int fifoDepth() const { return static_cast<int>(fifo_.size()); }
@@ -60,6 +62,7 @@ class DisparityOutput : public ClockedBlock {
   int head_ = 0;
   int count_ = 0;
   bool overflow_ = false;  // a credit bug: reported by the top as a protocol error
+  bool pixel_valid_gates_ = false;
 };
 
 }  // namespace rtl

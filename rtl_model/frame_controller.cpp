@@ -7,8 +7,13 @@ FrameController::FrameController(sc_core::sc_module_name name, const stereo::Pip
     : ClockedBlock(name, clk),
       config_(config),
       sweeps_(config.sweeps()),
-      radius_(config.sad.radius()),
+      radius_(config.sad.margin()),
+      delayed_(config.sad.lrCheck() || config.sad.medianFilter()),
       output_fifo_depth_(output_fifo_depth) {
+}
+
+long long FrameController::extraLag() const {
+  return (config_.sad.lrCheck() ? config_.sad.disparities - 1 : 0) + (config_.sad.medianFilter() ? width_ + 1 : 0);
 }
 
 void FrameController::trace(sc_core::sc_trace_file* tf) const {
@@ -72,6 +77,12 @@ Resources FrameController::estimate() const {
   r += registerBits(1 + 1 + 3);
   // Issue, emit, error priority and handshake decisions: an allowance of 24 LUTs (a guess, not derived).
   r += glue(24);
+  if (delayed_) {
+    // Delayed output: the emitted pixel's own column and row counters (it trails the input by the lag) with their
+    // region comparisons, the flush's stream column, and the lag's extra term (D - 1, + W + 1: one more adder).
+    r += counter(x_bits) + counter(row_bits) + comparator(x_bits) * 2 + comparator(row_bits) * 2;
+    r += counter(x_bits) + adder(lag_bits, false) + registerBits(1);
+  }
   return r;
 }
 
@@ -85,6 +96,8 @@ void FrameController::clear() {
   pixel_ends_frame_ = false;
   pixel_flush_ = 0;
   flush_remaining_ = 0;
+  flush_index_ = 0;
+  flush_column_ = 0;
   in_flight_ = 0;
 }
 
@@ -96,10 +109,18 @@ void FrameController::raise(ProtocolError e) {
 FrameController::Tag FrameController::tagOf(int x, int y) const {
   Tag t;
   const long long k = static_cast<long long>(y) * width_ + x;
-  const long long lag = static_cast<long long>(radius_) * width_ + radius_;
+  const long long lag = static_cast<long long>(radius_) * width_ + radius_ + (delayed_ ? extraLag() : 0);
   t.emit = k >= lag;
   t.sop = k == lag;
-  t.invalid = !(y >= 2 * radius_ && x >= config_.sad.disparities - 1 + 2 * radius_);
+  if (delayed_) {
+    // The output pixel's own position (the hardware's output counters).
+    const long long m = k - lag;
+    const long long ym = m / width_, xm = m % width_;
+    t.invalid = !(ym >= radius_ && ym < height_ - radius_ && xm >= config_.sad.disparities - 1 + radius_ &&
+                  xm < width_ - radius_);
+  } else {
+    t.invalid = !(y >= 2 * radius_ && x >= config_.sad.disparities - 1 + 2 * radius_);
+  }
   return t;
 }
 
@@ -135,8 +156,10 @@ bool FrameController::admitPair() {
   pixel_slot_.right_px = r.px;
   pixel_slot_.column = static_cast<std::uint16_t>(x_);
   pixel_tag_ = tagOf(x_, y_);
+  if (delayed_) pixel_slot_.pixel_valid = y_ >= 2 * radius_ && x_ >= config_.sad.disparities - 1 + 2 * radius_;
   pixel_ends_frame_ = last;
-  pixel_flush_ = radius_ * width_ + radius_;
+  pixel_flush_ = static_cast<int>(radius_ * width_ + radius_ + (delayed_ ? extraLag() : 0));
+  flush_index_ = static_cast<long long>(width_) * height_ - pixel_flush_;
   pixel_active_ = true;
   next_group_ = 0;
   if (last) {
@@ -166,7 +189,9 @@ void FrameController::tick() {
 
   // The next (pixel, group) to process, if any: the current pixel's next group, else a new pair.
   bool have_work = pixel_active_ && next_group_ < sweeps_;
-  if (!have_work && left_fifo_.count > 0 && right_fifo_.count > 0) have_work = admitPair();
+  // With delayed output the flush runs alone: the next frame waits.
+  const bool flush_alone = delayed_ && flush_remaining_ > 0;
+  if (!have_work && !flush_alone && left_fifo_.count > 0 && right_fifo_.count > 0) have_work = admitPair();
   const bool last_group = have_work && next_group_ == sweeps_ - 1;
   const bool work_emits = last_group && pixel_tag_.emit;
   const bool credit = in_flight_ < output_fifo_depth_;
@@ -182,6 +207,17 @@ void FrameController::tick() {
       tag.invalid = true;
       tag.eop = flush_remaining_ == 1;
       --flush_remaining_;
+      if (delayed_) {
+        // The flushed output carries a stream position through the delaying blocks: its own validity, and the
+        // column the position would have had (the slot's column, for the median's line buffer).
+        const long long ym = flush_index_ / width_, xm = flush_index_ % width_;
+        tag.invalid = !(ym >= radius_ && ym < height_ - radius_ && xm >= config_.sad.disparities - 1 + radius_ &&
+                        xm < width_ - radius_);
+        s.emit_from_work = true;
+        s.column = static_cast<std::uint16_t>(flush_column_);
+        flush_column_ = flush_column_ + 1 == width_ ? 0 : flush_column_ + 1;
+        ++flush_index_;
+      }
     }
   } else if (have_work && (!work_emits || credit)) {
     issue_work = true;
@@ -194,7 +230,10 @@ void FrameController::tick() {
     s.emit_from_work = work_emits && tag.emit;
     if (++next_group_ == sweeps_) {
       pixel_active_ = false;
-      if (pixel_ends_frame_) flush_remaining_ = pixel_flush_;
+      if (pixel_ends_frame_) {
+        flush_remaining_ = pixel_flush_;
+        flush_column_ = 0;  // position W H + j has column j mod W
+      }
     }
   }
   if (tag.emit) {

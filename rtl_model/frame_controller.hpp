@@ -17,6 +17,13 @@
 //
 // Ports: left_*/right_* (Avalon-ST in), cfg_width/cfg_height (sampled with the left startofpacket beat),
 // slot (to the datapath), credit_return (from DisparityOutput), status_error, status_code.
+// Census cost: every r above is the margin R = r + c / 2 (the CensusTransform delays the transformed image by
+// R - r rows and columns). Delayed output (left-right check and/or median, PipelineConfig::sad.extended() stages
+// after the tree): the outputs lag by E = (D - 1 with the check) + (W + 1 with the median) more pixels, so output
+// pixel k - (R W + R + E) leaves with input pixel k, its validity from its own position; each work slot carries
+// in pixel_valid the validity of the pixel its window completes; and a frame's R W + R + E last outputs are
+// flushed on slots of their own (no next-frame work beside them), each carrying one stream position through
+// LrCheck and MedianFilter (emit_from_work set, its column the position's), the next frame waiting meanwhile.
 // Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs, left entries 10 + 32 bits
 // (pixel, sop, eop, and the 16-bit frame size fields sampled with the beat), right entries 10 bits; the frame's
 // width in bitsFor(max_width) bits and height in 14 (up to Limits::kMaxHeight = 8192); a column counter of
@@ -120,7 +127,9 @@ class FrameController : public ClockedBlock {
 
   const stereo::PipelineConfig config_;
   const int sweeps_;
-  const int radius_;
+  const int radius_;    // the margin R: r, + c / 2 with census
+  const bool delayed_;  // left-right check or median on
+  long long extraLag() const;  // E
   const int output_fifo_depth_;
   Fifo left_fifo_, right_fifo_;
   ControllerState state_ = ControllerState::kIdle;
@@ -134,6 +143,9 @@ class FrameController : public ClockedBlock {
   Tag pixel_tag_;       // the output it completes, emitted with its last group
   bool pixel_ends_frame_ = false;
   int pixel_flush_ = 0; // border pixels its frame leaves to flush
+  // Delayed output: the next flushed output's index in its frame and its stream column.
+  long long flush_index_ = 0;
+  int flush_column_ = 0;
   // Output bookkeeping.
   int flush_remaining_ = 0;
   int in_flight_ = 0;

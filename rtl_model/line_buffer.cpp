@@ -5,22 +5,31 @@
 namespace rtl {
 
 LineBuffer::LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfig& config, Image image)
+    : LineBuffer(name, config, image, MatchingCost::of(config)) {}
+
+LineBuffer::LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfig& config, Image image,
+                       MatchingCost cost)
     : ClockedBlock(name, clk),
       window_(config.sad.window),
       image_(image),
+      cost_(cost),
+      element_bits_(cost.elementBits()),
+      element_bytes_((cost.elementBits() + 7) / 8),
       slot_control_bits_(cost::slotControlBits(config)),
       column_bits_(config.columnBits()),
-      ram_(config.max_width, config.sad.window - 1) {
+      ram_(config.max_width, (config.sad.window - 1) * ((cost.elementBits() + 7) / 8)) {
 }
 
-MemoryFootprint LineBuffer::footprint() const { return packIntoM4k(ram_.depth(), ram_.wordBytes() * 8); }
+MemoryFootprint LineBuffer::footprint() const {
+  return packIntoM4k(ram_.depth(), (window_ - 1) * element_bits_);
+}
 
 Resources LineBuffer::estimate() const {
   // The RAM's address and write-data registers are the M4K's own input registers. Stage 1 holds the slot's
   // control bits, the write-back address (the column) and the pixel; stage 2 the w-pixel column and the slot.
-  return cost::memory(ram_.depth(), ram_.wordBytes() * 8) +
-         cost::registerBits(slot_control_bits_ + column_bits_ + 8) +
-         cost::registerBits(8LL * window_ + slot_control_bits_);
+  return cost::memory(ram_.depth(), (window_ - 1) * element_bits_) +
+         cost::registerBits(slot_control_bits_ + column_bits_ + element_bits_) +
+         cost::registerBits(static_cast<long long>(element_bits_) * window_ + slot_control_bits_);
 }
 
 void LineBuffer::trace(sc_core::sc_trace_file* tf) const {
@@ -29,7 +38,61 @@ void LineBuffer::trace(sc_core::sc_trace_file* tf) const {
   sc_core::sc_trace(tf, trace_write_address_, p + ".ram_write_address");
 }
 
+void LineBuffer::tickCensus() {
+  if (reset.read()) {
+    stage1_slot_ = Slot{};
+    census_column_.slot = Slot{};
+    census_out->write(census_column_);
+    return;
+  }
+  const int held = window_ - 1;
+  const std::size_t bytes = static_cast<std::size_t>(element_bytes_);
+  // Stage 2: the word read at the previous edge (w - 1 vectors, each element_bytes_ little-endian bytes) and the
+  // registered vector form the column; the word goes back shifted by one row.
+  const bool write_back = stage1_slot_.new_column;
+  std::array<std::uint8_t, kColumnLanes * 16> word_back{};
+  if (write_back) {
+    const std::uint8_t* q = ram_.q();
+    for (int i = 0; i < held; ++i) {
+      CensusVector v;
+      for (std::size_t b = 0; b < bytes; ++b) {
+        const std::uint64_t byte = q[static_cast<std::size_t>(i) * bytes + b];
+        if (b < 8)
+          v.lo |= byte << (8 * b);
+        else
+          v.hi |= byte << (8 * (b - 8));
+      }
+      census_column_.v[static_cast<std::size_t>(i)] = v;
+    }
+    census_column_.v[static_cast<std::size_t>(held)] = stage1_vector_;
+    for (int i = 1; i < window_; ++i) {
+      const CensusVector& v = census_column_.v[static_cast<std::size_t>(i)];
+      for (std::size_t b = 0; b < bytes; ++b)
+        word_back[static_cast<std::size_t>(i - 1) * bytes + b] =
+            static_cast<std::uint8_t>(b < 8 ? v.lo >> (8 * b) : v.hi >> (8 * (b - 8)));
+    }
+  }
+  census_column_.slot = stage1_slot_;
+  // Stage 1: register the slot and its vector, issue the read of its column.
+  const CensusBeat& in = census_in->read();
+  if (in.slot.new_column) {
+    ram_.read(in.slot.column);
+    trace_read_address_ = in.slot.column;
+  }
+  if (write_back) {
+    ram_.write(stage1_slot_.column, word_back.data());
+    trace_write_address_ = stage1_slot_.column;
+  }
+  stage1_slot_ = in.slot;
+  stage1_vector_ = in.vector;
+  census_out->write(census_column_);
+}
+
 void LineBuffer::tick() {
+  if (cost_.census) {
+    tickCensus();
+    return;
+  }
   if (reset.read()) {
     stage1_slot_ = Slot{};
     column_.slot = Slot{};

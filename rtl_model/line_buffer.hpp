@@ -10,12 +10,17 @@
 // without a new pixel passes through with the previous column held.
 // Cost: max_width x (w - 1) x 8 bits of block RAM (see footprint()), 8 x w column register bits, a 2-deep slot
 // pipeline.
+// Census cost (MatchingCost::census): the same block holds census vectors instead of pixels. It then takes its
+// slot and the arriving vector from its image's CensusTransform (census_in) and drives census_out; words are
+// w - 1 vectors of c^2 - 1 bits (max_width x (w - 1) x (c^2 - 1) bits of block RAM, (c^2 - 1) w column register
+// bits); same latency. slot_in and column_out stay bound and idle.
 #pragma once
 
 #include <systemc>
 
 #include "clocked_block.hpp"
 #include "m4k_ram.hpp"
+#include "matching_cost.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -32,8 +37,12 @@ class LineBuffer : public ClockedBlock {
   sc_core::sc_in<bool> reset{"reset"};
   sc_core::sc_in<Slot> slot_in{"slot_in"};
   sc_core::sc_out<ColumnBeat> column_out{"column_out"};
+  // Census cost only.
+  OptionalIn<CensusBeat> census_in{"census_in"};
+  OptionalOut<CensusColumnBeat> census_out{"census_out"};
 
   LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfig& config, Image image);
+  LineBuffer(sc_core::sc_module_name name, const stereo::PipelineConfig& config, Image image, MatchingCost cost);
   void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   MemoryFootprint footprint() const;
@@ -42,8 +51,13 @@ class LineBuffer : public ClockedBlock {
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:
+  void tickCensus();
+
   const int window_;
   const Image image_;
+  const MatchingCost cost_;
+  const int element_bits_;   // 8, or c^2 - 1 with census
+  const int element_bytes_;  // bytes of one element in the simulation's RAM words
   const int slot_control_bits_;  // for estimate()
   const int column_bits_;
   M4kRam ram_;
@@ -51,6 +65,8 @@ class LineBuffer : public ClockedBlock {
   Slot stage1_slot_;
   std::uint8_t stage1_px_ = 0;
   ColumnBeat column_;  // stage-2 register (drives column_out)
+  CensusVector stage1_vector_;  // census: the arriving vector (stage 1) and the column register (stage 2)
+  CensusColumnBeat census_column_;
   int trace_read_address_ = 0;
   int trace_write_address_ = 0;
 };

@@ -92,6 +92,8 @@ Resources adderTree(int inputs, int n, bool registered) {
   return lutsWithRegisters(luts, registered ? root_bits : 0);
 }
 
+Resources hammingDistance(int n) { return glue(n) + adderTree(n, 1, false); }
+
 Resources memory(int depth, int width_bits) {
   const MemoryFootprint f = packIntoM4k(depth, width_bits);
   Resources r;

@@ -79,6 +79,9 @@ Resources mux(int inputs, int n, bool registered);
 // |a - b| of two n-bit values: a - b on the carry chain (n + 1 LEs, the borrow is the sign), then a
 // conditional two's complement of the difference by the sign (n LEs): 2 n + 1 LEs, n-bit result.
 Resources absoluteDifference(int n);
+// Hamming distance of two n-bit vectors: n XOR LUTs, then the popcount as an adder tree of n one-bit inputs
+// (adderTree(n, 1, false)).
+Resources hammingDistance(int n);
 // Sum of `inputs` values of n bits each as a balanced tree of two-input adders, paired level by level
 // (an odd one passes to the next level): each adder's result is as wide as the largest sum it can hold and
 // costs that many LEs (adder()). Registered: the root's result, in the root adder's LEs.

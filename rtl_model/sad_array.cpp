@@ -9,13 +9,17 @@
 namespace rtl {
 
 SadArray::SadArray(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
+    : SadArray(name, config, MatchingCost::of(config)) {}
+
+SadArray::SadArray(sc_core::sc_module_name name, const stereo::PipelineConfig& config, MatchingCost cost)
     : ClockedBlock(name, clk),
-      window("window", config),
+      window("window", config, cost),
       units("unit", static_cast<std::size_t>(config.parallel_units),
-            [&config](const char* unit_name, std::size_t i) {
-              return new SadUnit(unit_name, config, static_cast<int>(i));  // sc_vector owns its elements
+            [&config, cost](const char* unit_name, std::size_t i) {
+              return new SadUnit(unit_name, config, static_cast<int>(i), cost);  // sc_vector owns its elements
             }),
       config_(config),
+      cost_(cost),
       parallel_units_(config.parallel_units),
       lanes_(config.sad.window <= kNarrowLanes ? kNarrowLanes : kColumnLanes),
       cost_mask_(config.costBits() >= 32 ? 0xFFFFFFFFu : ((1u << config.costBits()) - 1u)),
@@ -113,7 +117,40 @@ void SadArray::accumulate(int group) {
   address = address + 1 == config_.sad.window ? 0 : address + 1;
 }
 
+void SadArray::computeHammingColumnCosts(int first_disparity) {
+  // Each unit: the sum over the w rows of popcount(left vector ^ right vector).
+  const int w = config_.sad.window;
+  const CensusVector* left = window.leftCensus();
+  for (int u = 0; u < parallel_units_; ++u) {
+    const CensusVector* right = window.rightCensus(first_disparity + u);
+    std::uint32_t sum = 0;
+    for (int i = 0; i < w; ++i) sum += static_cast<std::uint32_t>(hammingDistance(left[i], right[i]));
+    column_cost_[static_cast<std::size_t>(u)] = sum;
+  }
+}
+
+void SadArray::tickCensus() {
+  if (reset.read()) {
+    clear();
+    costs.write(out_);
+    return;
+  }
+  // The same three stages as tick(), on census columns.
+  out_.slot = stage2_slot_;
+  if (stage2_slot_.work) accumulate(stage2_slot_.group);
+  if (stage1_slot_.work) computeHammingColumnCosts(stage1_slot_.group * parallel_units_);
+  stage2_slot_ = stage1_slot_;
+  const CensusColumnBeat& left = left_census->read();
+  if (left.slot.new_column) window.shiftCensus(left.v.data(), right_census->read().v.data());
+  stage1_slot_ = left.slot;
+  costs.write(out_);
+}
+
 void SadArray::tick() {
+  if (cost_.census) {
+    tickCensus();
+    return;
+  }
   if (reset.read()) {
     clear();
     costs.write(out_);

@@ -10,6 +10,9 @@
 //   3. each unit's window-sum register -> costs.
 // Slots without work pass through and leave the units untouched.
 // Cost: see WindowRegisters and SadUnit; P units.
+// Census cost (MatchingCost, the one cost-function parameter of the array and its units): stage 1 takes the
+// census columns (left_census, right_census) into the window registers, stage 2's lanes are Hamming distances
+// (SadUnit); same pipeline, same latency. In SAD mode the census ports stay unbound.
 #pragma once
 
 #include <systemc>
@@ -32,11 +35,14 @@ class SadArray : public ClockedBlock {
   sc_core::sc_in<ColumnBeat> left_column{"left_column"};
   sc_core::sc_in<ColumnBeat> right_column{"right_column"};
   sc_core::sc_out<CostBeat> costs{"costs"};
+  OptionalIn<CensusColumnBeat> left_census{"left_census"};
+  OptionalIn<CensusColumnBeat> right_census{"right_census"};
 
   WindowRegisters window;
   sc_core::sc_vector<SadUnit> units;
 
   SadArray(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+  SadArray(sc_core::sc_module_name name, const stereo::PipelineConfig& config, MatchingCost cost);
   void tick() override;  // one rising edge of clk (see ClockedBlock)
 
   long long registerBits() const;
@@ -47,9 +53,12 @@ class SadArray : public ClockedBlock {
  private:
   void clear();
   void computeColumnCosts(int first_disparity);
+  void computeHammingColumnCosts(int first_disparity);
   void accumulate(int group);
+  void tickCensus();
 
   stereo::PipelineConfig config_;
+  const MatchingCost cost_;
   const int parallel_units_;
   const int lanes_;                    // column-bus lanes the column cost adds: 16 or kColumnLanes
   const std::uint32_t cost_mask_;      // window sums wrap at costBits, like the hardware's registers

@@ -3,7 +3,10 @@
 namespace rtl {
 
 SadUnit::SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int index)
-    : sc_module(name), index_(index), config_(config) {}
+    : SadUnit(name, config, index, MatchingCost::of(config)) {}
+
+SadUnit::SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int index, MatchingCost cost)
+    : sc_module(name), index_(index), config_(config), cost_(cost) {}
 
 long long SadUnit::registerBits(const stereo::PipelineConfig& config) const {
   // The column-cost register and, per group, the window sum (costBits) and the w column costs it has summed
@@ -18,11 +21,19 @@ Resources SadUnit::estimate() const {
   const int cost_bits = config_.costBits();
   const int pixel_bits = stereo::PipelineConfig::bitsFor(config_.maxPixel());  // 8, fewer when prefiltered
   Resources r;
-  // With D / P groups the unit reads right column x - (g P + u): a G:1 select of w pixels (none when G = 1).
-  r += cost::mux(groups, pixel_bits * w, false);
-  // Stage 2: w absolute differences and their adder tree into the column-cost register.
-  r += cost::absoluteDifference(pixel_bits) * w;
-  r += cost::adderTree(w, pixel_bits, true);
+  if (cost_.census) {
+    // The right column's select (w vectors), w Hamming lanes and the adder tree of their counts.
+    const int bits = cost_.elementBits();
+    r += cost::mux(groups, bits * w, false);
+    r += cost::hammingDistance(bits) * w;
+    r += cost::adderTree(w, stereo::PipelineConfig::bitsFor(static_cast<std::uint32_t>(bits)), true);
+  } else {
+    // With D / P groups the unit reads right column x - (g P + u): a G:1 select of w pixels (none when G = 1).
+    r += cost::mux(groups, pixel_bits * w, false);
+    // Stage 2: w absolute differences and their adder tree into the column-cost register.
+    r += cost::absoluteDifference(pixel_bits) * w;
+    r += cost::adderTree(w, pixel_bits, true);
+  }
   // Stage 3: S + C(x) - C(x - w) into the window-sum register.
   r += cost::adder(cost_bits, false) + cost::adder(cost_bits, true);
   // The rest of the state: groups are served in turn, so all groups' window sums and column-cost histories

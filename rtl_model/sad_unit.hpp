@@ -12,6 +12,11 @@
 // Latency: 2 cycles (column cost register, then window sum register), driven by SadArray's clock edge.
 // Cost: w 8-bit absolute differences, a w-input adder tree (columnCostBits wide), one add and one subtract of
 // costBits; (D / P) x (costBits + w x columnCostBits) bits of storage.
+// Census cost (the one cost-function parameter, MatchingCost): the w absolute-difference lanes become Hamming
+// lanes, each an XOR of two (c^2 - 1)-bit vectors and its popcount (an adder tree of c^2 - 1 one-bit inputs), i.e.
+//   C_d(x) = sum over the w rows of popcount(CL(x, row) ^ CR(x - d, row));
+// the rest of the unit (adder tree, window sum, history) is the same, at the census widths of costBits and
+// columnCostBits.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +24,7 @@
 
 #include <systemc>
 
+#include "matching_cost.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 
@@ -27,6 +33,7 @@ namespace rtl {
 class SadUnit : public sc_core::sc_module {
  public:
   SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int index);
+  SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int index, MatchingCost cost);
 
   // The unit's registers live in SadArray's arrays across units (one loop over P updates every unit's copy at
   // the edge); SadArray tells the unit where its own two are, for the trace.
@@ -46,6 +53,7 @@ class SadUnit : public sc_core::sc_module {
   const std::uint32_t* column_cost_ = nullptr;
   const std::uint32_t* window_sum_group0_ = nullptr;
   stereo::PipelineConfig config_;       // for estimate()
+  MatchingCost cost_;
 };
 
 }  // namespace rtl

@@ -32,16 +32,28 @@ StereoTop::OpenCvBlocks::OpenCvBlocks(const stereo::PipelineConfig& config)
       left("left_prefiltered"),
       right("right_prefiltered") {}
 
+StereoTop::CensusBlocks::CensusBlocks(const stereo::PipelineConfig& config)
+    : left_census("left_census", config, config.sad.census_window, Image::kLeft),
+      right_census("right_census", config, config.sad.census_window, Image::kRight) {}
+
+StereoTop::LrBlocks::LrBlocks(const stereo::PipelineConfig& config)
+    : check("lr_check", config, config.sad.lr_check) {}
+
+StereoTop::MedianBlocks::MedianBlocks(const stereo::PipelineConfig& config) : filter("median", config) {}
+
 StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
     : sc_module(name),
       config_(validated(config)),
       opencv(config_.openCvMode() ? std::make_unique<OpenCvBlocks>(config_) : nullptr),
+      census(config_.sad.census() ? std::make_unique<CensusBlocks>(config_) : nullptr),
+      lr(config_.sad.lrCheck() ? std::make_unique<LrBlocks>(config_) : nullptr),
+      median(config_.sad.medianFilter() ? std::make_unique<MedianBlocks>(config_) : nullptr),
       controller("controller", config_, Timing::outputFifoDepth(config_)),
       left_lines("left_lines", config_, Image::kLeft),
       right_lines("right_lines", config_, Image::kRight),
       sad_array("sad_array", config_),
       wta("wta", config_),
-      output("output", Timing::outputFifoDepth(config_)) {
+      output("output", Timing::outputFifoDepth(config_), config_.sad.lrCheck() || config_.sad.medianFilter()) {
   controller.clk(clk);
   controller.reset(reset);
   if (opencv) {
@@ -115,6 +127,22 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
   }
   left_lines.column_out(left_column_);
   right_lines.column_out(right_column_);
+  if (census) {
+    CensusBlocks& c = *census;
+    for (CensusTransform* t : {&c.left_census, &c.right_census}) {
+      t->clk(clk);
+      t->reset(reset);
+      t->slot_in(slot_);
+    }
+    c.left_census.census(c.left_vectors);
+    c.right_census.census(c.right_vectors);
+    left_lines.census_in(c.left_vectors);
+    right_lines.census_in(c.right_vectors);
+    left_lines.census_out(c.left_columns);
+    right_lines.census_out(c.right_columns);
+    sad_array.left_census(c.left_columns);
+    sad_array.right_census(c.right_columns);
+  }
 
   sad_array.clk(clk);
   sad_array.reset(reset);
@@ -155,12 +183,30 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
     o.pixel_costs.write(idle);
   }
 
+  // The left-right check and the median after the tree, each on the bus before it.
+  sc_core::sc_signal_inout_if<WinnerBeat>* last = &winner_;
+  if (lr) {
+    lr->check.clk(clk);
+    lr->check.reset(reset);
+    lr->check.costs(costs_);
+    lr->check.winner(winner_);
+    lr->check.checked(lr->checked);
+    last = &lr->checked;
+  }
+  if (median) {
+    median->filter.clk(clk);
+    median->filter.reset(reset);
+    median->filter.in(*last);
+    median->filter.out(median->filtered);
+    last = &median->filtered;
+  }
+
   output.clk(clk);
   output.reset(reset);
   if (opencv)
     output.winner(opencv->coded);
   else
-    output.winner(winner_);
+    output.winner(*last);
   output.disp_data(disp_data);
   output.disp_invalid(disp_invalid);
   output.disp_valid(disp_valid);
@@ -185,6 +231,9 @@ std::vector<ClockedBlock*> StereoTop::clockedBlocks() {
     blocks.insert(blocks.end(), {&o.left_prefilter, &o.right_prefilter, &o.texture, &o.store, &o.checker,
                                  &o.subpixel});
   }
+  if (census) blocks.insert(blocks.end(), {&census->left_census, &census->right_census});
+  if (lr) blocks.push_back(&lr->check);
+  if (median) blocks.push_back(&median->filter);
   return blocks;
 }
 
@@ -192,6 +241,8 @@ void StereoTop::tick() {
   // Each block reads its inputs from its ports (last edge's values) whatever the order; reverse pipeline order
   // is the order a reader of the hardware expects.
   output.tick();
+  if (median) median->filter.tick();
+  if (lr) lr->check.tick();
   if (opencv) {
     opencv->subpixel.tick();
     opencv->checker.tick();
@@ -202,6 +253,10 @@ void StereoTop::tick() {
   sad_array.tick();
   right_lines.tick();
   left_lines.tick();
+  if (census) {
+    census->right_census.tick();
+    census->left_census.tick();
+  }
   controller.tick();
   if (opencv) {
     opencv->right_prefilter.tick();
@@ -232,6 +287,12 @@ Footprint StereoTop::footprint() const {
     f.line_buffers += opencv->right_prefilter.footprint();
     f.register_bits += opencv->store.registerBits(config_);
   }
+  if (census) {
+    f.line_buffers += census->left_census.footprint();
+    f.line_buffers += census->right_census.footprint();
+  }
+  if (lr) f.register_bits += lr->check.registerBits();
+  if (median) f.line_buffers += median->filter.footprint();
   f.resources = estimate();
   return f;
 }
@@ -263,6 +324,12 @@ ResourceEstimate StereoTop::estimate() const {
     add(opencv->checker, opencv->checker.estimate());
     add(opencv->subpixel, opencv->subpixel.estimate());
   }
+  if (census) {
+    add(census->left_census, census->left_census.estimate());
+    add(census->right_census, census->right_census.estimate());
+  }
+  if (lr) add(lr->check, lr->check.estimate());
+  if (median) add(median->filter, median->filter.estimate());
   return e;
 }
 
@@ -304,6 +371,12 @@ void StereoTop::trace(sc_core::sc_trace_file* tf) const {
     sc_trace(tf, opencv->checked.read(), p + ".checked");
     sc_trace(tf, opencv->coded.read(), p + ".coded");
   }
+  if (census) {
+    census->left_census.trace(tf);
+    census->right_census.trace(tf);
+  }
+  if (lr) lr->check.trace(tf);
+  if (median) median->filter.trace(tf);
 }
 
 }  // namespace rtl

@@ -10,6 +10,14 @@
 // CostVectorStore beside the tree and the TextureAccumulator beside the SadArray) and the SubpixelUnit before
 // DisparityOutput, which then carries cv::StereoBM's CV_16S code (4 fractional bits) on disp_data.
 //
+// With census cost a CensusTransform per image sits between the controller and its LineBuffer, and the line buffers
+// and the SadArray carry census vectors (Hamming lanes); the left-right check (LrCheck, beside the tree on the
+// costs bus and after it on the winner) and the 3 x 3 median (MedianFilter) sit between the WtaTree and
+// DisparityOutput:
+//   FrameController -slot-> CensusTransform (left, right) -census-> LineBuffer -census columns-> SadArray
+//   WtaTree -winner-> LrCheck -checked-> MedianFilter -filtered-> DisparityOutput
+// In SAD mode with none of them the design is the one drawn above.
+//
 // Structural parameters (mode, window, disparities, parallel units, maximum line width) come from one validated
 // stereo::PipelineConfig, fixed at elaboration. Timing formulas: timing.hpp; block latencies in each header.
 #pragma once
@@ -20,7 +28,10 @@
 
 #include <systemc>
 
+#include "census_transform.hpp"
 #include "cost_vector_store.hpp"
+#include "lr_check.hpp"
+#include "median_filter.hpp"
 #include "prefilter_xsobel.hpp"
 #include "subpixel_unit.hpp"
 #include "texture_accumulator.hpp"
@@ -118,6 +129,30 @@ class StereoTop : public sc_core::sc_module {
     sc_core::sc_signal<WinnerBeat> coded{"coded"};
   };
   std::unique_ptr<OpenCvBlocks> opencv;  // set in the OpenCV mode
+
+  // Census cost: the two transforms and their buses (to the line buffers, and the line buffers' census columns).
+  struct CensusBlocks {
+    explicit CensusBlocks(const stereo::PipelineConfig& config);
+    CensusTransform left_census, right_census;
+    sc_core::sc_signal<CensusBeat, sc_core::SC_UNCHECKED_WRITERS> left_vectors{"left_vectors"};
+    sc_core::sc_signal<CensusBeat, sc_core::SC_UNCHECKED_WRITERS> right_vectors{"right_vectors"};
+    sc_core::sc_signal<CensusColumnBeat, sc_core::SC_UNCHECKED_WRITERS> left_columns{"left_census_columns"};
+    sc_core::sc_signal<CensusColumnBeat, sc_core::SC_UNCHECKED_WRITERS> right_columns{"right_census_columns"};
+  };
+  std::unique_ptr<CensusBlocks> census;  // set with census cost
+  // The left-right check and the median, each with the bus it drives.
+  struct LrBlocks {
+    explicit LrBlocks(const stereo::PipelineConfig& config);
+    LrCheck check;
+    sc_core::sc_signal<WinnerBeat, sc_core::SC_UNCHECKED_WRITERS> checked{"lr_checked"};
+  };
+  struct MedianBlocks {
+    explicit MedianBlocks(const stereo::PipelineConfig& config);
+    MedianFilter filter;
+    sc_core::sc_signal<WinnerBeat, sc_core::SC_UNCHECKED_WRITERS> filtered{"median_filtered"};
+  };
+  std::unique_ptr<LrBlocks> lr;          // set with the left-right check
+  std::unique_ptr<MedianBlocks> median;  // set with the median
 
   FrameController controller;
   LineBuffer left_lines;

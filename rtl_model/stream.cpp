@@ -5,7 +5,8 @@ namespace rtl {
 bool Slot::operator==(const Slot& o) const {
   return work == o.work && new_column == o.new_column && left_px == o.left_px && right_px == o.right_px &&
          column == o.column && group == o.group && emit == o.emit && emit_from_work == o.emit_from_work &&
-         out_invalid == o.out_invalid && out_sop == o.out_sop && out_eop == o.out_eop;
+         out_invalid == o.out_invalid && out_sop == o.out_sop && out_eop == o.out_eop &&
+         pixel_valid == o.pixel_valid;
 }
 
 std::ostream& operator<<(std::ostream& os, const Slot& s) {
@@ -17,6 +18,11 @@ std::ostream& operator<<(std::ostream& os, const CostBeat& b) { return os << b.s
 std::ostream& operator<<(std::ostream& os, const WinnerBeat& b) {
   return os << b.slot << " d=" << b.disparity << " cost=" << b.cost;
 }
+
+std::ostream& operator<<(std::ostream& os, const CensusBeat& b) {
+  return os << b.slot << " census=" << std::hex << b.vector.hi << ":" << b.vector.lo << std::dec;
+}
+std::ostream& operator<<(std::ostream& os, const CensusColumnBeat& b) { return os << b.slot; }
 
 std::ostream& operator<<(std::ostream& os, const TextureBeat& b) { return os << b.slot << " texture=" << b.texture; }
 std::ostream& operator<<(std::ostream& os, const PixelCostsBeat& b) {
@@ -62,6 +68,19 @@ void sc_trace(sc_core::sc_trace_file* tf, const CheckedBeat& b, const std::strin
   sc_trace(tf, b.slot, name + ".slot");
   sc_core::sc_trace(tf, b.disparity, name + ".disparity");
   sc_core::sc_trace(tf, b.best, name + ".best");
+}
+
+}  // namespace rtl
+
+namespace rtl {
+
+void sc_trace(sc_core::sc_trace_file* tf, const CensusBeat& b, const std::string& name) {
+  sc_trace(tf, b.slot, name + ".slot");
+  sc_core::sc_trace(tf, b.vector.lo, name + ".census_lo");
+  sc_core::sc_trace(tf, b.vector.hi, name + ".census_hi");
+}
+void sc_trace(sc_core::sc_trace_file* tf, const CensusColumnBeat& b, const std::string& name) {
+  sc_trace(tf, b.slot, name + ".slot");
 }
 
 }  // namespace rtl

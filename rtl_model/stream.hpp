@@ -42,9 +42,21 @@ struct Slot {
   bool out_invalid = false;   // the output pixel's flag
   bool out_sop = false;
   bool out_eop = false;
+  // Left-right check and median (stereo::PipelineConfig::delayedOutput()): the pixel whose disparity this slot's
+  // beat carries at that point of the pipeline lies in the valid region and passed the checks so far. The
+  // controller sets it for the pixel whose window the slot completes; LrCheck and MedianFilter rewrite it for the
+  // pixel they output.
+  bool pixel_valid = false;
 
   bool operator==(const Slot& o) const;
 };
+
+// A slot that carries one pixel of the stream downstream of the WtaTree (LrCheck, MedianFilter): the last group
+// of an input pixel, or a flush slot (which carries no work; with delayed output the controller issues the flush
+// on slots of its own).
+inline bool endsPixel(const Slot& s, int groups) { return s.work ? s.group == groups - 1 : s.emit; }
+// The first slot of such a pixel (the same slot when D / P = 1).
+inline bool startsPixel(const Slot& s) { return s.work ? s.group == 0 : s.emit; }
 
 // A column bus is kColumnLanes pixels wide; lanes beyond the window are tied to 0 (they add nothing to a SAD).
 constexpr int kColumnLanes = 32;
@@ -58,6 +70,40 @@ struct ColumnBeat {
   std::array<std::uint8_t, kColumnLanes> px{};
   bool operator==(const ColumnBeat& o) const { return slot == o.slot && px == o.px; }
 };
+
+// Census cost (stereo::CostFunction::kCensus): one pixel's census vector of c^2 - 1 bits (at most 80, c = 9),
+// bit k in bit k % 64 of word k / 64.
+struct CensusVector {
+  std::uint64_t lo = 0;
+  std::uint64_t hi = 0;
+  bool operator==(const CensusVector& o) const { return lo == o.lo && hi == o.hi; }
+  bool operator!=(const CensusVector& o) const { return !(*this == o); }
+};
+inline int hammingDistance(const CensusVector& a, const CensusVector& b) {
+  return __builtin_popcountll(a.lo ^ b.lo) + __builtin_popcountll(a.hi ^ b.hi);
+}
+
+// CensusTransform output: the slot and the census vector of the pixel the transform's window centres on
+// (meaningful with new_column).
+struct CensusBeat {
+  Slot slot;
+  CensusVector vector;
+  bool operator==(const CensusBeat& o) const { return slot == o.slot && vector == o.vector; }
+};
+
+// Line-buffer output in census mode: one column of `window` census vectors, oldest row first (lanes beyond the
+// window 0).
+struct CensusColumnBeat {
+  Slot slot;
+  std::array<CensusVector, kColumnLanes> v{};
+  bool operator==(const CensusColumnBeat& o) const { return slot == o.slot && v == o.v; }
+};
+
+// An input or output port a block has only in some configurations (the census ports in SAD mode stay unbound).
+template <typename T>
+using OptionalIn = sc_core::sc_port<sc_core::sc_signal_in_if<T>, 1, sc_core::SC_ZERO_OR_MORE_BOUND>;
+template <typename T>
+using OptionalOut = sc_core::sc_port<sc_core::sc_signal_inout_if<T>, 1, sc_core::SC_ZERO_OR_MORE_BOUND>;
 
 // SAD array output: the window costs of the slot's disparity group, unit u -> disparity g P + u.
 struct CostBeat {
@@ -110,6 +156,8 @@ std::ostream& operator<<(std::ostream& os, const CheckedBeat& b);
 std::ostream& operator<<(std::ostream& os, const ColumnBeat& b);
 std::ostream& operator<<(std::ostream& os, const CostBeat& b);
 std::ostream& operator<<(std::ostream& os, const WinnerBeat& b);
+std::ostream& operator<<(std::ostream& os, const CensusBeat& b);
+std::ostream& operator<<(std::ostream& os, const CensusColumnBeat& b);
 
 // Trace the fields that matter on a waveform (flags, address, group, winner).
 void sc_trace(sc_core::sc_trace_file* tf, const Slot& s, const std::string& name);
@@ -119,5 +167,7 @@ void sc_trace(sc_core::sc_trace_file* tf, const WinnerBeat& b, const std::string
 void sc_trace(sc_core::sc_trace_file* tf, const TextureBeat& b, const std::string& name);
 void sc_trace(sc_core::sc_trace_file* tf, const PixelCostsBeat& b, const std::string& name);
 void sc_trace(sc_core::sc_trace_file* tf, const CheckedBeat& b, const std::string& name);
+void sc_trace(sc_core::sc_trace_file* tf, const CensusBeat& b, const std::string& name);
+void sc_trace(sc_core::sc_trace_file* tf, const CensusColumnBeat& b, const std::string& name);
 
 }  // namespace rtl

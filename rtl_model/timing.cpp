@@ -1,8 +1,11 @@
 #include "timing.hpp"
 
+#include "census_transform.hpp"
 #include "disparity_output.hpp"
 #include "frame_controller.hpp"
 #include "line_buffer.hpp"
+#include "lr_check.hpp"
+#include "median_filter.hpp"
 #include "prefilter_xsobel.hpp"
 #include "sad_array.hpp"
 #include "subpixel_unit.hpp"
@@ -15,8 +18,11 @@ int Timing::pipelineLatency(const stereo::PipelineConfig& config) {
   const int opencv = config.openCvMode()
                          ? PrefilterXSobel::kLatency + UniquenessChecker::kLatency + SubpixelUnit::kLatency
                          : 0;
+  const stereo::SadConfig& sad = config.sad;
+  const int matching = (sad.census() ? CensusTransform::kLatency : 0) + (sad.lrCheck() ? LrCheck::kLatency : 0) +
+                       (sad.medianFilter() ? MedianFilter::kLatency : 0);
   return FrameController::kLatency + LineBuffer::kLatency + SadArray::kLatency + WtaTree::latency(config) +
-         DisparityOutput::kLatency + opencv;
+         DisparityOutput::kLatency + opencv + matching;
 }
 
 int Timing::latencyCycles(const stereo::PipelineConfig& config) {
@@ -33,15 +39,21 @@ int Timing::outputFifoDepth(const stereo::PipelineConfig& config) { return pipel
 long long Timing::windowLag(const stereo::PipelineConfig& config, int width) {
   // The prefilter's 3 x 3 window adds a row and a column in the OpenCV mode.
   const long long prefilter = config.openCvMode() ? width + 1 : 0;
-  return static_cast<long long>(config.sad.radius()) * width + config.sad.radius() + prefilter;
+  // Census: the margin R = r + c / 2; the left-right check D - 1 and the median W + 1 more pixels.
+  const stereo::SadConfig& sad = config.sad;
+  const long long delayed = (sad.lrCheck() ? sad.disparities - 1 : 0) + (sad.medianFilter() ? width + 1LL : 0);
+  return static_cast<long long>(sad.margin()) * width + sad.margin() + prefilter + delayed;
 }
 
 long long Timing::steadyStateCyclesPerFrame(const stereo::PipelineConfig& config, int width, int height) {
-  return static_cast<long long>(config.sweeps()) * width * height;
+  // With delayed output (check or median) the flush has slots of its own: windowLag more cycles per frame.
+  const bool delayed = config.sad.lrCheck() || config.sad.medianFilter();
+  return static_cast<long long>(config.sweeps()) * width * height + (delayed ? windowLag(config, width) : 0);
 }
 
 long long Timing::cyclesPerFrame(const stereo::PipelineConfig& config, int width, int height) {
-  return steadyStateCyclesPerFrame(config, width, height) + windowLag(config, width) + pipelineLatency(config) - 1;
+  return static_cast<long long>(config.sweeps()) * width * height + windowLag(config, width) +
+         pipelineLatency(config) - 1;
 }
 
 }  // namespace rtl

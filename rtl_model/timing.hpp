@@ -19,16 +19,18 @@ namespace rtl {
 struct Timing {
   // Sum of the block latencies along the datapath: FrameController + LineBuffer + SadArray + WtaTree +
   // DisparityOutput (the last one ends at the sink's acceptance edge), and in the OpenCV mode PrefilterXSobel +
-  // UniquenessChecker + SubpixelUnit. The latency when P = D.
+  // UniquenessChecker + SubpixelUnit; + CensusTransform, LrCheck, MedianFilter when on. The latency when P = D.
   static int pipelineLatency(const stereo::PipelineConfig& config);
   // pipelineLatency + (input FIFO depth + 1 [+ prefilter FIFO depth - 1]) (D / P - 1).
   static int latencyCycles(const stereo::PipelineConfig& config);
   // Output FIFO depth: enough credits for a full pipeline at one pixel per cycle, plus margin.
   static int outputFifoDepth(const stereo::PipelineConfig& config);
-  // Per pixel: D / P slots; per frame: W x H pixels.
+  // Per pixel: D / P slots; per frame: W x H pixels; with the left-right check or the median (whose flush runs on
+  // slots of its own) + windowLag.
   static long long steadyStateCyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
   static long long cyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
-  // Input pixels between a frame's start and its first output: r W + r (+ W + 1 for the OpenCV mode's prefilter).
+  // Input pixels between a frame's start and its first output: R W + R, R = r (+ c / 2 with census), + W + 1 for the
+  // OpenCV mode's prefilter, + D - 1 with the left-right check, + W + 1 with the median.
   static long long windowLag(const stereo::PipelineConfig& config, int width);
 };
 

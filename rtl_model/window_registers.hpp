@@ -4,6 +4,8 @@
 // Cost: 8 w (D + 1) register bits; the right-column shift register is a ring here (same contents, O(1) shift),
 // stored twice over so that consecutive disparities read consecutive slots.
 // Columns are stored kColumnLanes wide with the lanes beyond the window at 0, as the column bus carries them.
+// Census cost (MatchingCost::census): the columns are w census vectors instead (shiftCensus, leftCensus,
+// rightCensus; stored w wide), (c^2 - 1) w (D + 1) register bits; the pixel arrays stay empty.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +13,7 @@
 
 #include <systemc>
 
+#include "matching_cost.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -20,6 +23,7 @@ namespace rtl {
 class WindowRegisters : public sc_core::sc_module {
  public:
   WindowRegisters(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
+  WindowRegisters(sc_core::sc_module_name name, const stereo::PipelineConfig& config, MatchingCost cost);
 
   // Clock edge with a new column: left column replaces the register, right column enters the shift register.
   void shift(const std::uint8_t* left_column, const std::uint8_t* right_column);
@@ -32,17 +36,26 @@ class WindowRegisters : public sc_core::sc_module {
   const std::uint8_t* rightColumn(int d) const {
     return &right_[static_cast<std::size_t>(head_ + depth_ - d) * kColumnLanes];
   }
+  // Census cost: the same shift register of vector columns (w vectors each, oldest row first).
+  void shiftCensus(const CensusVector* left_column, const CensusVector* right_column);
+  const CensusVector* leftCensus() const { return left_census_.data(); }
+  const CensusVector* rightCensus(int d) const {
+    return &right_census_[static_cast<std::size_t>(head_ + depth_ - d) * window_];
+  }
   int window() const { return window_; }
-  long long registerBits() const { return 8LL * window_ * (depth_ + 1); }
+  long long registerBits() const { return static_cast<long long>(element_bits_) * window_ * (depth_ + 1); }
   // Estimated cost on a Cyclone II: registers only (the shift enable is the LE's clock enable).
   Resources estimate() const { return cost::registerBits(registerBits()); }
 
  private:
   int window_;
   int depth_;
+  int element_bits_;
   int head_ = 0;
   std::vector<std::uint8_t> left_;
   std::vector<std::uint8_t> right_;
+  std::vector<CensusVector> left_census_;
+  std::vector<CensusVector> right_census_;
 };
 
 }  // namespace rtl

@@ -163,6 +163,10 @@ void checkSupported(const stereo::PipelineConfig& config, const Toolchain& tools
     throw stereo::ConfigError(
         "--model hdl/lockstep: the OpenCV mode's blocks (prefilter, texture, uniqueness, sub-pixel) are not in the "
         "HDL yet; use --mode sad");
+  if (config.sad.extended())
+    throw stereo::ConfigError(
+        "--model hdl/lockstep: the census, left-right check and median blocks are not in the HDL yet; use --model "
+        "systemc");
   if (tools.verilator.empty())
     throw stereo::ConfigError("--model hdl/lockstep needs verilator, which is not installed (tools/setup.sh "
                               "installs it)");

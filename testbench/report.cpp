@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "matching_report.hpp"
 #include "stereo/cli.hpp"
 #include "stereo/metrics_json.hpp"
 
@@ -123,6 +124,7 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
       j["accuracy"]["opencv_bm"]["params"] = accuracy->opencv_bm_params;
     }
   }
+  addMatchingReport(j, c, accuracy);  // issue 10's config and accuracy keys
   j["simulation"] = {{"simulated_cycles", sim.simulated_cycles},
                      {"wall_seconds", sim.wall_seconds},
                      {"cycles_per_second",

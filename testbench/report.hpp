@@ -26,6 +26,7 @@ struct Accuracy {
   std::string opencv_bm_params;
   double opencv_bm_seconds = 0.0;
   double golden_seconds = 0.0;
+  double lr_rejected = 0.0;  // issue 10: tb::lrRejectedFraction of the same frame
 };
 
 nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, const std::optional<Accuracy>& accuracy);

@@ -20,11 +20,13 @@
 #include "golden/bm.hpp"
 #include "golden/opencv_bm.hpp"
 #include "golden/sad.hpp"
+#include "matching_report.hpp"
 #include "report.hpp"
 #include "stereo/cli.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/ground_truth.hpp"
 #include "stereo/image_io.hpp"
+#include "stereo/matching_options.hpp"
 #include "stereo/metrics.hpp"
 #include "stereo/mode_options.hpp"
 #include "testbench.hpp"
@@ -53,6 +55,7 @@ struct Options {
   bool frames_given = false;
   std::string model = "systemc";
   std::string synthesis;  // a stereo_synth synth.json of this configuration
+  stereo::MatchingOptions stages;  // issue 10: --cost, --census-window, --lr-check, --median
 };
 
 std::string defaultScene(const std::string& file) {
@@ -219,6 +222,8 @@ int run(const Options& o) {
     config.mode = stereo::Mode::kOpenCvBm;
     config.bm = o.matching.resolve(config.sad);
   }
+  o.stages.checkGiven(o.matching.openCv());
+  o.stages.applyTo(config.sad);
   config.validate();
   if (model != tb::Model::kSystemC) tb::hdl::checkSupported(config, tb::hdl::defaultToolchain());
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
@@ -333,6 +338,7 @@ int run(const Options& o) {
         row.opencv_bm = stereo::score(opencv_run->map, gt).all;
       }
       if (!delivered) {
+        acc.lr_rejected = tb::lrRejectedFraction(out, config.sad);
         delivered = std::move(out);
         if (row.model) {
           acc.model = *row.model;
@@ -457,6 +463,7 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--synthesis", o.synthesis,
                  "synth.json of stereo_synth for this configuration: its netlist figures join the report");
   stereo::addModeOptions(app, o.matching);
+  stereo::addMatchingOptions(app, o.stages);
   return stereo::runTool("stereo_tb", app, argc, argv, [&] {
     o.window_given = window->count() > 0;
     o.frames_given = frames->count() > 0;

@@ -319,8 +319,13 @@ long long watchdogLimit(const SimOptions& options, int max_width) {
   const double slowdown = 1.0 / std::max(kWatchdogMinPassRate, 1.0 - options.input_gap_probability) /
                           std::max(kWatchdogMinPassRate, 1.0 - options.output_stall_probability);
   const stereo::PipelineConfig& c = options.config;
-  const double first_output_wait = static_cast<double>(c.sweeps()) * (c.sad.radius() + 2) * max_width +
-                                   static_cast<double>(rtl::Timing::pipelineLatency(c));
+  // Issue 10's stages lag further: census c / 2 rows and columns, the check D - 1 and the median W + 1 pixels.
+  const double matching_lag = static_cast<double>(c.sad.censusRadius()) * (max_width + 1) +
+                              (c.sad.lrCheck() ? c.sad.disparities - 1 : 0) +
+                              (c.sad.medianFilter() ? max_width + 1 : 0);
+  const double first_output_wait =
+      static_cast<double>(c.sweeps()) * ((c.sad.radius() + 2) * static_cast<double>(max_width) + matching_lag) +
+      static_cast<double>(rtl::Timing::pipelineLatency(c));
   return static_cast<long long>(slowdown * kWatchdogMargin * first_output_wait) + kWatchdogSlackCycles;
 }
 

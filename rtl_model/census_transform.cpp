@@ -1,0 +1,97 @@
+#include "census_transform.hpp"
+
+#include <algorithm>
+
+#include "stereo/errors.hpp"
+
+namespace rtl {
+
+CensusTransform::CensusTransform(sc_core::sc_module_name name, const stereo::PipelineConfig& config,
+                                 int census_window, Image image)
+    : ClockedBlock(name, clk),
+      c_(census_window),
+      image_(image),
+      slot_control_bits_(cost::slotControlBits(config)),
+      column_bits_(config.columnBits()),
+      ram_(config.max_width, std::max(1, census_window - 1)),
+      window_(static_cast<std::size_t>(census_window) * census_window, 0) {
+  if (census_window < 3 || census_window > 9 || census_window % 2 == 0)
+    throw stereo::ConfigError("CensusTransform: the census window must be odd, 3..9");
+}
+
+MemoryFootprint CensusTransform::footprint() const { return packIntoM4k(ram_.depth(), (c_ - 1) * 8); }
+
+Resources CensusTransform::estimate() const {
+  const int bits = vectorBits();
+  Resources r = cost::memory(ram_.depth(), (c_ - 1) * 8);
+  // Stage 1: slot control bits, the write-back address and the pixel (the RAM's address register is the M4K's).
+  r += cost::registerBits(slot_control_bits_ + column_bits_ + 8);
+  // Stage 2: the c x c window (the new column from the RAM word and the pixel) and the slot.
+  r += cost::registerBits(8LL * c_ * c_ + slot_control_bits_);
+  // Stage 3: c^2 - 1 comparators against the centre, each answer registered in its last LE: the vector register.
+  r += cost::comparator(8, true) * bits;
+  r += cost::registerBits(slot_control_bits_);
+  return r;
+}
+
+void CensusTransform::trace(sc_core::sc_trace_file* tf) const {
+  const std::string p = name();
+  sc_core::sc_trace(tf, trace_read_address_, p + ".ram_read_address");
+  sc_core::sc_trace(tf, out_.vector.lo, p + ".census_lo");
+  sc_core::sc_trace(tf, out_.vector.hi, p + ".census_hi");
+}
+
+CensusVector CensusTransform::transform() const {
+  const int k = c_ / 2;
+  const std::uint8_t centre = window_[static_cast<std::size_t>(k * c_ + k)];
+  CensusVector v;
+  int n = 0;
+  for (int j = 0; j < c_; ++j)
+    for (int i = 0; i < c_; ++i) {
+      if (i == k && j == k) continue;
+      if (window_[static_cast<std::size_t>(i * c_ + j)] < centre) {
+        if (n < 64)
+          v.lo |= std::uint64_t{1} << n;
+        else
+          v.hi |= std::uint64_t{1} << (n - 64);
+      }
+      ++n;
+    }
+  return v;
+}
+
+void CensusTransform::tick() {
+  if (reset.read()) {
+    stage1_slot_ = stage2_slot_ = Slot{};
+    std::fill(window_.begin(), window_.end(), 0);
+    out_ = CensusBeat{};
+    census.write(out_);
+    return;
+  }
+  const int held = c_ - 1;
+  // Stage 3: the comparators on the window loaded at the previous edge.
+  if (stage2_slot_.new_column) out_.vector = transform();
+  out_.slot = stage2_slot_;
+  // Stage 2: the RAM word read at the previous edge and the registered pixel form the column; it enters the
+  // window and goes back to the RAM shifted by one row.
+  if (stage1_slot_.new_column) {
+    const std::uint8_t* q = ram_.q();
+    std::copy(window_.begin() + c_, window_.end(), window_.begin());
+    std::uint8_t* column = &window_[static_cast<std::size_t>((c_ - 1) * c_)];
+    std::copy(q, q + held, column);
+    column[held] = stage1_px_;
+    ram_.write(stage1_slot_.column, column + 1);
+  }
+  stage2_slot_ = stage1_slot_;
+  // Stage 1: register the slot and its pixel, issue the read of its column.
+  const Slot slot = slot_in.read();
+  if (slot.new_column) {
+    ram_.read(slot.column);
+    trace_read_address_ = slot.column;
+  }
+  stage1_slot_ = slot;
+  stage1_px_ = image_ == Image::kLeft ? slot.left_px : slot.right_px;
+  census.write(out_);
+}
+
+}  // namespace rtl

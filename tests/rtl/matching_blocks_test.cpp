@@ -1,0 +1,422 @@
+// The blocks of the census cost, the left-right check and the median (issue 10), each alone through its ports:
+// latency against the header's figure, and every output against a brute-force reference written here from the
+// definitions (stereo/sad_config.hpp), not from the blocks' code. One simulation per test process.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "../support/pipeline_config.hpp"
+#include "block_harness.hpp"
+#include "census_transform.hpp"
+#include "lr_check.hpp"
+#include "median_filter.hpp"
+#include "sad_array.hpp"
+#include "wta_tree.hpp"
+
+namespace {
+
+using harness::period;
+
+rtl::Slot pixelSlot(int column, int group, int groups) {
+  rtl::Slot s;
+  s.work = true;
+  s.new_column = group == 0;
+  s.column = static_cast<std::uint16_t>(column);
+  s.group = static_cast<std::uint16_t>(group);
+  (void)groups;
+  return s;
+}
+
+// Where a slot with this column, group and work flag comes out (recorded index - (script index + 1)); -1: never.
+template <typename Out>
+std::set<long long> delays(const std::vector<rtl::Slot>& in, const std::vector<Out>& out) {
+  std::set<long long> found_delays;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (!in[i].work) continue;
+    long long found = -1;
+    for (std::size_t j = i + 1; j < out.size() && found < 0; ++j)
+      if (out[j].slot.work && out[j].slot.column == in[i].column && out[j].slot.group == in[i].group &&
+          out[j].slot.new_column == in[i].new_column)
+        found = static_cast<long long>(j) - static_cast<long long>(i + 1);
+    found_delays.insert(found);
+  }
+  return found_delays;
+}
+
+// The census vector of (x, y) from the definition: bit k = the k-th neighbour (raster order, centre skipped) is
+// strictly darker than the centre.
+rtl::CensusVector censusOf(const std::vector<std::vector<int>>& img, int x, int y, int c) {
+  const int k = c / 2;
+  rtl::CensusVector v;
+  int bit = 0;
+  for (int dy = -k; dy <= k; ++dy)
+    for (int dx = -k; dx <= k; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      if (img[static_cast<std::size_t>(y + dy)][static_cast<std::size_t>(x + dx)] <
+          img[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)]) {
+        if (bit < 64)
+          v.lo |= std::uint64_t{1} << bit;
+        else
+          v.hi |= std::uint64_t{1} << (bit - 64);
+      }
+      ++bit;
+    }
+  return v;
+}
+
+TEST(MatchingBlocks, CensusTransformLatencyAndVectors) {
+  for (const int c : {7}) {
+    const int width = 15, height = 11;
+    const stereo::PipelineConfig config = testcfg::pipeline(3, 4, 4, 32);
+    std::mt19937 rng(7);
+    std::vector<std::vector<int>> img(height, std::vector<int>(width));
+    for (auto& row : img)
+      for (int& v : row) v = static_cast<int>(rng() % 6);  // few grey levels: many equal neighbours (not darker)
+    std::vector<rtl::Slot> slots;
+    std::vector<std::pair<int, int>> where;  // pixel of each slot (-1: idle)
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        rtl::Slot s = pixelSlot(x, 0, 1);
+        s.left_px = static_cast<std::uint8_t>(img[y][x]);
+        s.right_px = 0;
+        slots.push_back(s);
+        where.emplace_back(x, y);
+        if ((x + y) % 7 == 3) {
+          slots.emplace_back();  // an idle slot: the vector holds
+          where.emplace_back(-1, -1);
+        }
+      }
+    sc_core::sc_clock clk("clk", period());
+    sc_core::sc_signal<bool> reset("reset");
+    sc_core::sc_signal<rtl::Slot> in("in");
+    sc_core::sc_signal<rtl::CensusBeat> out("out");
+    harness::Driver<rtl::Slot> drv("drv", slots);
+    rtl::CensusTransform ct("ct", config, c, rtl::Image::kLeft);
+    harness::Recorder<rtl::CensusBeat> rec("rec");
+    drv.clk(clk), drv.out(in);
+    ct.clk(clk), ct.reset(reset), ct.slot_in(in), ct.census(out);
+    rec.clk(clk), rec.in(out);
+    sc_core::sc_start(period() * static_cast<double>(slots.size() + 10));
+
+    EXPECT_EQ(rtl::CensusTransform::kLatency, 3);
+    EXPECT_EQ(delays(slots, rec.recorded), std::set<long long>{rtl::CensusTransform::kLatency});
+    const int k = c / 2;
+    int checked = 0;
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      const auto [x, y] = where[i];
+      if (x < c - 1 || y < c - 1) continue;  // the window is not all inside the image
+      const rtl::CensusBeat& b = rec.recorded[i + 1 + rtl::CensusTransform::kLatency];
+      ASSERT_EQ(b.slot, slots[i]);
+      EXPECT_EQ(b.vector, censusOf(img, x - k, y - k, c)) << "centre (" << x - k << ", " << y - k << ")";
+      ++checked;
+    }
+    EXPECT_EQ(checked, (width - c + 1) * (height - c + 1));
+    // Cost statement: M4K of max_width x (c - 1) x 8 bits, c^2 - 1 comparators.
+    EXPECT_EQ(ct.footprint().bits, 32LL * (c - 1) * 8);
+    EXPECT_EQ(ct.vectorBits(), c * c - 1);
+  }
+}
+
+TEST(MatchingBlocks, HammingLanesOfTheSadArray) {
+  // w = 3, D = 6, P = 2 (three groups), census c = 5 (24-bit vectors): random vectors; each window cost must equal
+  // the sum over the last w columns and the w rows of popcount(L ^ R(x - d)), three cycles after its slot.
+  const int w = 3, d_count = 6, p = 2, groups = 3, pixels = 30;
+  const stereo::PipelineConfig config = testcfg::pipeline(w, d_count, p, 64);
+  const rtl::MatchingCost cost = rtl::MatchingCost::censusOf(5);
+  std::mt19937_64 rng(11);
+  std::vector<std::array<rtl::CensusVector, 3>> lcol(pixels), rcol(pixels);
+  for (int x = 0; x < pixels; ++x)
+    for (int r = 0; r < w; ++r) {
+      lcol[x][r].lo = rng() & 0xFFFFFF;
+      rcol[x][r].lo = rng() & 0xFFFFFF;
+    }
+  std::vector<rtl::Slot> slots;
+  std::vector<rtl::CensusColumnBeat> left, right;
+  for (int x = 0; x < pixels; ++x) {
+    for (int g = 0; g < groups; ++g) {
+      const rtl::Slot s = pixelSlot(x, g, groups);
+      slots.push_back(s);
+      rtl::CensusColumnBeat lb, rb;
+      lb.slot = rb.slot = s;
+      for (int r = 0; r < w; ++r) {
+        lb.v[static_cast<std::size_t>(r)] = lcol[x][r];
+        rb.v[static_cast<std::size_t>(r)] = rcol[x][r];
+      }
+      left.push_back(lb);
+      right.push_back(rb);
+    }
+    if (x % 4 == 1) {
+      slots.emplace_back();
+      left.emplace_back();
+      right.emplace_back();
+    }
+  }
+  sc_core::sc_clock clk("clk", period());
+  sc_core::sc_signal<bool> reset("reset");
+  sc_core::sc_signal<rtl::ColumnBeat> unused_l("unused_l"), unused_r("unused_r");
+  sc_core::sc_signal<rtl::CensusColumnBeat> l("l"), r("r");
+  sc_core::sc_signal<rtl::CostBeat> costs("costs");
+  harness::Driver<rtl::CensusColumnBeat> dl("dl", left), dr("dr", right);
+  rtl::SadArray sad("sad", config, cost);
+  harness::Recorder<rtl::CostBeat> rec("rec");
+  dl.clk(clk), dl.out(l), dr.clk(clk), dr.out(r);
+  sad.clk(clk), sad.reset(reset), sad.left_column(unused_l), sad.right_column(unused_r), sad.costs(costs);
+  sad.left_census(l), sad.right_census(r);
+  rec.clk(clk), rec.in(costs);
+  sc_core::sc_start(period() * static_cast<double>(slots.size() + 10));
+
+  EXPECT_EQ(delays(slots, rec.recorded), std::set<long long>{rtl::SadArray::kLatency});
+  int checked = 0;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (!slots[i].work) continue;
+    const int x = slots[i].column;
+    if (x < w - 1 + d_count - 1) continue;  // the window and the shift register hold real columns
+    const rtl::CostBeat& out = rec.recorded[i + 1 + rtl::SadArray::kLatency];
+    ASSERT_EQ(out.slot, slots[i]);
+    for (int u = 0; u < p; ++u) {
+      const int d = slots[i].group * p + u;
+      std::uint32_t expected = 0;
+      for (int j = 0; j < w; ++j)
+        for (int row = 0; row < w; ++row)
+          expected += static_cast<std::uint32_t>(
+              __builtin_popcountll(lcol[x - j][row].lo ^ rcol[x - j - d][row].lo));
+      EXPECT_EQ(out.cost[static_cast<std::size_t>(u)], expected) << "x " << x << " d " << d;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+  // The Hamming lanes replace the absolute differences in the unit's estimate; the SAD unit's stays as it was.
+  const rtl::Resources hamming = sad.units[0].estimate();
+  EXPECT_GT(hamming.logic_elements, 0);
+  EXPECT_EQ(sad.window.registerBits(), 24LL * w * (d_count + 1));
+}
+
+// A cost volume for the LR check: pixels in stream order, each with D costs and a validity.
+struct Volume {
+  int width, rows, disparities;
+  std::vector<std::vector<std::uint32_t>> cost;  // [position][d]
+  std::vector<bool> valid;
+};
+
+// The definition: dL = winner of the left pixel; dR(xr) = winner over d of cost(xr + d, d) over valid left
+// columns of the same row; valid left pixels stay valid when dR(x - dL) exists and |dR - dL| <= N.
+std::vector<std::pair<int, bool>> lrReference(const Volume& v, int n, long long* rejected) {
+  const int total = v.width * v.rows;
+  std::vector<int> dl(total, 0);
+  for (int s = 0; s < total; ++s) {
+    std::uint32_t best = 0xFFFFFFFFu;
+    for (int d = 0; d < v.disparities; ++d)
+      if (v.cost[s][d] <= best) best = v.cost[s][d], dl[s] = d;
+  }
+  std::vector<std::pair<int, bool>> out(total);
+  *rejected = 0;
+  for (int s = 0; s < total; ++s) {
+    const int y = s / v.width, x = s % v.width;
+    bool ok = v.valid[s];
+    if (ok) {
+      const int xr = x - dl[s];
+      int dr = -1;
+      std::uint32_t best = 0xFFFFFFFFu;
+      for (int d = 0; d < v.disparities; ++d) {
+        const int xl = xr + d;
+        if (xl < 0 || xl >= v.width || !v.valid[y * v.width + xl]) continue;
+        if (v.cost[y * v.width + xl][d] <= best) best = v.cost[y * v.width + xl][d], dr = d;
+      }
+      ok = dr >= 0 && std::abs(dr - dl[s]) <= n;
+      if (!ok) ++*rejected;
+    }
+    out[s] = {dl[s], ok};
+  }
+  return out;
+}
+
+TEST(MatchingBlocks, LrCheckAgainstTheDefinitionWithPLessThanD) {
+  // D = 6, P = 2 (three groups), N = 1; three rows of 17 pixels, valid columns [D - 1 + 1, W - 1) = [6, 16);
+  // costs 0..3 at random (many ties). The block sits behind a WtaTree, as in StereoTop.
+  const int d_count = 6, p = 2, groups = 3, width = 17, rows = 3, n = 1;
+  const stereo::PipelineConfig config = testcfg::pipeline(3, d_count, p, 64);
+  Volume v{width, rows, d_count, {}, {}};
+  std::mt19937 rng(5);
+  for (int s = 0; s < width * rows; ++s) {
+    std::vector<std::uint32_t> c(d_count);
+    for (auto& e : c) e = rng() % 4;
+    v.cost.push_back(c);
+    const int x = s % width;
+    v.valid.push_back(x >= d_count && x < width - 1);
+  }
+  long long rejected = 0;
+  const std::vector<std::pair<int, bool>> expected = lrReference(v, n, &rejected);
+
+  std::vector<rtl::Slot> slots;
+  std::vector<rtl::CostBeat> beats;
+  for (int s = 0; s < width * rows; ++s) {
+    for (int g = 0; g < groups; ++g) {
+      rtl::Slot slot = pixelSlot(s % width, g, groups);
+      slot.pixel_valid = v.valid[s];
+      slot.emit = g == groups - 1;
+      slot.emit_from_work = slot.emit;
+      rtl::CostBeat b;
+      b.slot = slot;
+      for (int u = 0; u < p; ++u) b.cost.push_back(v.cost[s][g * p + u]);
+      slots.push_back(slot);
+      beats.push_back(b);
+    }
+    if (s % 5 == 2) {
+      slots.emplace_back();
+      beats.emplace_back();
+      beats.back().cost.assign(p, 0);
+    }
+  }
+  for (int f = 0; f < d_count - 1; ++f) {  // the flush: D - 1 positions without work bring the last pixels out
+    rtl::Slot slot;
+    slot.emit = slot.emit_from_work = true;
+    slot.column = static_cast<std::uint16_t>(f);
+    rtl::CostBeat b;
+    b.slot = slot;
+    b.cost.assign(p, 0);
+    slots.push_back(slot);
+    beats.push_back(b);
+  }
+  sc_core::sc_clock clk("clk", period());
+  sc_core::sc_signal<bool> reset("reset");
+  sc_core::sc_signal<rtl::CostBeat> costs("costs");
+  sc_core::sc_signal<rtl::WinnerBeat> winner("winner"), checked("checked");
+  rtl::CostBeat idle;
+  idle.cost.assign(p, 0);
+  costs.write(idle);
+  harness::Driver<rtl::CostBeat> drv("drv", beats);
+  rtl::WtaTree wta("wta", config);
+  rtl::LrCheck lr("lr", config, n);
+  harness::Recorder<rtl::WinnerBeat> rec("rec");
+  drv.clk(clk), drv.out(costs);
+  wta.clk(clk), wta.reset(reset), wta.costs(costs), wta.winner(winner);
+  lr.clk(clk), lr.reset(reset), lr.costs(costs), lr.winner(winner), lr.checked(checked);
+  rec.clk(clk), rec.in(checked);
+  sc_core::sc_start(period() * static_cast<double>(slots.size() + 20));
+
+  const long long lat = rtl::WtaTree::latency(config) + rtl::LrCheck::kLatency;
+  EXPECT_EQ(rtl::LrCheck::kLatency, 1);
+  EXPECT_EQ(delays(slots, rec.recorded), std::set<long long>{lat});
+  // Pixel events in order: position e outputs pixel e - (D - 1).
+  int event = 0, compared = 0;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (!rtl::endsPixel(slots[i], groups)) continue;
+    const int pixel = event++ - (d_count - 1);
+    if (pixel < 0) continue;
+    const rtl::WinnerBeat& out = rec.recorded[i + 1 + static_cast<std::size_t>(lat)];
+    EXPECT_EQ(out.slot.pixel_valid, expected[pixel].second) << "pixel " << pixel;
+    if (expected[pixel].second) {
+      EXPECT_EQ(out.disparity, expected[pixel].first) << "pixel " << pixel;
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, width * rows);
+  EXPECT_EQ(lr.rejected(), rejected);
+  EXPECT_GT(rejected, 0);  // the random costs reject some pixels, keep others
+  EXPECT_LT(rejected, 30);
+}
+
+TEST(MatchingBlocks, MedianNetworkIsAMedianOnEveryBinaryInputAndAtRandom) {
+  // 0-1 principle: a comparator network that selects the median of every 0/1 input selects it for all inputs.
+  for (int bits = 0; bits < 512; ++bits) {
+    std::array<std::uint16_t, 9> v{};
+    int ones = 0;
+    for (int i = 0; i < 9; ++i) ones += (v[static_cast<std::size_t>(i)] = (bits >> i) & 1);
+    EXPECT_EQ(rtl::MedianFilter::median9(v), ones >= 5 ? 1 : 0) << bits;
+  }
+  std::mt19937 rng(3);
+  for (int t = 0; t < 200; ++t) {
+    std::array<std::uint16_t, 9> v{};
+    for (auto& e : v) e = static_cast<std::uint16_t>(rng() % 8);
+    std::array<std::uint16_t, 9> s = v;
+    std::sort(s.begin(), s.end());
+    EXPECT_EQ(rtl::MedianFilter::median9(v), s[4]);
+  }
+}
+
+TEST(MatchingBlocks, MedianFilterLatencyAndNeighbourhoods) {
+  // A 16 x 9 map in stream order (the pipeline's invariant: columns 0 and W - 1, rows 0 and H - 1 invalid), random
+  // disparities 0..7 and holes; then W + 1 flush positions. Position e outputs pixel e - (W + 1).
+  const int width = 16, height = 9, groups = 2;
+  const stereo::PipelineConfig config = testcfg::pipeline(3, 8, 4, 32);
+  std::mt19937 rng(9);
+  std::vector<int> disp(width * height);
+  std::vector<bool> valid(width * height);
+  for (int i = 0; i < width * height; ++i) {
+    const int x = i % width, y = i / width;
+    disp[i] = static_cast<int>(rng() % 8);
+    valid[i] = x > 0 && x < width - 1 && y > 0 && y < height - 1 && rng() % 10 != 0;
+  }
+  std::vector<rtl::Slot> slots;
+  std::vector<rtl::WinnerBeat> beats;
+  for (int i = 0; i < width * height + width + 1; ++i) {
+    const bool flush = i >= width * height;
+    for (int g = 0; g < (flush ? 1 : groups); ++g) {
+      rtl::WinnerBeat b;
+      if (flush) {
+        b.slot.emit = b.slot.emit_from_work = true;
+        b.slot.column = static_cast<std::uint16_t>((i - width * height) % width);
+      } else {
+        b.slot = pixelSlot(i % width, g, groups);
+        b.slot.pixel_valid = valid[i];
+        b.disparity = static_cast<std::uint16_t>(g == groups - 1 ? disp[i] : 99);  // only the last group counts
+      }
+      slots.push_back(b.slot);
+      beats.push_back(b);
+    }
+    if (i % 9 == 4) {
+      slots.emplace_back();
+      beats.emplace_back();
+    }
+  }
+  sc_core::sc_clock clk("clk", period());
+  sc_core::sc_signal<bool> reset("reset");
+  sc_core::sc_signal<rtl::WinnerBeat> in("in"), out("out");
+  harness::Driver<rtl::WinnerBeat> drv("drv", beats);
+  rtl::MedianFilter med("med", config);
+  harness::Recorder<rtl::WinnerBeat> rec("rec");
+  drv.clk(clk), drv.out(in);
+  med.clk(clk), med.reset(reset), med.in(in), med.out(out);
+  rec.clk(clk), rec.in(out);
+  sc_core::sc_start(period() * static_cast<double>(slots.size() + 10));
+
+  EXPECT_EQ(rtl::MedianFilter::kLatency, 3);
+  EXPECT_EQ(delays(slots, rec.recorded), std::set<long long>{rtl::MedianFilter::kLatency});
+  int event = 0, compared = 0, filtered = 0;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (!rtl::endsPixel(slots[i], groups)) continue;
+    const int q = event++ - (width + 1);
+    if (q < 0) continue;
+    const int x = q % width, y = q / width;
+    bool all = valid[q];
+    std::vector<int> nine;
+    for (int dy = -1; dy <= 1 && all; ++dy)
+      for (int dx = -1; dx <= 1 && all; ++dx) {
+        const int j = (y + dy) * width + x + dx;
+        all = all && valid[j];
+        nine.push_back(disp[j]);
+      }
+    int expected = disp[q];
+    if (all) {
+      std::sort(nine.begin(), nine.end());
+      expected = nine[4];
+      filtered += expected != disp[q];
+    }
+    const rtl::WinnerBeat& b = rec.recorded[i + 1 + rtl::MedianFilter::kLatency];
+    EXPECT_EQ(b.slot.pixel_valid, valid[q]) << q;
+    if (valid[q]) {
+      EXPECT_EQ(b.disparity, expected) << "pixel (" << x << ", " << y << ")";
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, width * height);
+  EXPECT_GT(filtered, 3);  // the median changed some pixels
+  EXPECT_EQ(med.footprint().bits, 32LL * 2 * (config.disparityBits() + 1));
+}
+
+}  // namespace
