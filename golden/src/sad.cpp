@@ -1,4 +1,4 @@
-// Golden SAD block matcher: each stage of the definition in stereo/config.hpp as its own function, written to
+// Golden block matcher: each stage of the definition in stereo/sad_config.hpp as its own function, written to
 // be read against that definition rather than to be fast. Knows OpenCV containers only; no SystemC, nothing
 // from rtl_model/.
 #include "golden/sad.hpp"
@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <climits>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
+#include "golden/census.hpp"
+#include "golden/consistency.hpp"
 #include "stereo/errors.hpp"
 
 namespace golden {
@@ -79,10 +82,10 @@ cv::Mat1i windowSum(const cv::Mat1w& cost, int window) {
 }
 
 cv::Mat1b validRegion(cv::Size size, const stereo::SadConfig& config) {
-  const int r = config.radius();
+  const int m = config.margin();
   cv::Mat1b valid(size, 0);
-  const int first_row = r, end_row = size.height - r;
-  const int first_col = config.firstValidColumn(), end_col = size.width - r;
+  const int first_row = m, end_row = size.height - m;
+  const int first_col = config.firstValidColumn(), end_col = size.width - m;
   if (first_row < end_row && first_col < end_col)
     valid(cv::Range(first_row, end_row), cv::Range(first_col, end_col)).setTo(255);
   return valid;
@@ -106,7 +109,7 @@ void winnerTakeAll(const cv::Mat1i& cost, int d, Winner& winner) {
   }
 }
 
-stereo::DisparityMap computeSad(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::SadConfig& config) {
+MatchResult match(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::SadConfig& config) {
   if (left.empty() || right.empty()) throw stereo::InputError("computeSad: an input image is empty");
   if (left.size() != right.size())
     throw stereo::InputError("computeSad: left image is " + std::to_string(left.cols) + "x" +
@@ -114,22 +117,44 @@ stereo::DisparityMap computeSad(const cv::Mat1b& left, const cv::Mat1b& right, c
                              "x" + std::to_string(right.rows));
   config.validateFrame(left.cols, left.rows);
 
-  // The three frame-sized images of a disparity are allocated once and rewritten for each disparity.
+  MatchResult result;
+  const cv::Mat1b valid = validRegion(left.size(), config);
+  result.region_pixels = cv::countNonZero(valid);
+
+  // The census vectors of both images are computed once; the frame-sized images of a disparity are allocated
+  // once and rewritten for each disparity.
+  CensusImage census_left, census_right;
+  if (config.census()) {
+    census_left = censusTransform(left, config.census_window);
+    census_right = censusTransform(right, config.census_window);
+  }
   Winner winner(left.size());
+  std::optional<RightWinner> right_winner;
+  if (config.lrCheck()) right_winner.emplace(left.size());
   cv::Mat1w difference;
   cv::Mat1i column_sum, window_sum;
   for (int d = 0; d < config.disparities; ++d) {
-    absoluteDifference(left, right, d, difference);
+    if (config.census())
+      hammingDistance(census_left, census_right, d, difference);
+    else
+      absoluteDifference(left, right, d, difference);
     windowSum(difference, config.window, window_sum, column_sum);
     winnerTakeAll(window_sum, d, winner);
+    if (right_winner) rightWinnerTakeAll(window_sum, d, valid, *right_winner);
   }
 
-  stereo::DisparityMap map;
+  stereo::DisparityMap& map = result.map;
   map.frac_bits = 0;
-  map.valid = validRegion(left.size(), config);
+  map.valid = valid.clone();
   map.value = cv::Mat1s(left.size(), 0);
   winner.disparity.copyTo(map.value, map.valid);
-  return map;
+  if (right_winner) result.lr_rejected = leftRightCheck(map, *right_winner, config.lr_check);
+  if (config.medianFilter()) map = median3x3(map);
+  return result;
+}
+
+stereo::DisparityMap computeSad(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::SadConfig& config) {
+  return match(left, right, config).map;
 }
 
 }  // namespace golden

@@ -61,3 +61,10 @@ stereo_add_gtest(test_golden_matching_config
   LIBS stereo_cli GTest::gtest_main
   LABELS unit
   TIMEOUT 60)
+
+# Issue 10's golden stages (census, left-right check, median) against brute-force references written in the test.
+stereo_add_gtest(test_golden_census
+  SOURCES census_lr_median_test.cpp
+  LIBS stereo_golden_lib GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
