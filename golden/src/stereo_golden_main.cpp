@@ -1,6 +1,7 @@
 // stereo_golden: runs a golden model on one rectified pair, writes its disparity map as a Middlebury PFM, and,
 // given ground truth, prints Middlebury metrics (optionally beside cv::StereoBM's). Two models: --mode sad (plain
-// SAD on raw grey, golden/sad.hpp) and --mode opencv-bm (the cv::StereoBM-compatible model, golden/bm.hpp, whose
+// SAD on raw grey, golden/sad.hpp, or with --cost census, --lr-check N and --median 3 the census cost, left-right
+// check and median of issue 10) and --mode opencv-bm (the cv::StereoBM-compatible model, golden/bm.hpp, whose
 // PFM carries the CV_16S code / 16 exactly). Bad input of any kind gives a one-line reason on stderr and exit
 // status 2, and leaves no output file behind.
 #include <cctype>
@@ -76,6 +77,20 @@ void printMetricsRow(const std::string& label, const stereo::Metrics& m) {
 
 long long validPixels(const stereo::DisparityMap& map) { return cv::countNonZero(map.valid); }
 
+// report.json's config.{cost, census_window, lr_check, median} (issue 10; -1 = off), as stereo_tb writes them.
+nlohmann::json matchingConfigJson(const stereo::SadConfig& s) {
+  return {{"cost", s.costName()}, {"census_window", s.census_window}, {"lr_check", s.lr_check}, {"median", s.median}};
+}
+
+// The command line's matching stages in one phrase: "cost census (c 5), lr-check 1, median 3".
+std::string stagesText(const stereo::SadConfig& s) {
+  std::string text = std::string("cost ") + s.costName();
+  if (s.census()) text += " (c " + std::to_string(s.census_window) + ")";
+  if (s.lrCheck()) text += ", lr-check " + std::to_string(s.lr_check);
+  if (s.medianFilter()) text += ", median 3";
+  return text;
+}
+
 int run(const Options& opt) {
   // Load and check every input before any work, so a bad file costs nothing and writes nothing.
   const cv::Mat1b left = stereo::loadGray(opt.left);
@@ -83,14 +98,17 @@ int run(const Options& opt) {
   requireSameSize(right, left, "right image", opt.right);
   const bool bm_mode = opt.matching.openCv();
   opt.matching.checkGiven();
+  opt.stages.checkGiven(bm_mode);
+  stereo::SadConfig sad = opt.sad;  // with --mode sad, the census, check and median settings too
+  if (!bm_mode) opt.stages.applyTo(sad);
   stereo::SadConfig bm_sad = opt.sad;
   if (bm_mode && !opt.window_given) bm_sad.window = stereo::kOpenCvDefaultWindow;
   const stereo::BmConfig bm_config = opt.matching.resolve(bm_sad);
   if (bm_mode)
     bm_config.validateFrame(left.cols, left.rows);
   else
-    opt.sad.validateFrame(left.cols, left.rows);
-  const stereo::SadConfig& matching = bm_mode ? bm_config.sad : opt.sad;
+    sad.validateFrame(left.cols, left.rows);
+  const stereo::SadConfig& matching = bm_mode ? bm_config.sad : sad;
 
   std::optional<stereo::GroundTruth> truth;
   cv::Mat1b mask;
@@ -111,13 +129,14 @@ int run(const Options& opt) {
     }
   }
   // Beside the BM model, cv::StereoBM runs with exactly its parameters; beside plain SAD, with the nearest legal ones.
-  const golden::BmParams bm_params = bm_mode ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(opt.sad);
+  const golden::BmParams bm_params = bm_mode ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(sad);
 
   stereo::OutputStage output(opt.out_dir);  // checks the folder before the long part
 
   const auto start = std::chrono::steady_clock::now();
-  const stereo::DisparityMap golden_map =
-      bm_mode ? golden::computeBm(left, right, bm_config) : golden::computeSad(left, right, opt.sad);
+  golden::MatchResult sad_result;
+  if (!bm_mode) sad_result = golden::match(left, right, sad);
+  const stereo::DisparityMap golden_map = bm_mode ? golden::computeBm(left, right, bm_config) : sad_result.map;
   const double golden_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::optional<golden::BmResult> bm;
@@ -153,6 +172,10 @@ int run(const Options& opt) {
     j["window"] = matching.window;
     j["disparities"] = matching.disparities;
     if (bm_mode) j["bm"] = bm_config.describe();
+    j["config"] = matchingConfigJson(matching);
+    j["accuracy"] = {{"lr_rejected", sad_result.lrRejectedFraction()},
+                     {"lr_rejected_pixels", sad_result.lr_rejected},
+                     {"region_pixels", cv::countNonZero(golden::validRegion(left.size(), matching))}};
     if (truth) {
       j["gt"] = opt.gt;
       if (!opt.mask.empty()) j["mask"] = {{"path", opt.mask}, {"kind", opt.mask_kind}};
@@ -179,6 +202,10 @@ int run(const Options& opt) {
   std::printf("%s: %dx%d, mode %s, window %d, disparities %d\n", kTool, left.cols, left.rows, opt.matching.mode.c_str(),
               matching.window, matching.disparities);
   if (bm_mode) std::printf("model:    %s\n", bm_config.describe().c_str());
+  if (!bm_mode) std::printf("model:    %s\n", stagesText(sad).c_str());
+  if (sad.lrCheck())
+    std::printf("lr-check: %lld of %lld valid-region pixels rejected (%.2f%%)\n", sad_result.lr_rejected,
+                sad_result.region_pixels, 100.0 * sad_result.lrRejectedFraction());
   std::printf("golden:   %lld valid pixels (%.1f%%), compute %.3f s\n", validPixels(golden_map),
               100.0 * validPixels(golden_map) / pixels, golden_seconds);
   if (bm)

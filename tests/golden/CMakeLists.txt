@@ -68,3 +68,11 @@ stereo_add_gtest(test_golden_census
   LIBS stereo_golden_lib GTest::gtest_main
   LABELS unit
   TIMEOUT 60)
+
+# stereo_golden with --cost, --census-window, --lr-check and --median: equal to the library, the JSON keys, bad values.
+stereo_add_gtest(test_golden_matching_cli
+  SOURCES matching_cli_test.cpp
+  LIBS stereo_golden_lib stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+add_dependencies(test_golden_matching_cli stereo_golden)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "stereo/config.hpp"
+#include "stereo/matching_options.hpp"
 #include "stereo/mode_options.hpp"
 
 namespace CLI {
@@ -20,6 +21,7 @@ struct ToolOptions {
   std::string gt;
   std::optional<double> gt_scale;
   stereo::ModeOptions matching;  // --mode and cv::StereoBM's parameters
+  stereo::MatchingOptions stages;  // issue 10: --cost, --census-window, --lr-check, --median (--mode sad)
   stereo::SadConfig sad;
   bool window_given = false;     // --window was on the command line (set when parsing completes)
   std::string out_dir = ".";
