@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Accuracy on the Middlebury scenes: builds the project (tools/setup.sh), runs stereo_golden on every scene of
-# scenes.tsv in three configurations, and prints a Markdown table of bad1, bad2 and coverage over the scene's
-# occlusion mask and over all ground-truth pixels, with the count of pixels where the golden model and
-# cv::StereoBM differ (opencv-bm rows). docs/accuracy.md explains the figures.
-#   sad w9      --mode sad --window 9            (the reference design's plain SAD on raw grey)
+# scenes.tsv in ten configurations, and prints a Markdown table of bad1, bad2 and coverage over the scene's
+# occlusion mask and over all ground-truth pixels, the share the left-right check rejected, and the count of
+# pixels where the golden model and cv::StereoBM differ (opencv-bm rows); then the means over the scenes and the
+# issue-10 accuracy targets. docs/accuracy.md explains the figures.
+#   sad w9                 --mode sad --window 9             (the reference design's plain SAD on raw grey)
+#   census c5 w9           --cost census --census-window 5 --window 9   (census 5 x 5, Hamming cost)
+#   ... lr1 / med3 / lr1 med3   each of the two with --lr-check 1, --median 3, or both
 #   bm w21      --mode opencv-bm                 (cv::StereoBM's defaults: XSOBEL, blockSize 21, texture 10,
 #                                                 uniqueness 15)
 #   bm w9       --mode opencv-bm --window 9      (the same, with the SAD mode's window)
@@ -11,16 +14,23 @@
 # the 2014 scenes; none for the 2005/2006 scenes, whose mask columns stay empty).
 #
 # Usage: tools/accuracy.sh [-c 'LABEL|STEREO_GOLDEN OPTIONS' ...] [SCENE ...]   (default: every scene)
-#   -c replaces the three configurations by the ones given, e.g.
+#   -c replaces the configurations by the ones given, e.g.
 #   -c 'bm w9 t0 u0|--mode opencv-bm --window 9 --texture-threshold 0 --uniqueness-ratio 0'
 # Environment: STEREO_MIDDLEBURY_DIR = the scenes folder (default ../shared/middlebury beside the project);
 #   ACCURACY_OUT = folder for each run's JSON, log and maps (default $STEREO_BUILD/accuracy);
-#   STEREO_BUILD = build folder (default build/).
+#   STEREO_BUILD = build folder (default build/);
+#   STEREO_GOLDEN = an already built stereo_golden to use instead of building (skips tools/setup.sh).
 # Exit status: 0 when every run succeeded and every opencv-bm run equals cv::StereoBM at every pixel, 1 when one
-#   did not (its row says which), 2 on bad usage, a missing scenes folder or an unknown scene.
+#   did not (its row says which), 2 on bad usage, a missing scenes folder or an unknown scene. The targets are
+#   reported, not enforced.
 set -euo pipefail
 
-configs=("sad w9|--mode sad --window 9" "bm w21|--mode opencv-bm" "bm w9|--mode opencv-bm --window 9")
+configs=()
+for cost in "sad w9|--mode sad --window 9" "census c5 w9|--mode sad --cost census --census-window 5 --window 9"; do
+  configs+=("$cost" "${cost%%|*} lr1|${cost#*|} --lr-check 1" "${cost%%|*} med3|${cost#*|} --median 3"
+            "${cost%%|*} lr1 med3|${cost#*|} --lr-check 1 --median 3")
+done
+configs+=("bm w21|--mode opencv-bm" "bm w9|--mode opencv-bm --window 9")
 given=()
 while getopts "c:h" opt; do
   case $opt in
@@ -115,15 +125,21 @@ for w in "${wanted[@]}"; do
 done
 
 # Build only once the arguments are known to be good.
-source "$root/tools/setup.sh" >&2
-golden="$STEREO_BUILD/bin/stereo_golden"
+if [[ -n ${STEREO_GOLDEN:-} ]]; then
+  golden=$STEREO_GOLDEN
+  [[ -x $golden ]] || { echo "accuracy: STEREO_GOLDEN '$golden' is not an executable" >&2; exit 2; }
+  STEREO_BUILD="${STEREO_BUILD:-$root/build}"
+else
+  source "$root/tools/setup.sh" >&2
+  golden="$STEREO_BUILD/bin/stereo_golden"
+fi
 out="${ACCURACY_OUT:-$STEREO_BUILD/accuracy}"
 mkdir -p "$out"
 
 status=0
 rows=()     # Markdown rows of the main table
-sums=()     # per configuration: "scenes all_bad1 all_cov mask_scenes mask_bad1 mask_cov"
-for k in "${!configs[@]}"; do sums[k]="0 0 0 0 0 0"; done
+sums=()     # per configuration: "scenes all_bad1 all_cov mask_scenes mask_bad1 mask_cov all_bad2 mask_bad2 lr_rejected"
+for k in "${!configs[@]}"; do sums[k]="0 0 0 0 0 0 0 0 0"; done
 
 while IFS=$'\t' read -r -a f; do
   scene=${f[c_scene]}
@@ -150,7 +166,7 @@ while IFS=$'\t' read -r -a f; do
         --gt-scale "${f[c_scale]}" --disparities "${f[c_ndisp]}" "${mask_args[@]}" "${mode_args[@]}" \
         --with-opencv --out-dir "$run" --json result.json > "$run/log.txt" 2>&1; then
       echo "accuracy: $scene, $label failed (see $run/log.txt)" >&2
-      rows+=("| $scene | $label | ${f[c_ndisp]} | ${mask_kind:-—} | failed | | | | | | |")
+      rows+=("| $scene | $label | ${f[c_ndisp]} | ${mask_kind:-—} | failed | | | | | | | |")
       status=1
       continue
     fi
@@ -161,6 +177,10 @@ while IFS=$'\t' read -r -a f; do
     mask_bad1=$(field "$run/result.tsv" golden.metrics.mask.bad1)
     mask_bad2=$(field "$run/result.tsv" golden.metrics.mask.bad2)
     mask_cov=$(field "$run/result.tsv" golden.metrics.mask.coverage)
+    lr_rejected=$(field "$run/result.tsv" accuracy.lr_rejected)
+    [[ -n $lr_rejected ]] || lr_rejected=0
+    lr_cell=—  # only runs with --lr-check have a rejected share
+    [[ $(field "$run/result.tsv" config.lr_check) == -1 ]] || lr_cell=$(percent "$lr_rejected")
     mismatches="—"
     if [[ $(field "$run/result.tsv" mode) == opencv-bm ]]; then
       mismatches=$(field "$run/result.tsv" opencv.mismatches)
@@ -174,28 +194,61 @@ while IFS=$'\t' read -r -a f; do
       status=1
     fi
     rows+=("| $scene | $label | ${f[c_ndisp]} | ${mask_kind:-—} | $(percent "$mask_bad1") | $(percent "$mask_bad2") \
-| $(percent "$mask_cov") | $(percent "$all_bad1") | $(percent "$all_bad2") | $(percent "$all_cov") | $mismatches |")
+| $(percent "$mask_cov") | $(percent "$all_bad1") | $(percent "$all_bad2") | $(percent "$all_cov") \
+| $lr_cell | $mismatches |")
     sums[k]=$(awk -v s="${sums[k]}" -v b="$all_bad1" -v c="$all_cov" -v mb="$mask_bad1" -v mc="$mask_cov" \
-      'BEGIN { split(s, a, " "); a[1]++; a[2] += b; a[3] += c
-               if (mb != "") { a[4]++; a[5] += mb; a[6] += mc }
-               printf "%d %.17g %.17g %d %.17g %.17g\n", a[1], a[2], a[3], a[4], a[5], a[6] }')
+      -v b2="$all_bad2" -v mb2="$mask_bad2" -v lr="$lr_rejected" \
+      'BEGIN { split(s, a, " "); a[1]++; a[2] += b; a[3] += c; a[7] += b2; a[9] += lr
+               if (mb != "") { a[4]++; a[5] += mb; a[6] += mc; a[8] += mb2 }
+               printf "%d %.17g %.17g %d %.17g %.17g %.17g %.17g %.17g\n", a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], a[9] }')
   done
 done < <(tail -n +2 "$index")
 
 
-echo "| scene | configuration | D | mask | mask bad1 | mask bad2 | mask coverage | all bad1 | all bad2 | all coverage | OpenCV mismatches |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| scene | configuration | D | mask | mask bad1 | mask bad2 | mask coverage | all bad1 | all bad2 | all coverage | LR rejected | OpenCV mismatches |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 printf '%s\n' "${rows[@]}"
 echo
-echo "| configuration | scenes | mean all bad1 | mean all coverage | scenes with a mask | mean mask bad1 | mean mask coverage |"
-echo "|---|---|---|---|---|---|---|"
+echo "| configuration | scenes | mean all bad1 | mean all bad2 | mean all coverage | mean LR rejected | scenes with a mask | mean mask bad1 | mean mask bad2 | mean mask coverage |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
 for k in "${!configs[@]}"; do
   awk -v label="${configs[k]%%|*}" -v s="${sums[k]}" 'BEGIN {
     split(s, a, " ")
-    if (a[1] == 0) { printf "| %s | 0 | | | | | |\n", label; exit }
-    printf "| %s | %d | %.2f %% | %.2f %% | %d | ", label, a[1], 100 * a[2] / a[1], 100 * a[3] / a[1], a[4]
-    if (a[4] > 0) printf "%.2f %% | %.2f %% |\n", 100 * a[5] / a[4], 100 * a[6] / a[4]
-    else print "| |"
+    if (a[1] == 0) { printf "| %s | 0 | | | | | | | | |\n", label; exit }
+    printf "| %s | %d | %.2f %% | %.2f %% | %.2f %% | %.2f %% | %d | ", label, a[1], 100 * a[2] / a[1], 100 * a[7] / a[1],
+           100 * a[3] / a[1], 100 * a[9] / a[1], a[4]
+    if (a[4] > 0) printf "%.2f %% | %.2f %% | %.2f %% |\n", 100 * a[5] / a[4], 100 * a[8] / a[4], 100 * a[6] / a[4]
+    else print "| | |"
   }'
 done
+
+# The issue-10 targets over the scenes run (all ground-truth pixels), when their configurations were among them.
+mean_of() {  # label, field (2 = bad1, 3 = coverage): the mean over the scenes, or "" when the label was not run
+  local k
+  for k in "${!configs[@]}"; do
+    if [[ ${configs[k]%%|*} == "$1" ]]; then
+      awk -v s="${sums[k]}" -v f="$2" 'BEGIN { split(s, a, " "); if (a[1] > 0) printf "%.17g", a[f] / a[1] }'
+      return
+    fi
+  done
+}
+sad_b=$(mean_of "sad w9" 2); sad_c=$(mean_of "sad w9" 3)
+cen_b=$(mean_of "census c5 w9" 2); cen_c=$(mean_of "census c5 w9" 3)
+lr_b=$(mean_of "census c5 w9 lr1" 2); lr_c=$(mean_of "census c5 w9 lr1" 3)
+bm_b=$(mean_of "bm w9" 2); bm_c=$(mean_of "bm w9" 3)
+if [[ -n $sad_b && -n $cen_b ]] || [[ -n $lr_b && -n $bm_b ]]; then
+  echo
+  echo "| target | measured | holds |"
+  echo "|---|---|---|"
+fi
+if [[ -n $sad_b && -n $cen_b ]]; then
+  awk -v sb="$sad_b" -v sc="$sad_c" -v cb="$cen_b" -v cc="$cen_c" 'BEGIN {
+    printf "| census c5 w9 mean all bad1 <= 0.6 x sad w9 | %.2f %% vs 0.6 x %.2f %% = %.2f %% (ratio %.3f); coverage %.2f %% vs %.2f %% | %s |\n",
+           100 * cb, 100 * sb, 60 * sb, cb / sb, 100 * cc, 100 * sc, cb <= 0.6 * sb ? "yes" : "no" }'
+fi
+if [[ -n $lr_b && -n $bm_b ]]; then
+  awk -v lb="$lr_b" -v lc="$lr_c" -v bb="$bm_b" -v bc="$bm_c" 'BEGIN {
+    printf "| census c5 w9 lr1 mean all bad1 < bm w9, coverage >= | bad1 %.2f %% vs %.2f %%; coverage %.2f %% vs %.2f %% | %s |\n",
+           100 * lb, 100 * bb, 100 * lc, 100 * bc, (lb < bb && lc >= bc) ? "yes" : "no" }'
+fi
 exit "$status"

@@ -76,3 +76,10 @@ stereo_add_gtest(test_golden_matching_cli
   LABELS unit
   TIMEOUT 60)
 add_dependencies(test_golden_matching_cli stereo_golden)
+
+# Census beats SAD (and, with the left-right check, cv::StereoBM) on teddy; skips without ../shared/middlebury.
+stereo_add_gtest(test_golden_census_middlebury
+  SOURCES census_middlebury_test.cpp
+  LIBS stereo_golden_lib GTest::gtest_main
+  LABELS middlebury
+  TIMEOUT 120)
