@@ -10,6 +10,12 @@ stereo_add_gtest(test_tb_sequence
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+# Issue 10's stages (census, left-right check, median) against the golden model, with their timing formulas.
+stereo_add_gtest(test_tb_matching
+  SOURCES matching_sim_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 300)
 stereo_add_gtest(test_tb_cli
   SOURCES stereo_tb_cli_test.cpp
   LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
