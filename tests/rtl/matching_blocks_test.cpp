@@ -420,3 +420,39 @@ TEST(MatchingBlocks, MedianFilterLatencyAndNeighbourhoods) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(MatchingBlocks, EstimatesAgainstHandCounts) {
+  // Census c = 5 at max_width 32, one group (7 slot control bits), 5 column-address bits:
+  //   RAM 32 x 4 x 8 = 1,024 bits (one M4K); stage 1: 7 + 5 + 8 = 20 register LEs; stage 2: 25 x 8 + 7 = 207;
+  //   24 registered 8-bit comparators of 9 LEs each (216, 24 registers); stage 3's slot: 7. 450 LEs, 258 registers.
+  const stereo::PipelineConfig config = testcfg::pipeline(3, 4, 4, 32);
+  rtl::CensusTransform ct("ct", config, 5, rtl::Image::kLeft);
+  const rtl::Resources c = ct.estimate();
+  EXPECT_EQ(c.memory_bits, 1024);
+  EXPECT_EQ(c.m4k_blocks, 1);
+  EXPECT_EQ(c.logic_elements, 450);
+  EXPECT_EQ(c.registers, 258);
+  // A Hamming lane of 24 bits: 24 XOR LUTs and a popcount tree of 12 x 2 + 6 x 3 + 3 x 4 + 5 + 5 = 64 adder LEs.
+  EXPECT_EQ(rtl::cost::hammingDistance(24).logic_elements, 88);
+  // The SAD unit with census lanes (w = 3, c = 5, one group): 3 lanes (264), the 3-input tree of 5-bit counts
+  // (6 + 7 = 13), S + C - C' at costBits = bitsFor(9 x 24) = 8 (16), and the history's 21 register-only bits
+  // (columnCostBits 7 + 8 + 3 x 7 = 36 register bits less the 15 in adder LEs): 314 LEs.
+  stereo::PipelineConfig census = config;
+  census.sad.cost = stereo::CostFunction::kCensus;
+  census.sad.census_window = 5;
+  rtl::SadUnit unit("unit", census, 0);
+  EXPECT_EQ(census.costBits(), 8);
+  EXPECT_EQ(unit.estimate().logic_elements, 314);
+  // The check and the median hold at least the registers their headers list and grow with D.
+  stereo::PipelineConfig small = testcfg::pipeline(3, 8, 4, 32), large = testcfg::pipeline(3, 32, 4, 32);
+  rtl::LrCheck lr_small("lr_small", small, 1), lr_large("lr_large", large, 1);
+  EXPECT_GE(lr_small.estimate().registers, lr_small.registerBits());
+  EXPECT_GT(lr_large.estimate().logic_elements, 3 * lr_small.estimate().logic_elements);
+  rtl::MedianFilter med("med", small);
+  EXPECT_EQ(med.estimate().memory_bits, 32 * 2 * (small.disparityBits() + 1));
+  EXPECT_GT(med.estimate().logic_elements, rtl::MedianFilter::kCompareExchanges * small.disparityBits());
+}
+
+}  // namespace

@@ -16,6 +16,18 @@ stereo_add_gtest(test_tb_matching
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+stereo_add_gtest(test_tb_matching_cli
+  SOURCES matching_tb_cli_test.cpp
+  LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS sim
+  TIMEOUT 300)
+add_dependencies(test_tb_matching_cli stereo_tb)
+stereo_add_gtest(test_tb_matching_middlebury
+  SOURCES matching_middlebury_test.cpp
+  LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS middlebury
+  TIMEOUT 600)
+add_dependencies(test_tb_matching_middlebury stereo_tb)
 stereo_add_gtest(test_tb_cli
   SOURCES stereo_tb_cli_test.cpp
   LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main

@@ -1,0 +1,43 @@
+// stereo_tb --model hdl|lockstep refuses issue 10's stages (census, left-right check, median), whose blocks have no
+// Verilog twin yet: exit status 2, one line, no report.
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../support/tool_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("stereo_tb_matching_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(MatchingTbCli, HdlAndLockstepRefuseTheStagesWithOneLine) {
+  const fs::path binary = tooltest::toolPath("stereo_tb");
+  ASSERT_TRUE(fs::exists(binary));
+  const fs::path dir = scratch("hdl");
+  for (const char* model : {"hdl", "lockstep"})
+    for (const std::vector<std::string>& stage :
+         {std::vector<std::string>{"--cost", "census"}, {"--lr-check", "0"}, {"--median", "3"}}) {
+      std::vector<std::string> args{"--model", model, "--out-dir", (dir / "out").string()};
+      args.insert(args.end(), stage.begin(), stage.end());
+      const tooltest::ToolRun r = tooltest::runTool(binary, args, dir);
+      EXPECT_EQ(r.status, 2) << model << " " << stage[0] << ": " << r.err;
+      EXPECT_EQ(tooltest::countLines(r.err), 1) << r.err;
+      EXPECT_NE(r.err.find("not in the HDL"), std::string::npos) << r.err;
+      EXPECT_FALSE(fs::exists(dir / "out" / "report.json"));
+    }
+  fs::remove_all(dir);
+}
+
+}  // namespace
