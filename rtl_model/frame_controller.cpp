@@ -109,18 +109,24 @@ void FrameController::raise(ProtocolError e) {
 FrameController::Tag FrameController::tagOf(int x, int y) const {
   Tag t;
   const long long k = static_cast<long long>(y) * width_ + x;
-  const long long lag = static_cast<long long>(radius_) * width_ + radius_ + (delayed_ ? extraLag() : 0);
+  if (delayed_) return delayedTagOf(k);
+  const long long lag = static_cast<long long>(radius_) * width_ + radius_;
   t.emit = k >= lag;
   t.sop = k == lag;
-  if (delayed_) {
-    // The output pixel's own position (the hardware's output counters).
-    const long long m = k - lag;
-    const long long ym = m / width_, xm = m % width_;
-    t.invalid = !(ym >= radius_ && ym < height_ - radius_ && xm >= config_.sad.disparities - 1 + radius_ &&
-                  xm < width_ - radius_);
-  } else {
-    t.invalid = !(y >= 2 * radius_ && x >= config_.sad.disparities - 1 + 2 * radius_);
-  }
+  t.invalid = !(y >= 2 * radius_ && x >= config_.sad.disparities - 1 + 2 * radius_);
+  return t;
+}
+
+FrameController::Tag FrameController::delayedTagOf(long long k) const {
+  Tag t;
+  const long long lag = static_cast<long long>(radius_) * width_ + radius_ + extraLag();
+  t.emit = k >= lag;
+  t.sop = k == lag;
+  // The output pixel's own position (the hardware's output counters).
+  const long long m = k - lag;
+  const long long ym = m / width_, xm = m % width_;
+  t.invalid = !(ym >= radius_ && ym < height_ - radius_ && xm >= config_.sad.disparities - 1 + radius_ &&
+                xm < width_ - radius_);
   return t;
 }
 
@@ -156,10 +162,12 @@ bool FrameController::admitPair() {
   pixel_slot_.right_px = r.px;
   pixel_slot_.column = static_cast<std::uint16_t>(x_);
   pixel_tag_ = tagOf(x_, y_);
-  if (delayed_) pixel_slot_.pixel_valid = y_ >= 2 * radius_ && x_ >= config_.sad.disparities - 1 + 2 * radius_;
   pixel_ends_frame_ = last;
-  pixel_flush_ = static_cast<int>(radius_ * width_ + radius_ + (delayed_ ? extraLag() : 0));
-  flush_index_ = static_cast<long long>(width_) * height_ - pixel_flush_;
+  pixel_flush_ = radius_ * width_ + radius_;
+  if (delayed_) {
+    pixel_slot_.pixel_valid = y_ >= 2 * radius_ && x_ >= config_.sad.disparities - 1 + 2 * radius_;
+    pixel_flush_ += static_cast<int>(extraLag());
+  }
   pixel_active_ = true;
   next_group_ = 0;
   if (last) {
@@ -232,6 +240,7 @@ void FrameController::tick() {
       pixel_active_ = false;
       if (pixel_ends_frame_) {
         flush_remaining_ = pixel_flush_;
+        flush_index_ = static_cast<long long>(width_) * height_ - pixel_flush_;
         flush_column_ = 0;  // position W H + j has column j mod W
       }
     }

@@ -124,6 +124,7 @@ class FrameController : public ClockedBlock {
   // Takes the pair at the FIFO heads into the frame: returns false when it was dropped (outside a frame).
   bool admitPair();
   Tag tagOf(int x, int y) const;
+  [[gnu::noinline]] Tag delayedTagOf(long long k) const;  // with delayed output (kept out of the SAD path)
 
   const stereo::PipelineConfig config_;
   const int sweeps_;

@@ -216,6 +216,8 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
   output.credit_return(credit_return_);
   output.overflow(output_overflow_);
 
+  delayed_ = lr || median;
+  census_on_ = census != nullptr;
   // One clocked process for the whole design: the blocks' edges in reverse pipeline order (ClockedBlock).
   for (ClockedBlock* block : clockedBlocks()) block->clockedByParent();
   SC_HAS_PROCESS(StereoTop);
@@ -241,8 +243,10 @@ void StereoTop::tick() {
   // Each block reads its inputs from its ports (last edge's values) whatever the order; reverse pipeline order
   // is the order a reader of the hardware expects.
   output.tick();
-  if (median) median->filter.tick();
-  if (lr) lr->check.tick();
+  if (delayed_) {
+    if (median) median->filter.tick();
+    if (lr) lr->check.tick();
+  }
   if (opencv) {
     opencv->subpixel.tick();
     opencv->checker.tick();
@@ -253,7 +257,7 @@ void StereoTop::tick() {
   sad_array.tick();
   right_lines.tick();
   left_lines.tick();
-  if (census) {
+  if (census_on_) {
     census->right_census.tick();
     census->left_census.tick();
   }

@@ -104,6 +104,8 @@ class StereoTop : public sc_core::sc_module {
   int outputDataBits() const;
 
   stereo::PipelineConfig config_;
+  bool delayed_ = false;    // the check or the median is present
+  bool census_on_ = false;  // the census transforms are present
 
  public:
   // The pixel stream between a prefilter and the FrameController.
