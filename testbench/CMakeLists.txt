@@ -7,6 +7,7 @@ add_library(stereo_tb_lib STATIC
   testbench.cpp
   frame_files.cpp
   report.cpp
+  report_html.cpp
   hdl_model.cpp
   hdl_cosim.cpp)
 target_include_directories(stereo_tb_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,12 +21,17 @@
 #include "golden/opencv_bm.hpp"
 #include "golden/sad.hpp"
 #include "report.hpp"
+#include "report_html.hpp"
 #include "stereo/cli.hpp"
+#include "stereo/disparity_pictures.hpp"
+#include "stereo/html_page.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/ground_truth.hpp"
 #include "stereo/image_io.hpp"
 #include "stereo/metrics.hpp"
+#include "stereo/metrics_json.hpp"
 #include "stereo/mode_options.hpp"
+#include "stereo/progress.hpp"
 #include "testbench.hpp"
 
 namespace {
@@ -53,6 +58,9 @@ struct Options {
   bool frames_given = false;
   std::string model = "systemc";
   std::string synthesis;  // a stereo_synth synth.json of this configuration
+  // Pictures and report.html (docs/report.md): the command line the page shows.
+  std::string command_line;
+  std::string progress = "auto";  // --progress auto|always|never
 };
 
 std::string defaultScene(const std::string& file) {
@@ -190,6 +198,45 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
               report["simulation"]["cycles_per_second"].get<double>());
 }
 
+// Where the run's files went, the summary's last line.
+void printWritten(const std::vector<std::string>& files) {
+  if (files.empty()) {
+    std::printf("  files        : nothing written (--out-dir DIR writes report.html, report.json, the pictures and "
+                "disparity.pfm)\n");
+    return;
+  }
+  std::string list;
+  for (const std::string& f : files) list += (list.empty() ? "" : ", ") + f;
+  std::printf("  files        : %s\n", list.c_str());
+}
+
+// The pictures (disparity.png, gt.png, error.png, stereobm.png) and report.html, staged in the output folder.
+// Returns every file of the folder the run writes, report.json excepted, as paths.
+std::vector<std::string> writePicturesAndPage(stereo::OutputStage& stage, const Options& o, const nlohmann::json& report,
+                                              const rtl::Cyclone2Device& device, const stereo::DisparityMap& map,
+                                              const cv::Mat1b& left, const stereo::DisparityMap* stereobm,
+                                              const stereo::GroundTruth* truth) {
+  stereo::RunPictures p;
+  p.left = &left;
+  p.map = &map;
+  p.map_title = "model (" + report["config"]["model"].get<std::string>() + ")";
+  p.truth = truth;
+  p.stereobm = stereobm;
+  p.disparities = report["config"]["disparities"].get<int>();
+  tb::HtmlInputs html;
+  html.command_line = o.command_line;
+  html.report = &report;
+  html.device = &device;
+  html.pictures = stereo::writeRunPictures(stage, p);
+  html.files = {"report.html", "report.json", "disparity.pfm"};
+  for (const stereo::PictureFile& f : html.pictures) html.files.push_back(f.file);
+  std::ofstream(stage.stage("report.html")) << tb::reportHtml(html);
+  std::vector<std::string> written;
+  for (const std::string& f : html.files)
+    if (f != "report.json") written.push_back((std::filesystem::path(stage.dir()) / f).string());
+  return written;
+}
+
 int run(const Options& o) {
   const bool default_scene = o.left.empty() && o.right.empty();
   if (!default_scene && (o.left.empty() || o.right.empty()))
@@ -271,12 +318,9 @@ int run(const Options& o) {
   // Check the output places before the run, so a bad folder costs nothing and leaves nothing.
   std::optional<stereo::OutputStage> stage;
   if (!o.out_dir.empty() || !o.report.empty()) stage.emplace(o.out_dir.empty() ? "." : o.out_dir);
-  std::string pfm_tmp, png_tmp, json_tmp;
+  std::string pfm_tmp, json_tmp;
   if (stage) {
-    if (!o.out_dir.empty()) {
-      pfm_tmp = stage->stage("disparity.pfm");
-      png_tmp = stage->stage("disparity.png");
-    }
+    if (!o.out_dir.empty()) pfm_tmp = stage->stage("disparity.pfm");
     json_tmp = stage->stage(o.report.empty() ? "report.json" : o.report);
   }
 
@@ -285,7 +329,10 @@ int run(const Options& o) {
   run.options.seed = o.seed;
   run.options.vcd_path = o.vcd;
   run.options.vcd_cycles = o.vcd_cycles;
-  run.options.progress = !o.quiet && ::isatty(2) != 0;
+  // --quiet silences the automatic progress line too; --progress always still shows it.
+  stereo::Progress progress("stereo_tb", o.quiet && o.progress == "auto" ? stereo::ProgressMode::kNever
+                                                                          : stereo::parseProgressMode(o.progress));
+  run.options.progress = progress.enabled() ? &progress : nullptr;
   run.options.input_gap_probability = o.input_gap_prob;
   run.options.output_stall_probability = o.output_stall_prob;
   run.options.reset_at_cycle = o.reset_at_cycle;
@@ -300,6 +347,11 @@ int run(const Options& o) {
       config.openCvMode() ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(config.sad);
   std::vector<FrameRow> rows;
   std::optional<stereo::DisparityMap> delivered;
+  // The pictures' inputs, of the same frame as `delivered`: its left image, cv::StereoBM's map, the golden map's scores.
+  cv::Mat1b delivered_left;
+  std::size_t delivered_index = 0;
+  std::optional<stereo::DisparityMap> delivered_stereobm;
+  std::optional<stereo::Metrics> golden_accuracy;
   tb::Accuracy acc;
   std::optional<tb::Accuracy> accuracy;
   long long opencv_mismatches = 0, opencv_compared = 0;
@@ -333,6 +385,11 @@ int run(const Options& o) {
         row.opencv_bm = stereo::score(opencv_run->map, gt).all;
       }
       if (!delivered) {
+        delivered_left = f.frame->left;
+        delivered_index = f.index;
+        if (!o.out_dir.empty() && !opencv_run) opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params);
+        if (opencv_run) delivered_stereobm = opencv_run->map;
+        if (!gt_files.empty()) golden_accuracy = stereo::score(f.frame->expected, groundTruth(f.index)).all;
         delivered = std::move(out);
         if (row.model) {
           acc.model = *row.model;
@@ -392,20 +449,29 @@ int run(const Options& o) {
                                   {"fits", fit.fits}};
   if (accuracy) report["simulation"]["opencv_bm_seconds"] = acc.opencv_bm_seconds;
   if (!synthesis.is_null()) report["hardware"]["synthesis"] = synthesis;
+  if (golden_accuracy) report["accuracy"]["golden"] = stereo::toJson(*golden_accuracy);
 
+  std::vector<std::string> written;
   if (stage) {
     if (!pfm_tmp.empty()) {
       stereo::writeDisparityPfm(pfm_tmp, out);
-      stereo::writeDisparityPng(png_tmp, out, config.sad.disparities - 1);
+      written = writePicturesAndPage(*stage, o, report, device, out, delivered_left,
+                                     delivered_stereobm ? &*delivered_stereobm : nullptr,
+                                     gt_files.empty() ? nullptr : &groundTruth(delivered_index));
     }
     std::ofstream(json_tmp) << report.dump(2) << '\n';
     stage->commit();
+    written.push_back(o.report.empty() ? (std::filesystem::path(stage->dir()) / "report.json").string()
+                                       : std::filesystem::path(o.report).has_parent_path()
+                                             ? o.report
+                                             : (std::filesystem::path(stage->dir()) / o.report).string());
   }
   if (!o.quiet) {
     printSummary(o, run, sim, accuracy, report);
     if (config.openCvMode())
       std::printf("  opencv       : %lld of %lld pixels differ from cv::StereoBM (%s)\n", opencv_mismatches,
                   opencv_compared, bm_config.describe().c_str());
+    printWritten(written);
   }
   std::string reason = sim.failureReason();
   if (opencv_mismatches > 0)
@@ -436,7 +502,7 @@ int sc_main(int argc, char* argv[]) {
   CLI::Option* frames =
       app.add_option("--frames", o.frames, "frames streamed back to back: copies of one pair, or at most N of a sequence")
           ->capture_default_str();
-  app.add_option("--out-dir", o.out_dir, "writes disparity.pfm, disparity.png, report.json");
+  app.add_option("--out-dir", o.out_dir, "writes report.html, report.json, disparity.pfm and the pictures (disparity.png, gt.png, error.png, stereobm.png)");
   app.add_option("--report", o.report, "report.json path (default: <out-dir>/report.json)");
   app.add_option("--vcd", o.vcd, "VCD trace of ports and key internals");
   app.add_option("--vcd-cycles", o.vcd_cycles, "trace only the first N cycles (0 = all)")->capture_default_str();
@@ -457,6 +523,8 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--synthesis", o.synthesis,
                  "synth.json of stereo_synth for this configuration: its netlist figures join the report");
   stereo::addModeOptions(app, o.matching);
+  stereo::addProgressOption(app, o.progress);
+  o.command_line = stereo::commandLine(argc, argv);
   return stereo::runTool("stereo_tb", app, argc, argv, [&] {
     o.window_given = window->count() > 0;
     o.frames_given = frames->count() > 0;

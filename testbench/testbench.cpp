@@ -455,7 +455,7 @@ void Bench::resetMidRun() {
 
 bool Bench::run(long long watchdog) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto last_progress = t0;
+  if (options_.progress) options_.progress->start("simulation", static_cast<double>(expected_beats_), "output pixels");
   w_.reset.write(true);
   advance(kInitialResetCycles);
   w_.reset.write(false);
@@ -481,18 +481,11 @@ bool Bench::run(long long watchdog) {
       watchdog_cycle_ = cycle_;
       break;
     }
-    if (options_.progress) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_progress > std::chrono::milliseconds(500)) {
-        last_progress = now;
-        std::fprintf(stderr, "\rstereo_tb: %lld cycles, %lld / %lld output pixels", cycle_, received(),
-                     expected_beats_);
-      }
-    }
+    if (options_.progress) options_.progress->update(static_cast<double>(received()));
   }
   if (!watchdog_fired && !(hdl_ && hdl_->diverged())) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
   wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (options_.progress) std::fprintf(stderr, "\r%70s\r", "");
+  if (options_.progress) options_.progress->finish();
   if (vcd_ != nullptr) sc_core::sc_close_vcd_trace_file(vcd_);
   vcd_ = nullptr;
   return !watchdog_fired;

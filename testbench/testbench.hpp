@@ -16,6 +16,7 @@
 #include "scoreboard.hpp"
 #include "stereo/config.hpp"
 #include "stereo/disparity_map.hpp"
+#include "stereo/progress.hpp"
 #include "stereo_top.hpp"
 #include "stream_monitor.hpp"
 
@@ -32,7 +33,7 @@ struct SimOptions {
   long long watchdog_cycles = 0;         // 0 = derived from the configuration and frame sizes
   long long reset_at_cycle = -1;         // assert reset for reset_cycles at this cycle (-1 = never)
   int reset_cycles = 2;
-  bool progress = false;                 // a progress line on stderr
+  stereo::Progress* progress = nullptr;  // --progress: the simulation's percentage and time left (null = none)
   Model model = Model::kSystemC;         // the SystemC model, the Verilated HDL, or both compared in lockstep
   LockstepTamper lockstep_tamper;        // test-only: makes a lockstep run diverge on purpose
   // Test-only: break the disparity stream once on purpose (fault_injector.hpp) to see a checker fire. stereo_tb

@@ -143,7 +143,7 @@ int run(const Options& o) {
   // One simulation: SystemC elaborates once per process.
   tb::SimOptions sim_options;
   sim_options.config = config;
-  sim_options.progress = false;
+  sim_options.progress = nullptr;
   const auto s0 = std::chrono::steady_clock::now();
   const double c0 = cpuSeconds();
   const tb::SimResult sim = tb::runSimulation(sim_options, {tb::Frame{scene.left, scene.right, expected}});
