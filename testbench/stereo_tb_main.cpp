@@ -79,11 +79,15 @@ double defaultGtScale(const std::string& gt, double given) {
 // load and one golden run.
 class PairSequence : public tb::FrameSequence {
  public:
-  PairSequence(std::vector<std::string> left, std::vector<std::string> right, const stereo::PipelineConfig& config)
+  // `progress` (may be null) shows the first frame's golden run, which comes before the simulation.
+  PairSequence(std::vector<std::string> left, std::vector<std::string> right, const stereo::PipelineConfig& config,
+               stereo::Progress* progress = nullptr)
       : left_(std::move(left)), right_(std::move(right)), config_(config) {
     hardware_bm_ = config.bmConfig();
     hardware_bm_.speckle_window_size = 0;
+    if (progress) progress->start("golden model (frame 0)", 1, "frames");
     cached_ = read(0);
+    if (progress) progress->finish();
     size_ = cached_.left.size();
     config_.validateFrame(size_.width, size_.height);
   }
@@ -297,7 +301,10 @@ int run(const Options& o) {
     right_files.assign(static_cast<std::size_t>(o.frames), run.right);
     if (!run.gt.empty()) gt_files.assign(static_cast<std::size_t>(o.frames), run.gt);
   }
-  PairSequence pairs(left_files, right_files, config);
+  // --quiet silences the automatic progress line too; --progress always still shows it.
+  stereo::Progress progress("stereo_tb", o.quiet && o.progress == "auto" ? stereo::ProgressMode::kNever
+                                                                          : stereo::parseProgressMode(o.progress));
+  PairSequence pairs(left_files, right_files, config, progress.enabled() ? &progress : nullptr);
   run.width = pairs.frameSize(0).width;
   run.height = pairs.frameSize(0).height;
 
@@ -329,14 +336,11 @@ int run(const Options& o) {
   run.options.seed = o.seed;
   run.options.vcd_path = o.vcd;
   run.options.vcd_cycles = o.vcd_cycles;
-  // --quiet silences the automatic progress line too; --progress always still shows it.
-  stereo::Progress progress("stereo_tb", o.quiet && o.progress == "auto" ? stereo::ProgressMode::kNever
-                                                                          : stereo::parseProgressMode(o.progress));
-  run.options.progress = progress.enabled() ? &progress : nullptr;
   run.options.input_gap_probability = o.input_gap_prob;
   run.options.output_stall_probability = o.output_stall_prob;
   run.options.reset_at_cycle = o.reset_at_cycle;
   run.options.model = model;
+  run.options.progress = progress.enabled() ? &progress : nullptr;
   if (!o.quiet) std::fprintf(stderr, "stereo_tb: seed %llu\n", static_cast<unsigned long long>(o.seed));
 
   // Each frame as its outputs are checked: the delivered map (the hardware's, with the speckle filter after it

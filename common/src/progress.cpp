@@ -45,6 +45,11 @@ std::string Progress::describe(double done, double total, double elapsed_s) {
     const long long left = std::llround(elapsed_s * (1.0 - fraction) / fraction);
     std::snprintf(text, sizeof text, ", %lld:%02lld left", left / 60, left % 60);
     out += text;
+  } else if (fraction < 1.0 && elapsed_s >= 1.0) {
+    // No estimate yet (a step of few units, e.g. one frame of a reference model): at least the time it has taken.
+    const long long taken = std::llround(elapsed_s);
+    std::snprintf(text, sizeof text, ", %lld:%02lld elapsed", taken / 60, taken % 60);
+    out += text;
   }
   return out;
 }
@@ -58,6 +63,8 @@ void Progress::start(const std::string& step, double total, const std::string& u
   active_ = true;
   printed_ = false;
   started_ = last_print_ = Clock::now();
+  // In a log, say at once what the tool is doing; the figures follow every line period.
+  if (enabled_ && !terminal_) print(false);
 }
 
 void Progress::update(double done) {

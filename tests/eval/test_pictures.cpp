@@ -191,7 +191,8 @@ std::string readBack(std::FILE* f) {
 TEST(Progress, DescribesPercentageAndTimeLeft) {
   EXPECT_EQ(stereo::Progress::describe(5, 10, 10.0), " 50 %, 0:10 left");
   EXPECT_EQ(stereo::Progress::describe(1, 4, 90.0), " 25 %, 4:30 left");
-  EXPECT_EQ(stereo::Progress::describe(0, 10, 3.0), "  0 %") << "no estimate before 1 %";
+  EXPECT_EQ(stereo::Progress::describe(0, 10, 3.0), "  0 %, 0:03 elapsed") << "no estimate before 1 %";
+  EXPECT_EQ(stereo::Progress::describe(0, 1, 0.2), "  0 %");
   EXPECT_EQ(stereo::Progress::describe(10, 10, 3.0), "100 %");
 }
 

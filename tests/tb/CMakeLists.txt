@@ -47,3 +47,17 @@ stereo_add_gtest(test_tb_checker_cli
   LABELS sim
   TIMEOUT 120)
 add_dependencies(test_tb_checker_cli tb_fault_run)
+# report.html, the pictures and the progress line as stereo_tb writes them (report_files_test.cpp), and the page
+# opened in headless Chromium (report_browser_test.cpp, label browser; skips without chromium).
+stereo_add_gtest(test_tb_report_files
+  SOURCES report_files_test.cpp
+  LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS sim
+  TIMEOUT 120)
+add_dependencies(test_tb_report_files stereo_tb)
+stereo_add_gtest(test_tb_report_browser
+  SOURCES report_browser_test.cpp
+  LIBS stereo_eval GTest::gtest_main
+  LABELS browser
+  TIMEOUT 300)
+add_dependencies(test_tb_report_browser stereo_tb)

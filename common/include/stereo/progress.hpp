@@ -32,7 +32,8 @@ class Progress {
   bool enabled() const { return enabled_; }
   bool terminal() const { return terminal_; }
 
-  // A new step of `total` units (e.g. output pixels, disparities, frames); `unit` names them.
+  // A new step of `total` units (e.g. output pixels, frames); `unit` names them. Off a terminal its first line is
+  // written at once.
   void start(const std::string& step, double total, const std::string& unit);
   // `done` units of the current step are complete (0 .. total).
   void update(double done);
@@ -40,7 +41,8 @@ class Progress {
   // step lasted longer than one line period (a short step leaves the log alone).
   void finish();
 
-  // "42 %, 1:05 left" for `done` of `total` after `elapsed_s` seconds ("" for the time left before 1 % or 0.5 s).
+  // "42 %, 1:05 left" for `done` of `total` after `elapsed_s` seconds; before 1 % (or 0.5 s) no estimate, then
+  // "0 %, 0:12 elapsed" once a second has passed.
   static std::string describe(double done, double total, double elapsed_s);
 
  private:
