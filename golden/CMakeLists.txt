@@ -7,5 +7,5 @@ add_library(stereo_golden_options STATIC src/tool_options.cpp)
 target_include_directories(stereo_golden_options PUBLIC include)
 target_link_libraries(stereo_golden_options PUBLIC stereo_cli)
 
-add_executable(stereo_golden src/stereo_golden_main.cpp)
+add_executable(stereo_golden src/stereo_golden_main.cpp src/report_page.cpp)
 target_link_libraries(stereo_golden PRIVATE stereo_golden_lib stereo_golden_options stereo_cli nlohmann_json::nlohmann_json)

@@ -234,7 +234,11 @@ std::vector<std::string> writePicturesAndPage(stereo::OutputStage& stage, const 
   html.pictures = stereo::writeRunPictures(stage, p);
   html.files = {"report.html", "report.json", "disparity.pfm"};
   for (const stereo::PictureFile& f : html.pictures) html.files.push_back(f.file);
-  std::ofstream(stage.stage("report.html")) << tb::reportHtml(html);
+  const std::string page = stage.stage("report.html");
+  std::ofstream out(page);
+  out << tb::reportHtml(html);
+  out.close();
+  if (!out) throw stereo::InputError("cannot write '" + page + "'");
   std::vector<std::string> written;
   for (const std::string& f : html.files)
     if (f != "report.json") written.push_back((std::filesystem::path(stage.dir()) / f).string());

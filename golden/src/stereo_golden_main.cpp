@@ -18,12 +18,15 @@
 
 #include "golden/bm.hpp"
 #include "golden/opencv_bm.hpp"
+#include "golden/report_page.hpp"
 #include "golden/sad.hpp"
 #include "golden/tool_options.hpp"
 #include "stereo/bm_config.hpp"
 #include "stereo/cli.hpp"
 #include "stereo/config.hpp"
 #include "stereo/errors.hpp"
+#include "stereo/html_page.hpp"
+#include "stereo/progress.hpp"
 #include "stereo/ground_truth.hpp"
 #include "stereo/metrics_json.hpp"
 #include "stereo/image_io.hpp"
@@ -115,13 +118,20 @@ int run(const Options& opt) {
 
   stereo::OutputStage output(opt.out_dir);  // checks the folder before the long part
 
+  stereo::Progress progress(kTool, stereo::parseProgressMode(opt.progress));
+  progress.start("golden model", 1, "frames");
   const auto start = std::chrono::steady_clock::now();
   const stereo::DisparityMap golden_map =
       bm_mode ? golden::computeBm(left, right, bm_config) : golden::computeSad(left, right, opt.sad);
   const double golden_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  progress.finish();
   std::optional<golden::BmResult> bm;
-  if (opt.with_opencv) bm = golden::runStereoBM(left, right, bm_params);
+  if (opt.with_opencv) {
+    progress.start("cv::StereoBM", 1, "frames");
+    bm = golden::runStereoBM(left, right, bm_params);
+    progress.finish();
+  }
   // In opencv-bm mode the two maps should be equal pixel for pixel (see golden/bm.hpp for OpenCV's bug 1).
   std::optional<long long> bm_mismatches;
   if (bm && bm_mode) bm_mismatches = stereo::DisparityMap::mismatches(golden_map, bm->map);
@@ -173,6 +183,29 @@ int run(const Options& opt) {
     out.close();
     if (!out) throw stereo::InputError("cannot write '" + json_path + "'");
   }
+  golden::GoldenPage page;
+  page.command_line = opt.command_line;
+  page.summary = std::to_string(left.cols) + " x " + std::to_string(left.rows) + ", mode " + opt.matching.mode +
+                 ", window " + std::to_string(matching.window) + ", " + std::to_string(matching.disparities) +
+                 " disparities: " + opt.left + " + " + opt.right + (truth ? ", ground truth " + opt.gt : "");
+  page.left = &left;
+  page.map = &golden_map;
+  page.stereobm = bm ? &bm->map : nullptr;
+  page.truth = truth ? &*truth : nullptr;
+  page.disparities = matching.disparities;
+  if (golden_scores) page.golden_metrics = golden_scores->all;
+  if (bm_scores) page.stereobm_metrics = bm_scores->all;
+  if (bm) {
+    page.stereobm_params = bm_params.describe();
+    page.stereobm_seconds = bm->seconds;
+  }
+  page.golden_seconds = golden_seconds;
+  page.other_files = {"disparity.pfm"};
+  if (bm) page.other_files.push_back("disparity_opencv.pfm");
+  if (!opt.json.empty() && !std::filesystem::path(opt.json).has_parent_path()) page.other_files.push_back(opt.json);
+  std::string pictures;
+  for (const std::string& f : golden::writePicturesAndPage(output, page))
+    pictures += ", " + (std::filesystem::path(output.dir()) / f).string();
   output.commit();
 
   const double pixels = static_cast<double>(left.total());
@@ -198,8 +231,8 @@ int run(const Options& opt) {
       if (bm_scores) printMetricsRow("opencv, mask " + opt.mask_kind, *bm_scores->masked);
     }
   }
-  std::printf("wrote %s%s%s%s%s\n", pfm_path.c_str(), bm ? ", " : "", bm_pfm_path.c_str(),
-              json_path.empty() ? "" : ", ", json_path.c_str());
+  std::printf("wrote %s%s%s%s%s%s\n", pfm_path.c_str(), bm ? ", " : "", bm_pfm_path.c_str(),
+              json_path.empty() ? "" : ", ", json_path.c_str(), pictures.c_str());
   return stereo::kExitOk;
 }
 
@@ -209,5 +242,6 @@ int main(int argc, char** argv) {
   Options opt;
   CLI::App app{"Golden SAD block matching on a rectified pair; writes DIR/disparity.pfm (+inf = invalid)."};
   golden::addToolOptions(app, opt);
+  opt.command_line = stereo::commandLine(argc, argv);
   return stereo::runTool(kTool, app, argc, argv, [&] { return run(opt); });
 }

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "stereo/progress.hpp"
+
 namespace golden {
 
 void addToolOptions(CLI::App& app, ToolOptions& opt) {
@@ -35,6 +37,7 @@ void addToolOptions(CLI::App& app, ToolOptions& opt) {
                "rounded up to 16");
   app.add_option("--json", opt.json, "write the numbers as JSON (a bare file name goes into --out-dir)");
   stereo::addModeOptions(app, opt.matching);
+  stereo::addProgressOption(app, opt.progress);
   // --mode opencv-bm changes the window's default, so the tool must know whether --window was given.
   app.parse_complete_callback([&opt, window] { opt.window_given = window->count() > 0; });
 }

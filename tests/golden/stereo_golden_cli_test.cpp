@@ -139,8 +139,8 @@ TEST_F(GoldenCli, PfmEqualsTheLibraryAtEveryPixel) {
       }
     }
   EXPECT_EQ(finite, (41 - 4) * (97 - 2 - (15 + 2)));
-  // Only the committed file remains: no staging leftovers.
-  EXPECT_EQ(std::distance(fs::directory_iterator(out_), fs::directory_iterator()), 1);
+  // Only the committed files remain (the map, its picture and report.html): no staging leftovers.
+  EXPECT_EQ(std::distance(fs::directory_iterator(out_), fs::directory_iterator()), 3);
 }
 
 TEST_F(GoldenCli, MetricsAndJsonOnAKnownShift) {

@@ -27,6 +27,9 @@ struct ToolOptions {
   std::string mask_kind;         // one of nonocc, all, disc, mask0nocc when mask is given
   bool with_opencv = false;
   std::string json;
+  // Pictures, report.html and progress (docs/report.md): the command line the page shows, --progress.
+  std::string command_line;
+  std::string progress = "auto";
 };
 
 // Declares stereo_golden's options on app, bound to options (which must outlive app's parse).
