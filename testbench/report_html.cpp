@@ -1,6 +1,7 @@
 #include "report_html.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <utility>
 
@@ -64,8 +65,8 @@ std::string reportHtml(const HtmlInputs& in) {
   const json& config = r["config"];
   const json& hw = r["hardware"];
   const json& ver = r["verification"];
-  stereo::HtmlPage page("stereo_tb report: " + text(input, "left") + " (" + text(input, "width") + " x " +
-                        text(input, "height") + ")");
+  stereo::HtmlPage page("stereo_tb report: " + std::filesystem::path(text(input, "left")).filename().string() + " (" +
+                        text(input, "width") + " x " + text(input, "height") + ")");
 
   page.heading("Command");
   page.preformatted(in.command_line);

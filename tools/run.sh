@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: builds what is needed, then streams the embedded default scene through the SystemC model and
-# writes out/disparity.pfm, out/disparity.png and out/report.json. Extra arguments go to stereo_tb.
+# writes out/report.html, out/report.json, out/disparity.pfm and the pictures (disparity.png, gt.png, error.png,
+# stereobm.png). Extra arguments go to stereo_tb.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 export SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The test suite, in three steps; the script stops at the first that fails.
-#  1. build/ (Release, configured and built by setup.sh): every CTest test (labels unit, sim, middlebury, hdl; the
+#  1. build/ (Release, configured and built by setup.sh): every CTest test (labels unit, sim, middlebury, hdl, browser; the
 #     middlebury tests read ../shared/middlebury or $STEREO_MIDDLEBURY_DIR and skip cleanly without it; the hdl
 #     tests Verilate each configuration once into build/hdl-cache/, reused by later runs).
 #  2. build-asan/ (STEREO_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer, -O1): the tests labelled
