@@ -20,6 +20,7 @@
 #include "golden/bm.hpp"
 #include "golden/opencv_bm.hpp"
 #include "golden/sad.hpp"
+#include "matching_report.hpp"
 #include "report.hpp"
 #include "report_html.hpp"
 #include "stereo/cli.hpp"
@@ -28,6 +29,7 @@
 #include "stereo/errors.hpp"
 #include "stereo/ground_truth.hpp"
 #include "stereo/image_io.hpp"
+#include "stereo/matching_options.hpp"
 #include "stereo/metrics.hpp"
 #include "stereo/metrics_json.hpp"
 #include "stereo/mode_options.hpp"
@@ -58,6 +60,7 @@ struct Options {
   bool frames_given = false;
   std::string model = "systemc";
   std::string synthesis;  // a stereo_synth synth.json of this configuration
+  stereo::MatchingOptions stages;  // issue 10: --cost, --census-window, --lr-check, --median
   // Pictures and report.html (docs/report.md): the command line the page shows.
   std::string command_line;
   std::string progress = "auto";  // --progress auto|always|never
@@ -274,6 +277,8 @@ int run(const Options& o) {
     config.mode = stereo::Mode::kOpenCvBm;
     config.bm = o.matching.resolve(config.sad);
   }
+  o.stages.checkGiven(o.matching.openCv());
+  o.stages.applyTo(config.sad);
   config.validate();
   if (model != tb::Model::kSystemC) tb::hdl::checkSupported(config, tb::hdl::defaultToolchain());
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
@@ -393,6 +398,7 @@ int run(const Options& o) {
         row.opencv_bm = stereo::score(opencv_run->map, gt).all;
       }
       if (!delivered) {
+        acc.lr_rejected = tb::lrRejectedFraction(out, config.sad);
         delivered_left = f.frame->left;
         delivered_index = f.index;
         if (!o.out_dir.empty() && !opencv_run) opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params);
@@ -531,6 +537,7 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--synthesis", o.synthesis,
                  "synth.json of stereo_synth for this configuration: its netlist figures join the report");
   stereo::addModeOptions(app, o.matching);
+  stereo::addMatchingOptions(app, o.stages);
   stereo::addProgressOption(app, o.progress);
   o.command_line = stereo::commandLine(argc, argv);
   return stereo::runTool("stereo_tb", app, argc, argv, [&] {
