@@ -47,6 +47,8 @@ std::vector<std::string> writePicturesAndPage(stereo::OutputStage& stage, const 
   } else {
     page.paragraph("no ground truth given (--gt), so no accuracy figures");
   }
+  page.heading("Warnings");
+  page.warnings(in.warnings);
   std::vector<std::string> names;
   for (const stereo::PictureFile& f : pictures) names.push_back(f.file);
   names.push_back("report.html");

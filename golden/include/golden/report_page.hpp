@@ -30,6 +30,7 @@ struct GoldenPage {
   std::string stereobm_params;
   double golden_seconds = 0.0, stereobm_seconds = 0.0;
   std::vector<std::string> other_files;           // the tool's other files in the folder (PFM, JSON)
+  std::vector<std::string> warnings;              // the run's sanity warnings (stereo::Warnings messages)
 };
 
 // Stages the pictures and report.html in `stage`; returns their names inside the folder.
