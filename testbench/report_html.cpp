@@ -43,6 +43,16 @@ stereo::Metrics metrics(const json& j) {
   return m;
 }
 
+// Issue 10's matching stages when the report has them: ", cost census (c 5), lr-check 1, median 3".
+std::string matchingStages(const json& config) {
+  if (!config.contains("cost")) return "";
+  std::string out = ", cost " + text(config, "cost");
+  if (text(config, "cost") == "census") out += " (c " + text(config, "census_window") + ")";
+  if (config.value("lr_check", -1) >= 0) out += ", lr-check " + text(config, "lr_check");
+  if (config.value("median", -1) > 0) out += ", median " + text(config, "median");
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> reportWarnings(const json& report) {
@@ -83,7 +93,8 @@ std::string reportHtml(const HtmlInputs& in) {
                     text(input, "height") + (input.contains("gt") ? ", ground truth " + text(input, "gt") : "")},
       {"configuration", "mode " + text(config, "mode") + ", window " + text(config, "window") + ", " +
                             text(config, "disparities") + " disparities, " + text(config, "parallel_units") +
-                            " SAD units, line buffers for " + text(config, "max_width") + " pixels, model " +
+                            " SAD units" + matchingStages(config) + ", line buffers for " + text(config, "max_width") +
+                            " pixels, model " +
                             text(config, "model") + ", " + text(config, "frames") + " frame(s), seed " +
                             text(config, "seed")},
       {"frame rate", format("%.1f fps", hw.value("fps", 0.0)) + " at " + text(config, "clock_mhz") + " MHz (target " +
