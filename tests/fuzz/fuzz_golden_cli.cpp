@@ -60,7 +60,9 @@ Outcome fuzzOne(const std::uint8_t* data, std::size_t size) {
   // The checks stereo_golden makes on the options alone (the frame size checks need the images).
   try {
     options.matching.checkGiven();
+    options.stages.checkGiven(options.matching.openCv());
     stereo::SadConfig sad = options.sad;
+    if (!options.matching.openCv()) options.stages.applyTo(sad);
     if (options.matching.openCv() && !options.window_given) sad.window = stereo::kOpenCvDefaultWindow;
     if (options.matching.openCv()) {
       options.matching.resolve(sad).validate();
@@ -77,6 +79,8 @@ Outcome fuzzOne(const std::uint8_t* data, std::size_t size) {
   require(options.mask.empty() || (!options.mask_kind.empty() && !options.gt.empty()),
           "a mask comes with its kind and with ground truth");
   require(!options.gt_scale || !options.gt.empty(), "a ground-truth scale comes with ground truth");
+  require(options.stages.census_window_option->count() == 0 || options.stages.cost == "census",
+          "a census window comes with the census cost");
   return Outcome::kAccepted;
 }
 
