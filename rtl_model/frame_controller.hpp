@@ -49,6 +49,13 @@ enum class ProtocolError : std::uint8_t {
   kUpstreamError = 6,         // a block before the controller (OpenCV mode: a prefilter) saw a bad stream
 };
 
+// The states' and codes' names, indexed by value, for waveform viewers (the testbench's GTKWave translate filters).
+inline constexpr std::array<const char*, 2> kControllerStateNames{"IDLE", "RUN"};
+inline constexpr std::array<const char*, 7> kProtocolErrorNames{
+    "NONE", "MISSING_SOP", "UNEXPECTED_SOP", "EOP_MISMATCH", "UNSUPPORTED_SIZE", "OUTPUT_OVERFLOW", "UPSTREAM_ERROR"};
+static_assert(static_cast<int>(ControllerState::kRun) + 1 == kControllerStateNames.size());
+static_assert(static_cast<int>(ProtocolError::kUpstreamError) + 1 == kProtocolErrorNames.size());
+
 class FrameController : public ClockedBlock {
  public:
   static constexpr int kLatency = 2;

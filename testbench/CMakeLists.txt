@@ -8,7 +8,8 @@ add_library(stereo_tb_lib STATIC
   frame_files.cpp
   report.cpp
   hdl_model.cpp
-  hdl_cosim.cpp)
+  hdl_cosim.cpp
+  waveform.cpp)
 target_include_directories(stereo_tb_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stereo_tb_lib PUBLIC stereo_rtl stereo_golden_lib stereo_eval stereo_cli
   nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

@@ -32,7 +32,7 @@
 namespace {
 
 struct Options {
-  std::string left, right, gt, out_dir, report, vcd;
+  std::string left, right, gt, out_dir, report;
   double gt_scale = 0.0;
   int window = 9;
   int disparities = 64;
@@ -41,7 +41,6 @@ struct Options {
   double clock_mhz = 50.0;
   double target_fps = 50.0;
   int frames = 2;
-  long long vcd_cycles = 20000;
   std::uint64_t seed = 1;
   double input_gap_prob = 0.0;
   double output_stall_prob = 0.0;
@@ -53,6 +52,7 @@ struct Options {
   bool frames_given = false;
   std::string model = "systemc";
   std::string synthesis;  // a stereo_synth synth.json of this configuration
+  tb::VcdOptions vcd;     // --vcd, --vcd-start, --vcd-cycles, --vcd-signals (waveform.hpp)
 };
 
 std::string defaultScene(const std::string& file) {
@@ -188,6 +188,10 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
     std::printf("  model        : the Verilated HDL (hdl/stereo_top.v)\n");
   std::printf("  simulation   : %lld cycles in %.2f s (%.0f cycles/s)\n", sim.simulated_cycles, sim.wall_seconds,
               report["simulation"]["cycles_per_second"].get<double>());
+  if (!o.vcd.path.empty() && sim.vcd_first_cycle >= 0)
+    std::printf("  waveform     : %s.vcd, cycles %lld .. %lld, %zu signals (%s); GTKWave: gtkwave %s\n",
+                tb::vcdBase(o.vcd.path).c_str(), sim.vcd_first_cycle, sim.vcd_end_cycle - 1, sim.vcd_signals.size(),
+                o.vcd.signals.c_str(), sim.gtkw_path.c_str());
 }
 
 int run(const Options& o) {
@@ -283,8 +287,10 @@ int run(const Options& o) {
   run.options.config = config;
   run.options.clock_mhz = o.clock_mhz;
   run.options.seed = o.seed;
-  run.options.vcd_path = o.vcd;
-  run.options.vcd_cycles = o.vcd_cycles;
+  run.options.vcd_path = o.vcd.path;
+  run.options.vcd_start = o.vcd.start;
+  run.options.vcd_cycles = o.vcd.cycles;
+  run.options.vcd_signals = tb::TraceSelection::parse(o.vcd.signals);
   run.options.progress = !o.quiet && ::isatty(2) != 0;
   run.options.input_gap_probability = o.input_gap_prob;
   run.options.output_stall_probability = o.output_stall_prob;
@@ -407,6 +413,9 @@ int run(const Options& o) {
       std::printf("  opencv       : %lld of %lld pixels differ from cv::StereoBM (%s)\n", opencv_mismatches,
                   opencv_compared, bm_config.describe().c_str());
   }
+  if (!o.vcd.path.empty() && sim.vcd_first_cycle < 0)
+    std::fprintf(stderr, "warning: the run ended at cycle %lld, before --vcd-start %lld: no waveform written\n",
+                 sim.simulated_cycles, o.vcd.start);
   std::string reason = sim.failureReason();
   if (opencv_mismatches > 0)
     reason += (reason.empty() ? "" : "; ") + std::to_string(opencv_mismatches) + " pixel(s) differ from cv::StereoBM";
@@ -438,8 +447,7 @@ int sc_main(int argc, char* argv[]) {
           ->capture_default_str();
   app.add_option("--out-dir", o.out_dir, "writes disparity.pfm, disparity.png, report.json");
   app.add_option("--report", o.report, "report.json path (default: <out-dir>/report.json)");
-  app.add_option("--vcd", o.vcd, "VCD trace of ports and key internals");
-  app.add_option("--vcd-cycles", o.vcd_cycles, "trace only the first N cycles (0 = all)")->capture_default_str();
+  tb::addVcdOptions(app, o.vcd);
   app.add_option("--seed", o.seed, "seed of the testbench's random choices")->capture_default_str();
   app.add_option("--input-gap-prob", o.input_gap_prob, "sources idle between beats with this probability")
       ->capture_default_str();

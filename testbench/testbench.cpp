@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <memory>
@@ -250,7 +251,8 @@ class Bench {
     for (long long n : beats_) expected_beats_ += n;
     bindDut();
     bindTestbench();
-    openTrace();
+    checkTraceSelection();
+    updateTrace();
   }
 
   // Runs until every expected beat has come out or the watchdog fires, then long enough for an extra beat to
@@ -263,10 +265,16 @@ class Bench {
   std::vector<rtl::ClockedBlock*> testbenchBlocks();
   void bindDut();
   void bindTestbench();
+  // The waveform window (SimOptions::vcd_*): the selection is checked at elaboration; the trace file opens at
+  // vcd_start (SystemC takes no signal into a trace file after its first time step, so a file opened mid-run is
+  // a new one) and closes after vcd_cycles. advance() stops at both boundaries.
+  void checkTraceSelection();
   void openTrace();
+  void closeTrace();
+  void updateTrace();
+  long long nextTraceBoundary() const;
   void advance(long long cycles);
   void resetMidRun();
-  void stopTraceAt(long long limit);
   // The frames the sources may reach within `cycles` cycles are loaded.
   void loadAhead(long long cycles);
   // Hands over (and drops) the frames whose every expected beat has been checked, oldest first.
@@ -308,6 +316,10 @@ class Bench {
   sc_core::sc_signal<bool> parked_clk_{"parked_clk"};
   std::unique_ptr<HdlCoSim> hdl_;
   sc_core::sc_trace_file* vcd_ = nullptr;
+  // Between the DUT's trace() and SystemC's file; kept for the run since SystemC registers ports' traces at the
+  // end of elaboration through the file they were given.
+  std::unique_ptr<SelectingTraceFile> dry_trace_, selecting_trace_;
+  bool trace_done_ = false;  // the window was traced (or the run is past it)
 };
 
 }  // namespace
@@ -412,26 +424,73 @@ void Bench::bindTestbench() {
         w_.disp_eop);
 }
 
-void Bench::openTrace() {
+void Bench::checkTraceSelection() {
   if (options_.vcd_path.empty()) return;
-  std::string base = options_.vcd_path;
-  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
+  const TraceSelection& selection = options_.vcd_signals;
+  dry_trace_ = std::make_unique<SelectingTraceFile>(nullptr, [](const std::string&) { return true; });
+  if (options_.model != Model::kHdl) dut_.trace(dry_trace_.get());
+  if (hdl_) hdl_->trace(dry_trace_.get());
+  if (selection.kind != TraceSelection::Kind::kList) return;
+  std::vector<std::string> blocks;
+  for (const std::string& name : dry_trace_->offered()) {
+    const std::string block = signalBlock(name);
+    if (!block.empty() && std::find(blocks.begin(), blocks.end(), block) == blocks.end()) blocks.push_back(block);
+  }
+  for (const std::string& name : selection.names) {
+    if (std::find(blocks.begin(), blocks.end(), name) != blocks.end()) continue;
+    std::string known;
+    for (const std::string& b : blocks) known += (known.empty() ? "" : ", ") + b;
+    throw stereo::ConfigError("--vcd-signals: this design has no block '" + name + "' (its blocks: " + known + ")");
+  }
+}
+
+void Bench::openTrace() {
+  const std::string base = vcdBase(options_.vcd_path);
   vcd_ = sc_core::sc_create_vcd_trace_file(base.c_str());
   vcd_->set_time_unit(1.0, sc_core::SC_NS);
-  if (options_.model != Model::kHdl) dut_.trace(vcd_);
-  if (hdl_) hdl_->trace(vcd_);
+  const TraceSelection selection = options_.vcd_signals;
+  selecting_trace_ = std::make_unique<SelectingTraceFile>(
+      vcd_, [selection](const std::string& name) { return selection.includes(name); });
+  if (options_.model != Model::kHdl) dut_.trace(selecting_trace_.get());
+  if (hdl_) hdl_->trace(selecting_trace_.get());
+  result_.vcd_first_cycle = cycle_;
+}
+
+void Bench::closeTrace() {
+  sc_core::sc_close_vcd_trace_file(vcd_);
+  vcd_ = nullptr;
+  trace_done_ = true;
+  result_.vcd_end_cycle = cycle_;
+  const long long first_ns = std::llround(result_.vcd_first_cycle * period_.to_seconds() * 1e9);
+  if (first_ns > 0) stampInitialValues(vcdBase(options_.vcd_path) + ".vcd", first_ns);
+  // The ports' traces joined at the end of elaboration: the declared list is complete once the trace has run.
+  result_.vcd_signals = selecting_trace_->declared();
+  result_.gtkw_path = vcdBase(options_.vcd_path) + ".gtkw";
+  writeGtkwaveSave(result_.gtkw_path, vcdBase(options_.vcd_path) + ".vcd", result_.vcd_signals,
+                   fsmFilters(vcdBase(options_.vcd_path)));
+}
+
+void Bench::updateTrace() {
+  if (options_.vcd_path.empty() || trace_done_) return;
+  if (vcd_ == nullptr && cycle_ >= options_.vcd_start) openTrace();
+  if (vcd_ != nullptr && options_.vcd_cycles > 0 && cycle_ >= options_.vcd_start + options_.vcd_cycles) closeTrace();
+}
+
+long long Bench::nextTraceBoundary() const {
+  if (options_.vcd_path.empty() || trace_done_) return -1;
+  if (vcd_ == nullptr) return options_.vcd_start;
+  return options_.vcd_cycles > 0 ? options_.vcd_start + options_.vcd_cycles : -1;
 }
 
 void Bench::advance(long long cycles) {
-  sc_core::sc_start(static_cast<double>(cycles) * period_);
-  cycle_ += cycles;
-}
-
-// Tracing stops after `limit` cycles (0 = never).
-void Bench::stopTraceAt(long long limit) {
-  if (vcd_ != nullptr && limit > 0 && cycle_ >= limit) {
-    sc_core::sc_close_vcd_trace_file(vcd_);
-    vcd_ = nullptr;
+  while (cycles > 0) {
+    long long step = cycles;
+    const long long boundary = nextTraceBoundary();
+    if (boundary > cycle_) step = std::min(step, boundary - cycle_);
+    sc_core::sc_start(static_cast<double>(step) * period_);
+    cycle_ += step;
+    cycles -= step;
+    updateTrace();
   }
 }
 
@@ -470,11 +529,9 @@ bool Bench::run(long long watchdog) {
     }
     long long step = chunk;
     if (!reset_done) step = std::min(step, std::max(1LL, options_.reset_at_cycle - cycle_));
-    if (vcd_ != nullptr && options_.vcd_cycles > 0) step = std::min(step, std::max(1LL, options_.vcd_cycles - cycle_));
     loadAhead(step);
     advance(step);
     handOverChecked();
-    stopTraceAt(options_.vcd_cycles);
     if (hdl_ && hdl_->diverged()) break;  // lockstep: the first divergence ends the run
     if (!allChecked() && cycle_ - last_activity_ > watchdog) {
       watchdog_fired = true;
@@ -493,8 +550,7 @@ bool Bench::run(long long watchdog) {
   if (!watchdog_fired && !(hdl_ && hdl_->diverged())) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
   wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (options_.progress) std::fprintf(stderr, "\r%70s\r", "");
-  if (vcd_ != nullptr) sc_core::sc_close_vcd_trace_file(vcd_);
-  vcd_ = nullptr;
+  if (vcd_ != nullptr) closeTrace();
   return !watchdog_fired;
 }
 
@@ -683,6 +739,8 @@ SimResult runSimulation(const SimOptions& options, const std::vector<Frame>& fra
 
 SimResult runSimulation(const SimOptions& options, FrameSequence& frames, const FrameCallback& on_frame) {
   options.config.validate();
+  if (options.vcd_start < 0 || options.vcd_cycles < 0)
+    throw stereo::ConfigError("the waveform window needs vcd_start >= 0 and vcd_cycles >= 0");
   int max_width = 0;
   for (std::size_t f = 0; f < frames.count(); ++f) {
     const cv::Size size = frames.frameSize(f);

@@ -18,6 +18,7 @@
 #include "stereo/disparity_map.hpp"
 #include "stereo_top.hpp"
 #include "stream_monitor.hpp"
+#include "waveform.hpp"
 
 namespace tb {
 
@@ -27,8 +28,12 @@ struct SimOptions {
   std::uint64_t seed = 1;
   double input_gap_probability = 0.0;    // per source and cycle, between beats
   double output_stall_probability = 0.0; // per cycle, sink ready low
+  // Waveform (waveform.hpp): cycles [vcd_start, vcd_start + vcd_cycles) of the selected signals, and a GTKWave
+  // save file with FSM-name filters beside the VCD.
   std::string vcd_path;                  // "" = no trace; a missing ".vcd" is appended
-  long long vcd_cycles = 20000;          // tracing stops after this many cycles (0 = whole run)
+  long long vcd_start = 0;               // the first traced cycle
+  long long vcd_cycles = 20000;          // cycles traced from vcd_start (0 = to the end of the run)
+  TraceSelection vcd_signals;            // default: blocks
   long long watchdog_cycles = 0;         // 0 = derived from the configuration and frame sizes
   long long reset_at_cycle = -1;         // assert reset for reset_cycles at this cycle (-1 = never)
   int reset_cycles = 2;
@@ -83,6 +88,10 @@ struct SimResult {
   LockstepResult lockstep;               // lockstep runs: cycles compared and the first divergence
   std::optional<hdl::Widths> hdl_widths; // hdl and lockstep runs: the Verilated model's parameters and widths
   double hdl_build_seconds = 0.0;        // Verilator + compile time when this run built the plugin (else 0)
+  // The waveform: the cycles it covers (first = -1: the run ended before vcd_start) and what it declares.
+  long long vcd_first_cycle = -1, vcd_end_cycle = -1;
+  std::vector<TracedSignal> vcd_signals;
+  std::string gtkw_path;                 // the GTKWave save file written beside the VCD ("" = none)
 
   bool passed() const {
     return golden_mismatches == 0 && validity_mismatches == 0 && dirty_invalid_beats == 0 && missing_pixels == 0 &&

@@ -10,6 +10,11 @@ stereo_add_gtest(test_tb_sequence
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+stereo_add_gtest(test_tb_waveform
+  SOURCES waveform_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 60)
 stereo_add_gtest(test_tb_cli
   SOURCES stereo_tb_cli_test.cpp
   LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
