@@ -1,8 +1,10 @@
-// stereo_dse: sweeps window size, disparity count and parallel SAD units for a frame size, clock and Cyclone II
-// device, and answers which designs fit the chip and still meet the frame rate. Every point is the SystemC
+// stereo_dse: sweeps the matching mode and its options, window size, disparity count and parallel SAD units for
+// a frame size, clock and Cyclone II device, and answers which design to build: the most accurate one that meets
+// the frame rate and fits the chip (or, with --max-bad1, the cheapest accurate enough). Every point is the SystemC
 // model elaborated with that configuration: cycles from the model's formulas, resources from its blocks'
-// estimates; a sample of points is simulated by stereo_tb to check the cycle formulas; with --scene, the golden
-// model measures each (window, disparities) pair's accuracy.
+// estimates; a sample of points is simulated by stereo_tb to check the cycle formulas; with --scene (one or
+// more), the golden model measures each matching configuration's accuracy (mean over the scenes). --jobs runs the
+// accuracy measurements and the simulations in parallel.
 // Writes sweep.csv, sweep.md and sweep.png into --out-dir.
 // Exit status: 0 done; 1 a simulated point disagreed with the formulas or failed verification; 2 bad usage or
 // input (one line on stderr).
@@ -13,9 +15,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <atomic>
+#include <functional>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -25,12 +32,15 @@
 #include <systemc>
 
 #include "generator/scene_generator.hpp"
+#include "golden/bm.hpp"
+#include "golden/opencv_bm.hpp"
 #include "golden/sad.hpp"
 #include "stereo/cli.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/ground_truth.hpp"
 #include "stereo/image_io.hpp"
 #include "stereo/metrics.hpp"
+#include "stereo/mode_options.hpp"
 #include "stereo/process.hpp"
 #include "stereo/scenes.hpp"
 #include "sweep.hpp"
@@ -41,14 +51,69 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Options {
-  std::vector<int> windows{9}, disparities{64}, parallel_units{64};
-  int width = 640, height = 480, max_width = 0;
+  std::vector<int> windows{9}, disparities{64}, parallel_units;  // no --parallel-units: P = D (fully parallel)
+  std::vector<std::string> modes{stereo::kModeSad};
+  // The OpenCV mode's options, each a list (defaults: cv::StereoBM::create()'s, as stereo_tb's).
+  std::vector<std::string> prefilters{"xsobel"};
+  std::vector<int> prefilter_caps{31}, prefilter_sizes{9}, texture_thresholds{10}, uniqueness_ratios{15},
+      speckle_window_sizes{0}, speckle_ranges{0};
+  int width = 640, height = 480, max_width = stereo::PipelineConfig{}.max_width;
+  bool size_given = false;
   double clock_mhz = 50.0, target_fps = 50.0;
   std::string device = rtl::Cyclone2::kDefaultDevice;
-  std::string scene, out_dir, stereo_tb;
+  std::vector<std::string> scenes;
+  std::string out_dir, stereo_tb;
   int sim_points = 2;
+  int jobs = 0;  // 0 = every core
   std::optional<double> max_bad1;
 };
+
+// Runs task(0) .. task(n - 1) on `jobs` threads; the first exception is rethrown after all have stopped.
+void parallelFor(std::size_t n, int jobs, const std::function<void(std::size_t)>& task) {
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      try {
+        task(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = n;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < std::min<int>(jobs, static_cast<int>(n)); ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+// The OpenCV mode's variants: every combination of the option lists.
+std::vector<stereo::BmConfig> bmVariants(const Options& o) {
+  std::vector<stereo::BmConfig> variants;
+  for (const std::string& prefilter : o.prefilters)
+    for (int cap : o.prefilter_caps)
+      for (int size : o.prefilter_sizes)
+        for (int texture : o.texture_thresholds)
+          for (int uniqueness : o.uniqueness_ratios)
+            for (int speckle_window : o.speckle_window_sizes)
+              for (int speckle_range : o.speckle_ranges) {
+                stereo::BmConfig bm;
+                bm.prefilter = prefilter == "normalized" ? stereo::BmPrefilter::kNormalizedResponse
+                                                         : stereo::BmPrefilter::kXSobel;
+                bm.prefilter_cap = cap;
+                bm.prefilter_size = size;
+                bm.texture_threshold = texture;
+                bm.uniqueness_ratio = uniqueness;
+                bm.speckle_window_size = speckle_window;
+                bm.speckle_range = speckle_range;
+                variants.push_back(bm);
+              }
+  return variants;
+}
 
 std::string firstLine(const fs::path& file) {
   std::ifstream in(file);
@@ -63,34 +128,74 @@ std::string defaultStereoTb() {
   return ec ? "stereo_tb" : (self.parent_path() / "stereo_tb").string();
 }
 
-// bad1 of the golden model on the scene, once per (window, disparities).
-void measureAccuracy(dse::Sweep& sweep, const std::string& scene_dir) {
-  const stereo::Scene scene = stereo::openMiddleburyFolder(scene_dir);
-  if (scene.gt.empty()) throw stereo::InputError("scene '" + scene_dir + "' has no ground truth");
-  const cv::Mat1b left = stereo::loadGray(scene.left);
-  const cv::Mat1b right = stereo::loadGray(scene.right);
-  const stereo::GroundTruth truth = stereo::loadGroundTruth(scene.gt, scene.gt_scale);
-  if (left.size() != right.size() || truth.disparity.size() != left.size())
-    throw stereo::InputError("scene '" + scene_dir + "': the images and the ground truth differ in size");
-  std::map<std::pair<int, int>, std::optional<double>> cache;
-  for (dse::Point& p : sweep.points()) {
-    const stereo::SadConfig& sad = p.config.sad;
-    const auto key = std::make_pair(sad.window, sad.disparities);
-    if (cache.find(key) == cache.end()) {
-      std::optional<double> bad1;
-      if (left.cols >= sad.minWidth() && left.rows >= sad.minHeight()) {
-        const stereo::DisparityMap map = golden::computeSad(left, right, sad);
-        bad1 = stereo::evaluate(map.toFloat(), map.valid, truth).bad1;
-      }
-      cache[key] = bad1;
-    }
-    p.bad1 = cache[key];
+struct ScenePair {
+  std::string dir;
+  cv::Mat1b left, right;
+  stereo::GroundTruth truth;
+};
+
+ScenePair loadScene(const std::string& dir) {
+  const stereo::Scene scene = stereo::openMiddleburyFolder(dir);
+  if (scene.gt.empty()) throw stereo::InputError("scene '" + dir + "' has no ground truth");
+  ScenePair s{dir, stereo::loadGray(scene.left), stereo::loadGray(scene.right),
+              stereo::loadGroundTruth(scene.gt, scene.gt_scale)};
+  if (s.left.size() != s.right.size() || s.truth.disparity.size() != s.left.size())
+    throw stereo::InputError("scene '" + dir + "': the images and the ground truth differ in size");
+  return s;
+}
+
+// bad1 of one configuration on one scene as the design delivers it: the SAD golden model, or (the OpenCV mode)
+// cv::StereoBM, which the model equals at every pixel; nullopt when the scene is too small for it.
+std::optional<double> bad1On(const ScenePair& scene, const stereo::PipelineConfig& config) {
+  const stereo::SadConfig& sad = config.sad;
+  if (scene.left.cols < sad.minWidth() || scene.left.rows < sad.minHeight()) return std::nullopt;
+  if (!config.openCvMode()) {
+    const stereo::DisparityMap map = golden::computeSad(scene.left, scene.right, sad);
+    return stereo::evaluate(map.toFloat(), map.valid, scene.truth).bad1;
   }
+  const stereo::BmConfig bm = config.bmConfig();
+  try {
+    bm.validateFrame(scene.left.cols, scene.left.rows);
+  } catch (const stereo::ConfigError&) {
+    return std::nullopt;
+  }
+  const golden::BmResult r = golden::runStereoBM(scene.left, scene.right, golden::toBmParams(bm));
+  return stereo::score(r.map, scene.truth).all.bad1;
+}
+
+// bad1 of every point: the mean over the scenes, once per matching configuration (mode, options, window,
+// disparities), the configurations x scenes on `jobs` threads; a point too large for one scene gets none.
+void measureAccuracy(dse::Sweep& sweep, const std::vector<ScenePair>& scenes, int jobs) {
+  using Key = std::tuple<bool, int, int, int>;  // OpenCV mode, variant, window, disparities
+  const auto keyOf = [](const dse::Point& p) {
+    return Key{p.config.openCvMode(), p.bm_variant, p.config.sad.window, p.config.sad.disparities};
+  };
+  std::map<Key, std::size_t> first_point;  // a point of each configuration
+  for (std::size_t i = 0; i < sweep.points().size(); ++i) first_point.emplace(keyOf(sweep.points()[i]), i);
+  std::vector<Key> keys;
+  for (const auto& [key, i] : first_point) keys.push_back(key);
+  std::vector<std::optional<double>> results(keys.size() * scenes.size());
+  parallelFor(results.size(), jobs, [&](std::size_t t) {
+    const dse::Point& p = sweep.points()[first_point.at(keys[t / scenes.size()])];
+    results[t] = bad1On(scenes[t % scenes.size()], p.config);
+  });
+  std::map<Key, std::optional<double>> mean;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    double sum = 0.0;
+    bool all = true;
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      const std::optional<double>& r = results[k * scenes.size() + s];
+      all = all && r.has_value();
+      if (r) sum += *r;
+    }
+    mean[keys[k]] = all ? std::optional<double>(sum / static_cast<double>(scenes.size())) : std::nullopt;
+  }
+  for (dse::Point& p : sweep.points()) p.bad1 = mean.at(keyOf(p));
 }
 
 // Simulates the sampled points with stereo_tb at the sweep's frame size; returns false when one disagreed with
 // the formulas or failed its own verification.
-bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_tb) {
+bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_tb, int jobs) {
   const std::vector<std::size_t> sample = dse::samplePoints(sweep.points().size(), static_cast<std::size_t>(count));
   if (sample.empty()) return true;
   if (::access(stereo_tb.c_str(), X_OK) != 0)
@@ -106,11 +211,12 @@ bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_t
   if (!cv::imwrite(left.string(), pair.left) || !cv::imwrite(right.string(), pair.right))
     throw stereo::InputError("cannot write the simulation's input pair in " + scratch.path().string());
 
-  bool all_agree = true;
-  for (std::size_t i : sample) {
-    dse::Point& p = sweep.points()[i];
+  std::vector<char> agreed(sample.size(), 0);
+  std::mutex print_mutex;
+  parallelFor(sample.size(), jobs, [&](std::size_t k) {
+    dse::Point& p = sweep.points()[sample[k]];
     const fs::path report = scratch.path() / (p.label() + ".json");
-    const std::vector<std::string> args{"--quiet",
+    std::vector<std::string> args{"--quiet",
                                         "--left", left.string(),
                                         "--right", right.string(),
                                         "--window", std::to_string(p.config.sad.window),
@@ -120,9 +226,25 @@ bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_t
                                         "--clock-mhz", std::to_string(sweep.grid().clock_mhz),
                                         "--frames", "2",
                                         "--report", report.string()};
-    std::fprintf(stderr, "stereo_dse: simulating %s (%dx%d, 2 frames)\n", p.label().c_str(), params.width,
-                 params.height);
-    const fs::path out = scratch.path() / "tb_stdout.txt", err = scratch.path() / "tb_stderr.txt";
+    if (p.config.openCvMode()) {
+      const stereo::BmConfig& bm = p.config.bm;
+      const std::vector<std::string> mode_args{
+          "--mode", stereo::kModeOpenCvBm,
+          "--prefilter", bm.prefilter == stereo::BmPrefilter::kNormalizedResponse ? "normalized" : "xsobel",
+          "--prefilter-cap", std::to_string(bm.prefilter_cap),
+          "--prefilter-size", std::to_string(bm.prefilter_size),
+          "--texture-threshold", std::to_string(bm.texture_threshold),
+          "--uniqueness-ratio", std::to_string(bm.uniqueness_ratio),
+          "--speckle-window-size", std::to_string(bm.speckle_window_size),
+          "--speckle-range", std::to_string(bm.speckle_range)};
+      args.insert(args.end(), mode_args.begin(), mode_args.end());
+    }
+    {
+      const std::lock_guard<std::mutex> lock(print_mutex);
+      std::fprintf(stderr, "stereo_dse: simulating %s (%dx%d, 2 frames)\n", p.label().c_str(), params.width,
+                   params.height);
+    }
+    const fs::path out = scratch.path() / (p.label() + "_stdout.txt"), err = scratch.path() / (p.label() + "_stderr.txt");
     // The child's environment: ours, without SystemC's banner.
     const int status = stereo::runProgram(
         {stereo_tb, args, "", out.string(), err.string(), {"SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1"}});
@@ -133,51 +255,57 @@ bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_t
     p.simulated_steady_state_cycles = hw["steady_state_cycles_per_frame"].get<long long>();
     const bool agree = status == 0 && *p.simulated_cycles_per_frame == p.cycles_per_frame &&
                        *p.simulated_steady_state_cycles == p.steady_state_cycles;
-    if (!agree)
+    if (!agree) {
+      const std::lock_guard<std::mutex> lock(print_mutex);
       std::fprintf(stderr, "stereo_dse: %s: simulated %lld / %lld cycles, formulas %lld / %lld%s\n",
                    p.label().c_str(), *p.simulated_cycles_per_frame, *p.simulated_steady_state_cycles,
                    p.cycles_per_frame, p.steady_state_cycles, status == 1 ? ", verification FAILED" : "");
-    all_agree = all_agree && agree;
-  }
-  return all_agree;
+    }
+    agreed[k] = agree ? 1 : 0;
+  });
+  return std::all_of(agreed.begin(), agreed.end(), [](char a) { return a != 0; });
 }
 
 int run(const Options& o, const std::string& command) {
   if (o.sim_points < 0) throw stereo::ConfigError("--sim-points must be 0 or more");
+  if (o.jobs < 0) throw stereo::ConfigError("--jobs must be 0 (every core) or more");
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
+  if (o.max_bad1 && o.scenes.empty()) throw stereo::ConfigError("--max-bad1 needs --scene (bad1 is measured on it)");
+  std::vector<ScenePair> scenes;
+  for (const std::string& dir : o.scenes) scenes.push_back(loadScene(dir));
   dse::Grid grid;
   grid.windows = o.windows;
   grid.disparities = o.disparities;
   grid.parallel_units = o.parallel_units;
-  grid.width = o.width;
-  grid.height = o.height;
+  grid.modes.clear();
+  for (const std::string& m : o.modes) grid.modes.push_back(m == stereo::kModeOpenCvBm ? stereo::Mode::kOpenCvBm : stereo::Mode::kSad);
+  grid.bm_variants = bmVariants(o);
+  // The frame the cycle budget is for: the first scene's, unless --width/--height say otherwise.
+  grid.width = !scenes.empty() && !o.size_given ? scenes.front().left.cols : o.width;
+  grid.height = !scenes.empty() && !o.size_given ? scenes.front().left.rows : o.height;
   grid.max_width = o.max_width;
   grid.clock_mhz = o.clock_mhz;
   grid.target_fps = o.target_fps;
   grid.max_bad1 = o.max_bad1;
-  if (o.max_bad1 && o.scene.empty()) throw stereo::ConfigError("--max-bad1 needs --scene (bad1 is measured on it)");
   dse::Sweep sweep(grid, device);
 
   stereo::OutputStage stage(o.out_dir);
   const std::string csv = stage.stage("sweep.csv"), md = stage.stage("sweep.md"), png = stage.stage("sweep.png");
-  if (!o.scene.empty()) measureAccuracy(sweep, o.scene);
-  const bool agree = checkBySimulation(sweep, o.sim_points, o.stereo_tb.empty() ? defaultStereoTb() : o.stereo_tb);
+  if (!scenes.empty()) measureAccuracy(sweep, scenes, jobs);
+  const bool agree =
+      checkBySimulation(sweep, o.sim_points, o.stereo_tb.empty() ? defaultStereoTb() : o.stereo_tb, jobs);
   sweep.markParetoFront();
 
   dse::writeCsv(csv, sweep);
-  dse::writeMarkdown(md, sweep, dse::ReportContext{o.scene, command});
+  dse::writeMarkdown(md, sweep, dse::ReportContext{o.scenes, command});
   dse::writePlot(png, sweep);
   stage.commit();
 
-  std::printf("stereo_dse: %zu points (%zu skipped) on %s -> %s/sweep.{csv,md,png}\n", sweep.points().size(),
-              sweep.skipped().size(), device.name.c_str(), o.out_dir.c_str());
-  if (const auto best = sweep.cheapestMeetingTarget()) {
-    const dse::Point& p = sweep.points()[*best];
-    std::printf("  cheapest meeting %.1f fps: %s, %lld LEs (%.1f %%), %.1f fps\n", o.target_fps, p.label().c_str(),
-                p.resources.logic_elements, 100.0 * p.fit.le_utilisation, p.fps);
-  } else {
-    std::printf("  no point meets %.1f fps and fits %s\n", o.target_fps, device.name.c_str());
-  }
+  std::printf("stereo_dse: %zu points (%zu skipped), %dx%d frames, on %s -> %s/sweep.{csv,md,png}\n",
+              sweep.points().size(), sweep.skipped().size(), grid.width, grid.height, device.name.c_str(),
+              o.out_dir.c_str());
+  std::printf("  %s\n", dse::headline(sweep).c_str());
   return agree ? stereo::kExitOk : stereo::kExitVerificationFailed;
 }
 
@@ -187,26 +315,45 @@ int sc_main(int argc, char* argv[]) {
   Options o;
   CLI::App app{"Design-space sweep of the SAD pipeline: Cyclone II resources and frame rate per configuration.",
                "stereo_dse"};
-  app.add_option("--windows", o.windows, "SAD windows, comma-separated")->delimiter(',')->capture_default_str();
-  app.add_option("--disparities", o.disparities, "disparity counts, comma-separated")
-      ->delimiter(',')
+  // List options take the single options' names (stereo_tb's); the plural --windows is kept as an alias.
+  const auto list = [&](const std::string& names, auto& values, const std::string& help) {
+    return app.add_option(names, values, help)->delimiter(',')->capture_default_str();
+  };
+  list("--window,--windows", o.windows, "SAD windows, comma-separated");
+  list("--disparities", o.disparities, "disparity counts, comma-separated");
+  list("--parallel-units", o.parallel_units, "SAD unit counts P, comma-separated (default: P = D, fully parallel)");
+  list("--mode", o.modes, "matching modes: sad, opencv-bm (comma-separated)")
+      ->check(CLI::IsMember({stereo::kModeSad, stereo::kModeOpenCvBm}));
+  list("--prefilter", o.prefilters, "opencv-bm: xsobel, normalized")->check(CLI::IsMember({"xsobel", "normalized"}));
+  list("--prefilter-cap", o.prefilter_caps, "opencv-bm: preFilterCap values");
+  list("--prefilter-size", o.prefilter_sizes, "opencv-bm: preFilterSize values (normalized prefilter)");
+  list("--texture-threshold", o.texture_thresholds, "opencv-bm: textureThreshold values");
+  list("--uniqueness-ratio", o.uniqueness_ratios, "opencv-bm: uniquenessRatio values");
+  list("--speckle-window-size", o.speckle_window_sizes, "opencv-bm: speckleWindowSize values");
+  list("--speckle-range", o.speckle_ranges, "opencv-bm: speckleRange values");
+  CLI::Option* width = app.add_option("--width", o.width, "frame width the cycle budget is computed for "
+                                                          "(default: the first scene's, else 640)");
+  CLI::Option* height = app.add_option("--height", o.height, "frame height (default: the first scene's, else 480)");
+  app.add_option("--max-width", o.max_width, "line-buffer depth of the designs (stereo_tb's default)")
       ->capture_default_str();
-  app.add_option("--parallel-units", o.parallel_units, "SAD unit counts P, comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
-  app.add_option("--width", o.width, "frame width the cycle budget is computed for")->capture_default_str();
-  app.add_option("--height", o.height, "frame height")->capture_default_str();
-  app.add_option("--max-width", o.max_width, "line-buffer depth of the designs (default: --width)");
   app.add_option("--clock-mhz", o.clock_mhz, "FPGA clock")->capture_default_str();
   app.add_option("--target-fps", o.target_fps, "frame-rate target")->capture_default_str();
   app.add_option("--device", o.device, "Cyclone II part")->capture_default_str();
-  app.add_option("--scene", o.scene, "scene folder (Middlebury layout) to measure bad1 on with the golden model");
-  app.add_option("--max-bad1", o.max_bad1, "accuracy bound for the cheapest point: bad1 fraction, e.g. 0.1")
+  app.add_option("--scene", o.scenes,
+                 "scene folder (Middlebury layout) to measure bad1 on with the golden model; several: the mean")
+      ->take_all();
+  app.add_option("--max-bad1", o.max_bad1,
+                 "choose the cheapest point with bad1 at most this fraction (e.g. 0.1) instead of the most accurate")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--out-dir", o.out_dir, "writes sweep.csv, sweep.md, sweep.png")->required();
   app.add_option("--sim-points", o.sim_points, "points checked by a stereo_tb simulation")->capture_default_str();
   app.add_option("--stereo-tb", o.stereo_tb, "stereo_tb binary (default: beside stereo_dse)");
+  app.add_option("--jobs", o.jobs, "accuracy runs and simulations in parallel (default 0: every core)")
+      ->capture_default_str();
   std::string command = "stereo_dse";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
-  return stereo::runTool("stereo_dse", app, argc, argv, [&] { return run(o, command); });
+  return stereo::runTool("stereo_dse", app, argc, argv, [&] {
+    o.size_given = width->count() > 0 || height->count() > 0;
+    return run(o, command);
+  });
 }

@@ -10,73 +10,104 @@
 namespace dse {
 
 std::string Point::label() const {
-  return "w" + std::to_string(config.sad.window) + "_d" + std::to_string(config.sad.disparities) + "_p" +
-         std::to_string(config.parallel_units);
+  std::string l = "w" + std::to_string(config.sad.window) + "_d" + std::to_string(config.sad.disparities) + "_p" +
+                  std::to_string(config.parallel_units);
+  if (!config.openCvMode()) return l;
+  return "bm_" + l + (bm_variants > 1 ? "_v" + std::to_string(bm_variant) : "");
 }
 
+std::string Point::matching() const { return config.openCvMode() ? config.bm.describe() : ""; }
+
 Sweep::Sweep(const Grid& grid, const rtl::Cyclone2Device& device) : grid_(grid), device_(device) {
-  if (grid.windows.empty() || grid.disparities.empty() || grid.parallel_units.empty())
-    throw stereo::ConfigError("the sweep needs at least one window, one disparity count and one unit count");
+  if (grid.windows.empty() || grid.disparities.empty() || grid.modes.empty() || grid.bm_variants.empty())
+    throw stereo::ConfigError("the sweep needs at least one mode, window and disparity count");
   if (!(grid.clock_mhz > 0.0) || !(grid.target_fps > 0.0))
     throw stereo::ConfigError("--clock-mhz and --target-fps must be positive");
   if (grid_.max_width == 0) grid_.max_width = grid.width;
-  for (int w : grid.windows) {
-    for (int d : grid.disparities) {
-      for (int p : grid.parallel_units) {
-        stereo::PipelineConfig config;
-        config.sad.window = w;
-        config.sad.disparities = d;
-        config.parallel_units = p;
-        config.max_width = grid_.max_width;
-        try {
-          config.validate();
-          config.validateFrame(grid.width, grid.height);
-        } catch (const stereo::ConfigError& e) {
-          skipped_.push_back("w=" + std::to_string(w) + " D=" + std::to_string(d) + " P=" + std::to_string(p) +
-                             ": " + e.what());
-          continue;
-        }
-        // sc_gen_unique_name keeps names apart when several sweeps share a process (the tests).
-        tops_.push_back(std::make_unique<rtl::StereoTop>(sc_core::sc_gen_unique_name("dse_point"), config));
-        Point pt;
-        pt.config = config;
-        pt.cycles_per_frame = rtl::Timing::cyclesPerFrame(config, grid.width, grid.height);
-        pt.steady_state_cycles = rtl::Timing::steadyStateCyclesPerFrame(config, grid.width, grid.height);
-        pt.fps = tb::framesPerSecond(grid.clock_mhz, pt.steady_state_cycles);
-        pt.resources = tops_.back()->estimate().total;
-        pt.fit = rtl::Cyclone2::fit(pt.resources, device_);
-        points_.push_back(pt);
-      }
-    }
+  for (stereo::Mode mode : grid.modes) {
+    const int variants = mode == stereo::Mode::kOpenCvBm ? static_cast<int>(grid.bm_variants.size()) : 1;
+    for (int v = 0; v < variants; ++v)
+      for (int w : grid.windows)
+        for (int d : grid.disparities)
+          if (grid.parallel_units.empty()) addPoint(mode, v, variants, w, d, d);
+          else
+            for (int p : grid.parallel_units) addPoint(mode, v, variants, w, d, p);
   }
   if (points_.empty())
     throw stereo::ConfigError("no point of the sweep is a valid design (" + skipped_.front() + ")");
 }
 
-Sweep::~Sweep() = default;
-
-void Sweep::markParetoFront() {
-  const bool by_accuracy =
-      std::all_of(points_.begin(), points_.end(), [](const Point& p) { return p.bad1.has_value(); });
-  const auto dominates = [by_accuracy](const Point& a, const Point& b) {
-    const bool no_worse = a.resources.logic_elements <= b.resources.logic_elements && a.fps >= b.fps &&
-                          (!by_accuracy || *a.bad1 <= *b.bad1);
-    const bool better = a.resources.logic_elements < b.resources.logic_elements || a.fps > b.fps ||
-                        (by_accuracy && *a.bad1 < *b.bad1);
-    return no_worse && better;
-  };
-  for (Point& p : points_)
-    p.pareto = std::none_of(points_.begin(), points_.end(), [&](const Point& q) { return dominates(q, p); });
+void Sweep::addPoint(stereo::Mode mode, int variant, int variants, int w, int d, int p) {
+  stereo::PipelineConfig config;
+  config.sad.window = w;
+  config.sad.disparities = d;
+  config.parallel_units = p;
+  config.max_width = grid_.max_width;
+  if (mode == stereo::Mode::kOpenCvBm) {
+    config.mode = mode;
+    config.bm = grid_.bm_variants[static_cast<std::size_t>(variant)];
+    config.bm.sad = config.sad;
+  }
+  Point pt;
+  pt.config = config;
+  pt.bm_variant = variant;
+  pt.bm_variants = variants;
+  try {
+    config.validate();
+    config.validateFrame(grid_.width, grid_.height);
+  } catch (const stereo::ConfigError& e) {
+    skipped_.push_back(pt.label() + ": " + e.what());
+    return;
+  }
+  // sc_gen_unique_name keeps names apart when several sweeps share a process (the tests).
+  tops_.push_back(std::make_unique<rtl::StereoTop>(sc_core::sc_gen_unique_name("dse_point"), config));
+  pt.cycles_per_frame = rtl::Timing::cyclesPerFrame(config, grid_.width, grid_.height);
+  pt.steady_state_cycles = rtl::Timing::steadyStateCyclesPerFrame(config, grid_.width, grid_.height);
+  pt.fps = tb::framesPerSecond(grid_.clock_mhz, pt.steady_state_cycles);
+  pt.resources = tops_.back()->estimate().total;
+  pt.fit = rtl::Cyclone2::fit(pt.resources, device_);
+  points_.push_back(pt);
 }
 
-std::optional<std::size_t> Sweep::cheapestMeetingTarget() const {
-  std::optional<std::size_t> best;
-  const auto key = [](const Point& p) {
-    return std::make_tuple(p.resources.logic_elements, p.resources.m4k_blocks, p.bad1.value_or(0.0));
+Sweep::~Sweep() = default;
+
+bool Sweep::byAccuracy() const {
+  bool any = false;
+  for (const Point& p : points_) {
+    if (!eligible(p)) continue;
+    if (!p.bad1) return false;
+    any = true;
+  }
+  return any;
+}
+
+void Sweep::markParetoFront() {
+  const bool by_accuracy = byAccuracy();
+  const auto dominates = [by_accuracy](const Point& a, const Point& b) {
+    const long long la = a.resources.logic_elements, lb = b.resources.logic_elements;
+    if (by_accuracy) return la <= lb && *a.bad1 <= *b.bad1 && (la < lb || *a.bad1 < *b.bad1);
+    return la <= lb && a.fps >= b.fps && (la < lb || a.fps > b.fps);
   };
+  for (Point& p : points_)
+    p.pareto = eligible(p) && std::none_of(points_.begin(), points_.end(), [&](const Point& q) {
+                 return eligible(q) && dominates(q, p);
+               });
+}
+
+std::optional<std::size_t> Sweep::chosen() const {
+  const bool by_accuracy = byAccuracy();
+  const auto key = [&](const Point& p) {
+    const double bad1 = p.bad1.value_or(0.0);
+    const long long le = p.resources.logic_elements;
+    const int m4k = p.resources.m4k_blocks;
+    // Cheapest under a bound, or most accurate; the tuple compares lexicographically.
+    if (grid_.max_bad1 || !by_accuracy) return std::make_tuple(0.0, le, m4k, bad1);
+    return std::make_tuple(bad1, le, m4k, 0.0);
+  };
+  std::optional<std::size_t> best;
   for (std::size_t i = 0; i < points_.size(); ++i) {
     const Point& p = points_[i];
-    if (!p.meetsTarget(grid_.target_fps) || !p.fit.fits) continue;
+    if (!eligible(p)) continue;
     if (grid_.max_bad1 && !(p.bad1 && *p.bad1 <= *grid_.max_bad1)) continue;
     if (!best || key(p) < key(points_[*best])) best = i;
   }

@@ -1,7 +1,7 @@
-// Design-space sweep: the pipeline elaborated for every point of a window x disparities x parallel-units grid,
-// each point's cycle budget from the model's formulas (rtl_model/timing.hpp) and its Cyclone II resources from
-// the elaborated blocks (StereoTop::estimate()), then the Pareto front and the cheapest point that meets the
-// frame-rate target on the device.
+// Design-space sweep: the pipeline elaborated for every point of a mode x matching options x window x
+// disparities x parallel-units grid, each point's cycle budget from the model's formulas (rtl_model/timing.hpp)
+// and its Cyclone II resources from the elaborated blocks (StereoTop::estimate()); among the points that meet the
+// frame-rate target and fit the device, the Pareto front over (LEs, bad1) and the chosen point.
 //
 // Elaboration without simulation: the StereoTops stay constructed (each under a unique name) for the life of
 // the Sweep and sc_start is never called; SystemC allows any number of modules before the simulation starts,
@@ -21,13 +21,17 @@
 namespace dse {
 
 struct Grid {
-  std::vector<int> windows, disparities, parallel_units;
+  std::vector<int> windows, disparities, parallel_units;  // parallel_units empty: P = D for each D
+  std::vector<stereo::Mode> modes{stereo::Mode::kSad};
+  // The OpenCV mode's option combinations (their sad member is not read): one point per variant and window,
+  // disparities and P in that mode.
+  std::vector<stereo::BmConfig> bm_variants{stereo::BmConfig{}};
   int width = 640;       // frame size the cycle budget is computed for
   int height = 480;
-  int max_width = 0;     // line-buffer depth of the elaborated designs (0 = width)
+  int max_width = stereo::PipelineConfig{}.max_width;  // line-buffer depth of the designs (stereo_tb's default)
   double clock_mhz = 50.0;
   double target_fps = 50.0;
-  std::optional<double> max_bad1;  // accuracy bound for the cheapest point (needs bad1 on every point)
+  std::optional<double> max_bad1;  // the cheapest point at least this accurate is chosen (needs bad1)
 };
 
 struct Point {
@@ -37,14 +41,18 @@ struct Point {
   double fps = 0.0;                   // clock / steady-state cycles
   rtl::Resources resources;           // StereoTop::estimate().total
   rtl::DeviceFit fit;
-  std::optional<double> bad1;         // golden model on the scene, when one is given (fraction)
+  int bm_variant = 0;                 // the OpenCV mode: index into Grid::bm_variants
+  int bm_variants = 1;                // how many the grid has in this point's mode (for the label)
+  std::optional<double> bad1;         // golden model on the scenes (mean over them), when given (fraction)
   std::optional<long long> simulated_cycles_per_frame;  // from a stereo_tb run, for the sampled points
   std::optional<long long> simulated_steady_state_cycles;
   bool pareto = false;
 
   bool meetsTarget(double target_fps) const { return fps >= target_fps; }
-  // "w9_d64_p32"
+  // "w9_d64_p32"; the OpenCV mode "bm_w21_d64_p32", with "_v<k>" when the grid has several variants.
   std::string label() const;
+  // The matching options beyond window and disparities: "" in the SAD mode, else BmConfig::describe().
+  std::string matching() const;
 };
 
 class Sweep {
@@ -62,14 +70,21 @@ class Sweep {
   std::vector<Point>& points() { return points_; }
   const std::vector<Point>& points() const { return points_; }
   const std::vector<std::string>& skipped() const { return skipped_; }
-  // Marks each point not dominated by another (fewer or equal LEs, higher or equal fps, lower or equal bad1
-  // when every point has one, and better in at least one).
+  // A point is eligible when it meets the frame-rate target and fits the device.
+  bool eligible(const Point& p) const { return p.meetsTarget(grid_.target_fps) && p.fit.fits; }
+  // True when every eligible point has a bad1 (a scene was given).
+  bool byAccuracy() const;
+  // Marks each eligible point that no other eligible point dominates: fewer or equal LEs and lower or equal
+  // bad1 (byAccuracy()), else higher or equal fps, and better in one. Points not eligible are never on it.
   void markParetoFront();
-  // The point with the fewest LEs (then fewest M4K, then lowest bad1) among those that meet the target, fit
-  // the device and, with grid().max_bad1, are at least that accurate.
-  std::optional<std::size_t> cheapestMeetingTarget() const;
+  // The answer, among the eligible points: with grid().max_bad1 the cheapest (fewest LEs, then M4K, then bad1)
+  // with bad1 at most that; else, byAccuracy(), the most accurate (lowest bad1; ties: fewest LEs, then M4K);
+  // else the cheapest.
+  std::optional<std::size_t> chosen() const;
 
  private:
+  void addPoint(stereo::Mode mode, int variant, int variants, int w, int d, int p);
+
   Grid grid_;
   rtl::Cyclone2Device device_;
   std::vector<std::unique_ptr<rtl::StereoTop>> tops_;

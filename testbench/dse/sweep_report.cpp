@@ -47,9 +47,11 @@ void writeCsv(const std::string& path, const Sweep& sweep) {
   out << "window,disparities,parallel_units,max_width,width,height,cycles_per_frame,steady_state_cycles,fps,"
          "meets_target,logic_elements,logic_elements_packed_min,registers,m4k_blocks,memory_bits,multipliers,"
          "le_utilisation,m4k_utilisation,fits,pareto,bad1,simulated_cycles_per_frame,"
-         "simulated_steady_state_cycles\n";
+         "simulated_steady_state_cycles,mode,matching,chosen\n";
   const Grid& g = sweep.grid();
-  for (const Point& p : sweep.points()) {
+  const std::optional<std::size_t> chosen = sweep.chosen();
+  for (std::size_t i = 0; i < sweep.points().size(); ++i) {
+    const Point& p = sweep.points()[i];
     const rtl::Resources& r = p.resources;
     out << p.config.sad.window << ',' << p.config.sad.disparities << ',' << p.config.parallel_units << ','
         << p.config.max_width << ',' << g.width << ',' << g.height << ',' << p.cycles_per_frame << ','
@@ -59,8 +61,31 @@ void writeCsv(const std::string& path, const Sweep& sweep) {
         << fixed(p.fit.m4k_utilisation, 4) << ',' << p.fit.fits << ',' << p.pareto << ','
         << (p.bad1 ? fixed(*p.bad1, 5) : "") << ','
         << (p.simulated_cycles_per_frame ? std::to_string(*p.simulated_cycles_per_frame) : "") << ','
-        << (p.simulated_steady_state_cycles ? std::to_string(*p.simulated_steady_state_cycles) : "") << '\n';
+        << (p.simulated_steady_state_cycles ? std::to_string(*p.simulated_steady_state_cycles) : "") << ','
+        << (p.config.openCvMode() ? "opencv-bm" : "sad") << ",\"" << p.matching() << "\"," << (chosen == i) << '\n';
   }
+}
+
+std::string pointDescription(const Point& p) {
+  std::string s = "w = " + std::to_string(p.config.sad.window) + ", D = " + std::to_string(p.config.sad.disparities) +
+                  ", P = " + std::to_string(p.config.parallel_units) +
+                  (p.config.openCvMode() ? " (opencv-bm, " + p.matching() + ")" : " (sad)");
+  s += ": " + grouped(p.resources.logic_elements) + " LEs (" + fixed(100.0 * p.fit.le_utilisation, 1) +
+       " % of the device), " + std::to_string(p.resources.m4k_blocks) + " M4K, " + fixed(p.fps, 1) + " fps";
+  if (p.bad1) s += ", bad1 " + fixed(100.0 * *p.bad1, 2) + " %";
+  return s;
+}
+
+std::string headline(const Sweep& sweep) {
+  const Grid& g = sweep.grid();
+  const std::string target = fixed(g.target_fps, 1) + " fps on " + sweep.device().name;
+  const std::string bound = g.max_bad1 ? " with bad1 <= " + fixed(100.0 * *g.max_bad1, 2) + " %" : "";
+  const auto best = sweep.chosen();
+  if (!best) return "No point meets " + fixed(g.target_fps, 1) + " fps and fits " + sweep.device().name + bound;
+  const std::string rule = g.max_bad1            ? "Cheapest point meeting " + target + bound
+                           : sweep.byAccuracy() ? "Most accurate point meeting " + target
+                                                : "Cheapest point meeting " + target + " (no scene: accuracy not measured)";
+  return rule + ": " + pointDescription(sweep.points()[*best]);
 }
 
 void writeMarkdown(const std::string& path, const Sweep& sweep, const ReportContext& context) {
@@ -72,14 +97,21 @@ void writeMarkdown(const std::string& path, const Sweep& sweep, const ReportCont
      << " pixels, " << fixed(g.clock_mhz, 1) << " MHz clock, target " << fixed(g.target_fps, 1) << " fps, device "
      << dev.name << " (" << grouped(dev.logic_elements) << " LEs, " << dev.m4k_blocks << " M4K, "
      << grouped(dev.ram_bits) << " RAM bits, " << dev.multipliers << " multipliers).";
-  if (!context.scene.empty()) md << " bad1 measured by the golden model on `" << context.scene << "`.";
+  if (!context.scenes.empty()) {
+    md << " bad1 measured by the golden model" << (context.scenes.size() > 1 ? " (mean over the scenes)" : "") << " on";
+    for (const std::string& scene : context.scenes) md << " `" << scene << "`";
+    md << ".";
+  }
   md << "\n\n";
   if (!context.command.empty()) md << "Command: `" << context.command << "`\n\n";
 
-  md << "| w | D | P | cycles/frame | fps | target | LEs | LE % | registers | M4K | mult | fits | bad1 | Pareto "
-        "| simulated |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const Point& p : sweep.points()) {
+  md << "**" << headline(sweep) << ".**\n\n";
+  md << "| mode | w | D | P | cycles/frame | fps | target | LEs | LE % | registers | M4K | mult | fits | bad1 | "
+        "Pareto | chosen | simulated |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const std::optional<std::size_t> chosen = sweep.chosen();
+  for (std::size_t i = 0; i < sweep.points().size(); ++i) {
+    const Point& p = sweep.points()[i];
     const rtl::Resources& r = p.resources;
     std::string sim;
     if (p.simulated_cycles_per_frame)
@@ -87,27 +119,25 @@ void writeMarkdown(const std::string& path, const Sweep& sweep, const ReportCont
                     p.simulated_steady_state_cycles == p.steady_state_cycles
                 ? "= formula"
                 : "**differs: " + grouped(*p.simulated_cycles_per_frame) + "**";
-    md << "| " << p.config.sad.window << " | " << p.config.sad.disparities << " | " << p.config.parallel_units
+    md << "| " << (p.config.openCvMode() ? "opencv-bm" + (p.bm_variants > 1 ? " v" + std::to_string(p.bm_variant) : "")
+                                         : "sad")
+       << " | " << p.config.sad.window << " | " << p.config.sad.disparities << " | " << p.config.parallel_units
        << " | " << grouped(p.cycles_per_frame) << " | " << fixed(p.fps, 1) << " | "
        << (p.meetsTarget(g.target_fps) ? "met" : "missed") << " | " << grouped(r.logic_elements) << " | "
        << fixed(100.0 * p.fit.le_utilisation, 1) << " | " << grouped(r.registers) << " | " << r.m4k_blocks
        << " | " << r.multipliers << " | " << (p.fit.fits ? "yes" : "no") << " | "
-       << (p.bad1 ? fixed(100.0 * *p.bad1, 2) + " %" : "-") << " | " << (p.pareto ? "yes" : "") << " | " << sim
-       << " |\n";
+       << (p.bad1 ? fixed(100.0 * *p.bad1, 2) + " %" : "-") << " | " << (p.pareto ? "yes" : "") << " | "
+       << (chosen == i ? "**chosen**" : "") << " | " << sim << " |\n";
   }
   md << "\n";
-  if (const auto best = sweep.cheapestMeetingTarget()) {
-    const Point& p = sweep.points()[*best];
-    md << "**Cheapest point meeting " << fixed(g.target_fps, 1) << " fps on " << dev.name
-       << (g.max_bad1 ? " with bad1 <= " + fixed(100.0 * *g.max_bad1, 2) + " %" : "") << ":** w = "
-       << p.config.sad.window << ", D = " << p.config.sad.disparities << ", P = " << p.config.parallel_units
-       << ": " << grouped(p.resources.logic_elements) << " LEs (" << fixed(100.0 * p.fit.le_utilisation, 1)
-       << " % of the device), " << p.resources.m4k_blocks << " M4K, " << fixed(p.fps, 1) << " fps";
-    if (p.bad1) md << ", bad1 " << fixed(100.0 * *p.bad1, 2) << " %";
-    md << ".\n\n";
-  } else {
-    md << "**No point meets " << fixed(g.target_fps, 1) << " fps and fits " << dev.name
-       << (g.max_bad1 ? " with bad1 <= " + fixed(100.0 * *g.max_bad1, 2) + " %" : "") << ".**\n\n";
+  if (sweep.grid().bm_variants.size() > 1 &&
+      std::any_of(sweep.points().begin(), sweep.points().end(), [](const Point& p) { return p.config.openCvMode(); })) {
+    md << "OpenCV-mode variants:\n\n";
+    for (std::size_t v = 0; v < sweep.grid().bm_variants.size(); ++v) {
+      stereo::BmConfig bm = sweep.grid().bm_variants[v];
+      md << "- v" << v << ": " << bm.describe() << "\n";
+    }
+    md << "\n";
   }
   md << "- cycles/frame: one frame on an idle pipeline, first input to last output (`rtl::Timing::cyclesPerFrame`);"
         " fps = clock / steady-state cycles per frame (D / P cycles per pixel, frames back to back).\n";
@@ -115,8 +145,15 @@ void writeMarkdown(const std::string& path, const Sweep& sweep, const ReportCont
         "(docs/architecture.md, \"Resource estimate\"). Estimates, not a Quartus fit: LEs count every "
         "register-only LE unpacked (an upper estimate; sweep.csv's logic_elements_packed_min is the bound with "
         "perfect register packing); fits = every resource within the device's capacity.\n";
-  md << "- Pareto: no other point has at most its LEs, at least its fps"
-     << (sweep.points().front().bad1 ? " and at most its bad1" : "") << ", and is better in one of them.\n";
+  md << "- Pareto: among the points that meet the target and fit the device, no other has at most its LEs and "
+     << (sweep.byAccuracy() ? "at most its bad1" : "at least its fps (no accuracy measured)")
+     << ", and is better in one of them.\n";
+  md << "- chosen: among the same points, "
+     << (g.max_bad1 ? "the cheapest (fewest LEs, then M4K) with bad1 at most the bound"
+                    : sweep.byAccuracy() ? "the most accurate (lowest bad1; ties: fewest LEs, then M4K)"
+                                         : "the cheapest (fewest LEs, then M4K)")
+     << ". bad1: the share of pixels with a valid estimate more than 1 px from the ground truth (coverage is not "
+        "in it).\n";
   md << "- simulated: a `stereo_tb` run of that point at the same frame size (two frames back to back); "
         "\"= formula\" when its measured cycles per frame and steady-state cycles equal the formulas'.\n";
   if (!sweep.skipped().empty()) {
@@ -150,12 +187,6 @@ void dashedLine(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& colour
   }
 }
 
-// Green (best bad1) through yellow to red (worst), BGR.
-cv::Scalar accuracyColour(double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  return t < 0.5 ? cv::Scalar(0, 190, 2 * t * 230) : cv::Scalar(0, 190 * (2 - 2 * t), 230);
-}
-
 void text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
           const cv::Scalar& colour = cv::Scalar(30, 30, 30)) {
   cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
@@ -172,28 +203,28 @@ void writePlot(const std::string& path, const Sweep& sweep) {
   const Grid& g = sweep.grid();
   const rtl::Cyclone2Device& dev = sweep.device();
   const std::vector<Point>& pts = sweep.points();
-  const int width = 960, height = 620;
-  const int left = 80, right = 200, top = 50, bottom = 70;
+  const int width = 1000, height = 640;
+  const int left = 80, right = 230, top = 50, bottom = 70;
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
 
-  double max_le = static_cast<double>(dev.logic_elements), max_fps = g.target_fps;
-  double min_bad = 1.0, max_bad = 0.0;
+  // y: bad1 in % when the points carry it (lower is better), else fps.
+  const bool by_accuracy = std::any_of(pts.begin(), pts.end(), [](const Point& p) { return p.bad1.has_value(); });
+  const auto yOf = [&](const Point& p) { return by_accuracy ? 100.0 * p.bad1.value_or(1.0) : p.fps; };
+  double max_le = static_cast<double>(dev.logic_elements), max_y = by_accuracy ? 0.0 : g.target_fps;
   for (const Point& p : pts) {
     max_le = std::max(max_le, static_cast<double>(p.resources.logic_elements));
-    max_fps = std::max(max_fps, p.fps);
-    if (p.bad1) {
-      min_bad = std::min(min_bad, *p.bad1);
-      max_bad = std::max(max_bad, *p.bad1);
-    }
+    max_y = std::max(max_y, yOf(p));
   }
-  const bool by_accuracy = max_bad >= min_bad;
-  const double x_step = niceStep(max_le * 1.05, 6), y_step = niceStep(max_fps * 1.1, 6);
-  const double x_max = std::ceil(max_le * 1.05 / x_step) * x_step, y_max = std::ceil(max_fps * 1.1 / y_step) * y_step;
+  if (by_accuracy && g.max_bad1) max_y = std::max(max_y, 100.0 * *g.max_bad1);
+  max_y = std::max(max_y, 1e-3);
+  const double x_step = niceStep(max_le * 1.05, 6), y_step = niceStep(max_y * 1.1, 6);
+  const double x_max = std::ceil(max_le * 1.05 / x_step) * x_step, y_max = std::ceil(max_y * 1.1 / y_step) * y_step;
   const int plot_w = width - left - right, plot_h = height - top - bottom;
-  const auto at = [&](double le, double fps) {
+  const auto at = [&](double le, double y) {
     return cv::Point(left + static_cast<int>(std::lround(le / x_max * plot_w)),
-                     top + plot_h - static_cast<int>(std::lround(fps / y_max * plot_h)));
+                     top + plot_h - static_cast<int>(std::lround(y / y_max * plot_h)));
   };
+  const auto centre = [&](const Point& p) { return at(static_cast<double>(p.resources.logic_elements), yOf(p)); };
 
   // Axes, grid and ticks.
   for (double x = 0.0; x <= x_max + 1e-9; x += x_step) {
@@ -202,81 +233,107 @@ void writePlot(const std::string& path, const Sweep& sweep) {
   }
   for (double y = 0.0; y <= y_max + 1e-9; y += y_step) {
     cv::line(img, at(0, y), at(x_max, y), cv::Scalar(232, 232, 232), 1);
-    text(img, fixed(y, 0), at(0, y) + cv::Point(-40, 5));
+    text(img, fixed(y, y_step < 1.0 ? 1 : 0), at(0, y) + cv::Point(-45, 5));
   }
   cv::rectangle(img, at(0, y_max), at(x_max, 0), cv::Scalar(90, 90, 90), 1);
   text(img, "logic elements (estimate)", cv::Point(left + plot_w / 2 - 90, height - 25), 0.55);
-  text(img, "fps", cv::Point(left - 45, top - 10), 0.55);
+  text(img, by_accuracy ? "bad1 %" : "fps", cv::Point(10, top - 6), 0.5);
   text(img,
-       "fps vs logic elements: " + std::to_string(g.width) + "x" + std::to_string(g.height) + " at " +
-           fixed(g.clock_mhz, 0) + " MHz, " + dev.name,
-       cv::Point(left, 30), 0.6);
+       std::string(by_accuracy ? "bad1 vs logic elements: " : "fps vs logic elements: ") + std::to_string(g.width) +
+           "x" + std::to_string(g.height) + ", " + fixed(g.clock_mhz, 0) + " MHz, target " +
+           fixed(g.target_fps, 0) + " fps, " + dev.name,
+       cv::Point(left, 24), 0.6);
 
-  // The device's capacity and the frame-rate target.
+  // The device's capacity; the frame-rate target (fps axis) or the accuracy bound (bad1 axis).
   const cv::Scalar capacity_colour(40, 40, 200), target_colour(160, 90, 0);
   dashedLine(img, at(static_cast<double>(dev.logic_elements), 0), at(static_cast<double>(dev.logic_elements), y_max),
              capacity_colour);
   text(img, dev.name + " " + grouped(dev.logic_elements) + " LEs",
        at(static_cast<double>(dev.logic_elements), y_max) + cv::Point(-150, 16), 0.45, capacity_colour);
-  dashedLine(img, at(0, g.target_fps), at(x_max, g.target_fps), target_colour);
-  text(img, "target " + fixed(g.target_fps, 0) + " fps", at(0, g.target_fps) + cv::Point(6, -6), 0.45, target_colour);
+  if (!by_accuracy) {
+    dashedLine(img, at(0, g.target_fps), at(x_max, g.target_fps), target_colour);
+    text(img, "target " + fixed(g.target_fps, 0) + " fps", at(0, g.target_fps) + cv::Point(6, -6), 0.45,
+         target_colour);
+  } else if (g.max_bad1) {
+    dashedLine(img, at(0, 100.0 * *g.max_bad1), at(x_max, 100.0 * *g.max_bad1), target_colour);
+    text(img, "--max-bad1 " + fixed(100.0 * *g.max_bad1, 1) + " %", at(0, 100.0 * *g.max_bad1) + cv::Point(6, -6),
+         0.45, target_colour);
+  }
 
-  // The points: colour = bad1, a ring = Pareto front, a square = the cheapest point meeting the target.
-  // Labels go where they overlap no marker and no earlier label (the first free spot around the point).
-  const auto best = sweep.cheapestMeetingTarget();
+  // The points: filled = meets the target and fits, hollow grey = not; a ring = Pareto front; a red square =
+  // the chosen point. Labels go where they overlap no marker and no other label: the chosen point's first, then
+  // the front's, then the other eligible points'; a label with no free spot is left out (sweep.md lists all).
+  const auto chosen = sweep.chosen();
+  const cv::Scalar eligible_colour(200, 120, 0), other_colour(170, 170, 170), chosen_colour(30, 30, 220);
   std::vector<cv::Rect> taken;
   for (const Point& p : pts) {
-    const cv::Point c = at(static_cast<double>(p.resources.logic_elements), p.fps);
+    const cv::Point c = centre(p);
     taken.emplace_back(c.x - 12, c.y - 12, 24, 24);  // the marker and its ring
   }
-  const auto placeLabel = [&](const std::string& label, cv::Point c) {
+  const cv::Rect plot_area(left, top, plot_w, plot_h);
+  int unlabelled = 0;
+  const auto placeLabel = [&](const std::string& label, cv::Point c, double scale, const cv::Scalar& colour) {
     int baseline = 0;
-    const cv::Size size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.38, 1, &baseline);
-    const cv::Point offsets[] = {{14, -6}, {14, 14}, {-14 - size.width, -6}, {-14 - size.width, 14},
-                                 {-size.width / 2, -18}, {-size.width / 2, 28}, {14, -22}, {14, 30}};
+    const cv::Size size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
+    const cv::Point offsets[] = {{14, -6},  {14, 14},  {-14 - size.width, -6}, {-14 - size.width, 14},
+                                 {-size.width / 2, -18}, {-size.width / 2, 30}, {14, -24}, {14, 32},
+                                 {-14 - size.width, -24}, {-14 - size.width, 32}};
     for (const cv::Point& o : offsets) {
       const cv::Rect box(c.x + o.x, c.y + o.y - size.height, size.width, size.height + baseline);
+      const bool inside = (box & plot_area) == box;
       const bool clear =
           std::none_of(taken.begin(), taken.end(), [&](const cv::Rect& r) { return (r & box).area() > 0; });
-      if (clear || &o == &offsets[std::size(offsets) - 1]) {
+      if (inside && clear) {
         taken.push_back(box);
-        text(img, label, c + o, 0.38);
+        text(img, label, c + o, scale, colour);
         return;
       }
     }
+    ++unlabelled;
   };
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Point& p = pts[i];
-    const cv::Point c = at(static_cast<double>(p.resources.logic_elements), p.fps);
-    const cv::Scalar colour = p.bad1 && by_accuracy
-                                  ? accuracyColour(max_bad > min_bad ? (*p.bad1 - min_bad) / (max_bad - min_bad) : 0.0)
-                                  : cv::Scalar(200, 120, 0);
-    cv::circle(img, c, 7, colour, cv::FILLED, cv::LINE_AA);
+    const cv::Point c = centre(p);
+    if (sweep.eligible(p)) cv::circle(img, c, 7, eligible_colour, cv::FILLED, cv::LINE_AA);
+    else cv::circle(img, c, 6, other_colour, 2, cv::LINE_AA);
     if (p.pareto) cv::circle(img, c, 11, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
-    if (best && *best == i) cv::rectangle(img, c - cv::Point(15, 15), c + cv::Point(15, 15), cv::Scalar(0, 0, 0), 1);
+    if (chosen && *chosen == i) cv::rectangle(img, c - cv::Point(15, 15), c + cv::Point(15, 15), chosen_colour, 2);
   }
-  for (const Point& p : pts)
-    placeLabel("w" + std::to_string(p.config.sad.window) + " D" + std::to_string(p.config.sad.disparities) + " P" +
-                   std::to_string(p.config.parallel_units),
-               at(static_cast<double>(p.resources.logic_elements), p.fps));
+  const auto shortLabel = [](const Point& p) {
+    return std::string(p.config.openCvMode() ? "bm " : "") + "w" + std::to_string(p.config.sad.window) + " D" +
+           std::to_string(p.config.sad.disparities) + " P" + std::to_string(p.config.parallel_units) +
+           (p.bm_variants > 1 ? " v" + std::to_string(p.bm_variant) : "");
+  };
+  if (chosen) placeLabel("chosen: " + shortLabel(pts[*chosen]), centre(pts[*chosen]), 0.45, chosen_colour);
+  for (int pass = 0; pass < 3; ++pass)
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Point& p = pts[i];
+      if (chosen && *chosen == i) continue;
+      const int rank = p.pareto ? 0 : sweep.eligible(p) ? 1 : 2;
+      if (rank == pass) placeLabel(shortLabel(p), centre(p), 0.38, cv::Scalar(30, 30, 30));
+    }
 
   // Legend.
   const int lx = width - right + 25;
   int ly = top + 10;
-  if (by_accuracy) {
-    text(img, "bad1 (golden, scene)", cv::Point(lx, ly), 0.45);
-    for (int k = 0; k <= 100; ++k)
-      cv::line(img, cv::Point(lx, ly + 12 + k), cv::Point(lx + 18, ly + 12 + k), accuracyColour(k / 100.0), 1);
-    text(img, fixed(100.0 * min_bad, 1) + " %", cv::Point(lx + 26, ly + 22), 0.42);
-    text(img, fixed(100.0 * max_bad, 1) + " %", cv::Point(lx + 26, ly + 112), 0.42);
-    ly += 140;
-  }
+  cv::circle(img, cv::Point(lx + 9, ly), 7, eligible_colour, cv::FILLED, cv::LINE_AA);
+  text(img, "meets target, fits", cv::Point(lx + 28, ly + 5), 0.42);
+  ly += 28;
+  cv::circle(img, cv::Point(lx + 9, ly), 6, other_colour, 2, cv::LINE_AA);
+  text(img, "misses target or", cv::Point(lx + 28, ly), 0.42);
+  text(img, "does not fit", cv::Point(lx + 28, ly + 15), 0.42);
+  ly += 38;
   cv::circle(img, cv::Point(lx + 9, ly), 11, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
-  text(img, "Pareto front", cv::Point(lx + 28, ly + 5), 0.42);
-  ly += 30;
-  cv::rectangle(img, cv::Point(lx - 6, ly - 15), cv::Point(lx + 24, ly + 15), cv::Scalar(0, 0, 0), 1);
-  text(img, "cheapest meeting", cv::Point(lx + 30, ly - 2), 0.42);
-  text(img, "target on device", cv::Point(lx + 30, ly + 14), 0.42);
+  text(img, by_accuracy ? "Pareto (LEs, bad1)" : "Pareto (LEs, fps)", cv::Point(lx + 28, ly + 5), 0.42);
+  ly += 34;
+  cv::rectangle(img, cv::Point(lx - 6, ly - 15), cv::Point(lx + 24, ly + 15), chosen_colour, 2);
+  text(img, by_accuracy && !g.max_bad1 ? "chosen: most" : "chosen: cheapest", cv::Point(lx + 30, ly - 2), 0.42);
+  text(img, by_accuracy && !g.max_bad1 ? "accurate eligible" : "eligible", cv::Point(lx + 30, ly + 14), 0.42);
+  ly += 40;
+  if (unlabelled > 0) {
+    text(img, std::to_string(unlabelled) + " point(s) unlabelled", cv::Point(lx - 6, ly), 0.42);
+    text(img, "(no free space): sweep.md", cv::Point(lx - 6, ly + 15), 0.42);
+  }
 
   if (!cv::imwrite(path, img)) throw stereo::InputError("cannot write '" + path + "'");
 }

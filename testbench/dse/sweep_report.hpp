@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "sweep.hpp"
 
@@ -10,9 +11,13 @@ namespace dse {
 
 // What the outputs say about where the numbers came from.
 struct ReportContext {
-  std::string scene;  // the scene bad1 was measured on ("" = none)
+  std::vector<std::string> scenes;  // the scenes bad1 was measured on (mean over them)
   std::string command;
 };
+
+// "Most accurate point meeting 50.0 fps on EP2C70: w = 9, ...": the chosen point and the rule that chose it
+// (Sweep::chosen), or that no point qualifies.
+std::string headline(const Sweep& sweep);
 
 void writeCsv(const std::string& path, const Sweep& sweep);
 void writeMarkdown(const std::string& path, const Sweep& sweep, const ReportContext& context);

@@ -9,4 +9,4 @@ stereo_add_gtest(test_resources_dse
   LIBS stereo_opencv nlohmann_json::nlohmann_json GTest::gtest_main
   LABELS sim
   TIMEOUT 300)
-add_dependencies(test_resources_dse stereo_dse stereo_tb)
+add_dependencies(test_resources_dse stereo_dse stereo_tb make_scene)

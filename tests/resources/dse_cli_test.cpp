@@ -1,6 +1,8 @@
 // stereo_dse and stereo_tb --device as users run them: the sweep's cycle columns equal stereo_tb's simulated
-// cycles, its bad1 equals the simulated model's accuracy on the same scene, its outputs are complete, bad input is
-// rejected with exit status 2; stereo_tb's report carries the resource and device keys.
+// cycles, its bad1 equals the simulated model's accuracy on the same scene and its estimate the simulated design's
+// (same --max-width default), the frame size comes from the scene, several scenes give the mean bad1, the chosen
+// point is the most accurate eligible one (or the cheapest under --max-bad1), the OpenCV mode is a dimension, bad
+// input is rejected with exit status 2; stereo_tb's report carries the resource and device keys.
 #include <unistd.h>
 
 #include <filesystem>
@@ -96,19 +98,19 @@ TEST_F(StereoDseCli, CycleColumnsEqualTheSimulatedCycles) {
 
 TEST_F(StereoDseCli, Bad1EqualsTheSimulatedModelsAccuracy) {
   const fs::path out = dir_ / "out";
-  const tooltest::ToolRun r = dse({"--windows", "7", "--disparities", "48", "--parallel-units", "48", "--width",
-                                   "320", "--height", "240", "--scene", scene_.string(), "--sim-points", "0",
-                                   "--out-dir", out.string()});
+  const tooltest::ToolRun r = dse({"--windows", "7", "--disparities", "48", "--parallel-units", "48", "--scene",
+                                   scene_.string(), "--sim-points", "0", "--out-dir", out.string()});
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<Row> rows = readCsv(out / "sweep.csv");
   ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].at("width"), "320");  // the scene's size, not 640 x 480
+  EXPECT_EQ(rows[0].at("height"), "240");
   ASSERT_FALSE(rows[0].at("bad1").empty());
   EXPECT_TRUE(rows[0].at("simulated_cycles_per_frame").empty());
 
   const fs::path report = dir_ / "report.json";
   const tooltest::ToolRun tb = tooltest::runTool(
-      tb_, {"--quiet", "--window", "7", "--disparities", "48", "--frames", "1", "--max-width", "320", "--report",
-            report.string()},
+      tb_, {"--quiet", "--window", "7", "--disparities", "48", "--frames", "1", "--report", report.string()},
       dir_);
   ASSERT_EQ(tb.status, 0) << tb.err;
   const nlohmann::json j = nlohmann::json::parse(tooltest::readText(report));
@@ -116,6 +118,97 @@ TEST_F(StereoDseCli, Bad1EqualsTheSimulatedModelsAccuracy) {
   // The sweep's estimate is the simulated design's.
   EXPECT_EQ(std::stoll(rows[0].at("logic_elements")), j["hardware"]["resources"]["logic_elements"].get<long long>());
   EXPECT_EQ(std::stoi(rows[0].at("m4k_blocks")), j["hardware"]["resources"]["m4k_blocks"].get<int>());
+}
+
+// Two small generated scenes (96 x 64, disparities up to 12).
+class StereoDseScenes : public StereoDseCli {
+ protected:
+  void SetUp() override {
+    StereoDseCli::SetUp();
+    for (int k = 0; k < 2; ++k) {
+      scenes_.push_back(dir_ / ("scene" + std::to_string(k)));
+      const tooltest::ToolRun made = tooltest::runTool(
+          tooltest::toolPath("make_scene"),
+          {"--out-dir", scenes_.back().string(), "--width", "96", "--height", "64", "--seed", std::to_string(k + 1),
+           "--max-disparity", "12"},
+          dir_);
+      ASSERT_EQ(made.status, 0) << made.err;
+    }
+  }
+  std::vector<fs::path> scenes_;
+};
+
+TEST_F(StereoDseScenes, SeveralScenesGiveTheMeanAndTheMostAccurateEligiblePointIsChosen) {
+  // Four points: w 3 and 7 at D 16 with P 4 and 16; at 96 x 64 P 4 gives 2,035 fps, under the 3,000 fps target.
+  const auto sweep = [&](const std::vector<std::string>& scenes, const std::string& name,
+                         const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args{"--window", "3,7", "--disparities", "16", "--parallel-units", "4,16",
+                                  "--target-fps", "3000", "--sim-points", "0", "--jobs", "2", "--out-dir",
+                                  (dir_ / name).string(), "--scene"};
+    args.insert(args.end(), scenes.begin(), scenes.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    const tooltest::ToolRun r = dse(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return readCsv(dir_ / name / "sweep.csv");
+  };
+  const std::vector<Row> a = sweep({scenes_[0].string()}, "a");
+  const std::vector<Row> b = sweep({scenes_[1].string()}, "b");
+  const std::vector<Row> both = sweep({scenes_[0].string(), scenes_[1].string()}, "both");
+  ASSERT_EQ(both.size(), 4u);
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_EQ(b.size(), 4u);
+  int chosen = 0;
+  double best = 2.0;
+  for (std::size_t i = 0; i < both.size(); ++i) {
+    const Row& row = both[i];
+    SCOPED_TRACE(row.at("window") + "/" + row.at("parallel_units"));
+    EXPECT_EQ(row.at("width"), "96");
+    EXPECT_EQ(row.at("height"), "64");
+    EXPECT_NEAR(std::stod(row.at("bad1")), (std::stod(a[i].at("bad1")) + std::stod(b[i].at("bad1"))) / 2, 2e-5);
+    const bool eligible = row.at("meets_target") == "1" && row.at("fits") == "1";
+    EXPECT_EQ(row.at("meets_target"), row.at("parallel_units") == "16" ? "1" : "0");
+    if (eligible) {
+      best = std::min(best, std::stod(row.at("bad1")));
+    } else {
+      EXPECT_EQ(row.at("pareto"), "0");
+    }
+    chosen += row.at("chosen") == "1";
+  }
+  EXPECT_EQ(chosen, 1);
+  for (const Row& row : both)
+    if (row.at("chosen") == "1") {
+      EXPECT_EQ(std::stod(row.at("bad1")), best);
+      EXPECT_EQ(row.at("pareto"), "1");
+    }
+  // --max-bad1 above every point's bad1: the cheapest eligible point (w 3, P 16) instead.
+  const std::vector<Row> bounded = sweep({scenes_[0].string(), scenes_[1].string()}, "bounded", {"--max-bad1", "1"});
+  for (const Row& row : bounded)
+    EXPECT_EQ(row.at("chosen"), row.at("window") == "3" && row.at("parallel_units") == "16" ? "1" : "0");
+  const std::string md = tooltest::readText(dir_ / "bounded" / "sweep.md");
+  EXPECT_NE(md.find("Cheapest point meeting 3000.0 fps"), std::string::npos);
+  EXPECT_NE(tooltest::readText(dir_ / "both" / "sweep.md").find("Most accurate point meeting"), std::string::npos);
+}
+
+TEST_F(StereoDseScenes, TheOpenCvModeIsADimensionCheckedBySimulation) {
+  const fs::path out = dir_ / "out";
+  const tooltest::ToolRun r = dse({"--mode", "sad,opencv-bm", "--window", "5", "--disparities", "16",
+                                   "--uniqueness-ratio", "5,15", "--scene", scenes_[0].string(), "--sim-points", "3",
+                                   "--out-dir", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<Row> rows = readCsv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 3u);  // sad; opencv-bm with two uniqueness ratios
+  EXPECT_EQ(rows[0].at("mode"), "sad");
+  EXPECT_EQ(rows[1].at("mode"), "opencv-bm");
+  EXPECT_NE(rows[1].at("matching").find("uniquenessRatio=5"), std::string::npos);
+  EXPECT_NE(rows[2].at("matching").find("uniquenessRatio=15"), std::string::npos);
+  for (const Row& row : rows) {
+    SCOPED_TRACE(row.at("mode") + " " + row.at("matching"));
+    ASSERT_FALSE(row.at("simulated_cycles_per_frame").empty());
+    EXPECT_EQ(row.at("simulated_cycles_per_frame"), row.at("cycles_per_frame"));
+    EXPECT_FALSE(row.at("bad1").empty());
+  }
+  // A stricter uniqueness test rejects more pixels, and bad1 counts only pixels with an estimate: they differ.
+  EXPECT_NE(rows[1].at("bad1"), rows[2].at("bad1"));
 }
 
 TEST_F(StereoDseCli, StereoTbReportsResourcesAndTheDeviceFit) {

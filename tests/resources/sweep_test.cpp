@@ -1,5 +1,6 @@
 // The design-space sweep without simulation: elaboration of every valid point, invalid points skipped with a
-// reason, the formulas' columns, the Pareto front, the cheapest point meeting the target, the sampled points.
+// reason, the formulas' columns, the Pareto front and the chosen point among the points that meet the target and
+// fit, the OpenCV mode as a dimension, the sampled points.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -35,7 +36,7 @@ TEST(Sweep, ElaboratesEveryPointWithItsFormulasAndEstimate) {
       {"w5_d32_p16", 614400}, {"w5_d32_p32", 307200}, {"w5_d64_p16", 1228800}, {"w5_d64_p32", 614400},
       {"w9_d32_p16", 614400}, {"w9_d32_p32", 307200}, {"w9_d64_p16", 1228800}, {"w9_d64_p32", 614400}};
   for (const dse::Point& p : sweep.points()) {
-    EXPECT_EQ(p.config.max_width, 640);  // defaults to the frame width
+    EXPECT_EQ(p.config.max_width, 1024);  // stereo_tb's default, whatever the frame
     EXPECT_EQ(p.cycles_per_frame, hand_cycles.at(p.label())) << p.label();
     EXPECT_EQ(p.steady_state_cycles, hand_steady.at(p.label())) << p.label();
     EXPECT_DOUBLE_EQ(p.fps, 50e6 / static_cast<double>(p.steady_state_cycles));
@@ -56,7 +57,7 @@ TEST(Sweep, SkipsInvalidPointsWithTheReason) {
   const dse::Sweep sweep(g, rtl::Cyclone2::find("EP2C70"));
   ASSERT_EQ(sweep.points().size(), 1u);
   ASSERT_EQ(sweep.skipped().size(), 3u);
-  EXPECT_NE(sweep.skipped()[0].find("P=32"), std::string::npos);
+  EXPECT_NE(sweep.skipped()[0].find("w9_d16_p32"), std::string::npos);
   EXPECT_NE(sweep.skipped()[0].find("parallel-units"), std::string::npos);
   EXPECT_NE(sweep.skipped()[1].find("window"), std::string::npos);
 
@@ -67,56 +68,103 @@ TEST(Sweep, SkipsInvalidPointsWithTheReason) {
   EXPECT_THROW(dse::Sweep(g, rtl::Cyclone2::find("EP2C70")), stereo::ConfigError);
 }
 
-TEST(Sweep, MarksTheParetoFront) {
+TEST(Sweep, MarksTheParetoFrontAmongThePointsMeetingTheTargetOnTheDevice) {
   dse::Sweep sweep(smallGrid(), rtl::Cyclone2::find("EP2C70"));
-  // Without accuracy: LEs against fps. Among equal fps only the cheapest survives; w = 9 costs more than w = 5
-  // at the same D and P, so no w = 9 point is on the front.
+  // Without accuracy: LEs against fps, among the eligible points only (w5_d64_p16 and w9_d64_p16 give 40.7 fps,
+  // under the 50 fps target). Among equal fps only the cheapest survives: no w = 9 point is on the front.
   sweep.markParetoFront();
+  const auto expectFront = [&](bool by_accuracy) {
+    for (const dse::Point& p : sweep.points()) {
+      bool dominated = false;
+      for (const dse::Point& q : sweep.points()) {
+        if (!sweep.eligible(q)) continue;
+        const long long lq = q.resources.logic_elements, lp = p.resources.logic_elements;
+        dominated = dominated || (by_accuracy ? lq <= lp && *q.bad1 <= *p.bad1 && (lq < lp || *q.bad1 < *p.bad1)
+                                              : lq <= lp && q.fps >= p.fps && (lq < lp || q.fps > p.fps));
+      }
+      EXPECT_EQ(p.pareto, sweep.eligible(p) && !dominated) << p.label();
+    }
+  };
+  EXPECT_FALSE(sweep.byAccuracy());
+  expectFront(false);
   for (const dse::Point& p : sweep.points()) {
-    bool dominated = false;
-    for (const dse::Point& q : sweep.points())
-      dominated = dominated || (q.resources.logic_elements <= p.resources.logic_elements && q.fps >= p.fps &&
-                                (q.resources.logic_elements < p.resources.logic_elements || q.fps > p.fps));
-    EXPECT_EQ(p.pareto, !dominated) << p.label();
-    if (p.config.sad.window == 9) {
+    if (p.config.sad.window == 9 || !sweep.eligible(p)) {
       EXPECT_FALSE(p.pareto) << p.label();
     }
   }
-  // With accuracy, a costly point with the best bad1 joins the front.
-  for (dse::Point& p : sweep.points()) p.bad1 = p.config.sad.window == 9 && p.config.sad.disparities == 64 ? 0.05 : 0.2;
+  // With accuracy: LEs against bad1. fps is no objective: the two P of one (w, D) share a bad1, so only the cheaper
+  // can be on the front, and the costly w = 9, D = 64 point with the best bad1 joins it.
+  for (dse::Point& p : sweep.points())
+    p.bad1 = p.config.sad.window == 9 && p.config.sad.disparities == 64 ? 0.05 : p.config.sad.disparities == 64 ? 0.1 : 0.2;
+  EXPECT_TRUE(sweep.byAccuracy());
   sweep.markParetoFront();
+  expectFront(true);
+  std::vector<std::string> front;
   for (const dse::Point& p : sweep.points())
-    if (p.label() == "w9_d64_p32") {
-      EXPECT_TRUE(p.pareto);
-    }
+    if (p.pareto) front.push_back(p.label());
+  EXPECT_EQ(front, (std::vector<std::string>{"w5_d32_p16", "w5_d64_p32", "w9_d64_p32"}));
 }
 
-TEST(Sweep, FindsTheCheapestPointMeetingTheTargetOnTheDevice) {
+TEST(Sweep, ChoosesTheMostAccuratePointMeetingTheTargetOnTheDevice) {
   dse::Grid g = smallGrid();
   g.target_fps = 100.0;  // only P = D points (162.8 fps) meet it
-  const dse::Sweep sweep(g, rtl::Cyclone2::find("EP2C70"));
-  const auto best = sweep.cheapestMeetingTarget();
-  ASSERT_TRUE(best.has_value());
-  EXPECT_EQ(sweep.points()[*best].label(), "w5_d32_p32");
-  for (const dse::Point& p : sweep.points())
-    if (p.meetsTarget(100.0) && p.fit.fits) {
-      EXPECT_LE(sweep.points()[*best].resources.logic_elements, p.resources.logic_elements);
-    }
+  dse::Sweep sweep(g, rtl::Cyclone2::find("EP2C70"));
+  // No accuracy measured: the cheapest eligible point.
+  ASSERT_TRUE(sweep.chosen().has_value());
+  EXPECT_EQ(sweep.points()[*sweep.chosen()].label(), "w5_d32_p32");
+  // With accuracy: the most accurate eligible point, whatever it costs (w = 9 costs more than w = 5).
+  for (dse::Point& p : sweep.points()) p.bad1 = p.config.sad.window == 9 ? 0.1 : 0.3;
+  ASSERT_TRUE(sweep.chosen().has_value());
+  EXPECT_EQ(sweep.points()[*sweep.chosen()].label(), "w9_d32_p32");
+  // The most accurate point misses the target (w9_d64_p16: 40.7 fps): it is not chosen.
+  for (dse::Point& p : sweep.points())
+    if (p.label() == "w9_d64_p16") p.bad1 = 0.01;
+  EXPECT_EQ(sweep.points()[*sweep.chosen()].label(), "w9_d32_p32");
+  // Ties go to the fewest LEs.
+  for (dse::Point& p : sweep.points()) p.bad1 = 0.2;
+  EXPECT_EQ(sweep.points()[*sweep.chosen()].label(), "w5_d32_p32");
   // Nothing fits the smallest part.
   const dse::Sweep tiny(g, rtl::Cyclone2::find("EP2C5"));
-  EXPECT_FALSE(tiny.cheapestMeetingTarget().has_value());
-  // An accuracy bound: only D = 64 is accurate enough, so the cheapest is w = 5, D = 64, P = 32 (81.4 fps).
+  EXPECT_FALSE(tiny.chosen().has_value());
+  // --max-bad1: the cheapest point at least that accurate (w = 5, D = 64, P = 32 at 81.4 fps).
   g.target_fps = 50.0;
   g.max_bad1 = 0.1;
   dse::Sweep bounded(g, rtl::Cyclone2::find("EP2C70"));
-  EXPECT_FALSE(bounded.cheapestMeetingTarget().has_value());  // no bad1 measured: nothing qualifies
-  for (dse::Point& p : bounded.points()) p.bad1 = p.config.sad.disparities == 64 ? 0.08 : 0.2;
-  ASSERT_TRUE(bounded.cheapestMeetingTarget().has_value());
-  EXPECT_EQ(bounded.points()[*bounded.cheapestMeetingTarget()].label(), "w5_d64_p32");
+  EXPECT_FALSE(bounded.chosen().has_value());  // no bad1 measured: nothing qualifies
+  for (dse::Point& p : bounded.points()) p.bad1 = p.config.sad.disparities == 64 ? (p.config.sad.window == 9 ? 0.05 : 0.08) : 0.2;
+  ASSERT_TRUE(bounded.chosen().has_value());
+  EXPECT_EQ(bounded.points()[*bounded.chosen()].label(), "w5_d64_p32");
   g.max_bad1.reset();
   // An unreachable target.
   g.target_fps = 1000.0;
-  EXPECT_FALSE(dse::Sweep(g, rtl::Cyclone2::find("EP2C70")).cheapestMeetingTarget().has_value());
+  EXPECT_FALSE(dse::Sweep(g, rtl::Cyclone2::find("EP2C70")).chosen().has_value());
+}
+
+TEST(Sweep, TakesTheOpenCvModeAndItsOptionsAsDimensions) {
+  dse::Grid g;
+  g.windows = {3, 21};
+  g.disparities = {32};
+  g.modes = {stereo::Mode::kSad, stereo::Mode::kOpenCvBm};
+  stereo::BmConfig a, b;
+  b.prefilter_cap = 15;
+  g.bm_variants = {a, b};
+  g.width = 320;
+  g.height = 240;
+  const dse::Sweep sweep(g, rtl::Cyclone2::find("EP2C70"));
+  // SAD: w 3 and 21; OpenCV: two variants of w 21 (w 3 is below cv::StereoBM's 5, skipped with the reason).
+  std::vector<std::string> labels;
+  for (const dse::Point& p : sweep.points()) labels.push_back(p.label());
+  EXPECT_EQ(labels, (std::vector<std::string>{"w3_d32_p32", "w21_d32_p32", "bm_w21_d32_p32_v0", "bm_w21_d32_p32_v1"}));
+  ASSERT_EQ(sweep.skipped().size(), 2u);
+  EXPECT_NE(sweep.skipped()[0].find("bm_w3_d32_p32_v0"), std::string::npos);
+  const dse::Point& v1 = sweep.points()[3];
+  EXPECT_TRUE(v1.config.openCvMode());
+  EXPECT_EQ(v1.config.bm.prefilter_cap, 15);
+  EXPECT_NE(v1.matching().find("preFilterCap=15"), std::string::npos);
+  // Each variant is its own design: a lower preFilterCap narrows the costs (2 cap per pixel), so fewer LEs.
+  rtl::StereoTop top(sc_core::sc_gen_unique_name("check_top"), v1.config);
+  EXPECT_EQ(v1.resources, top.estimate().total);
+  EXPECT_LT(v1.resources.logic_elements, sweep.points()[2].resources.logic_elements);
 }
 
 TEST(SamplePoints, SpreadsOverTheGridWithBothEnds) {
