@@ -55,10 +55,15 @@ struct Options {
   std::vector<std::string> modes{stereo::kModeSad};
   // The OpenCV mode's options, each a list (defaults: cv::StereoBM::create()'s, as stereo_tb's).
   std::vector<std::string> prefilters{"xsobel"};
+  // The SAD mode's stages (issue 10), lists under stereo_tb's names: -1 = off for --lr-check and --median.
+  std::vector<std::string> costs{"sad"};
+  std::vector<int> census_windows{5}, lr_checks{stereo::SadConfig::kOff}, medians{stereo::SadConfig::kOff};
   std::vector<int> prefilter_caps{31}, prefilter_sizes{9}, texture_thresholds{10}, uniqueness_ratios{15},
       speckle_window_sizes{0}, speckle_ranges{0};
   int width = 640, height = 480, max_width = stereo::PipelineConfig{}.max_width;
   bool size_given = false;
+  std::vector<std::string> opencv_options_given, sad_stage_options_given;  // for the no-effect checks
+  bool census_window_given = false;
   double clock_mhz = 50.0, target_fps = 50.0;
   std::string device = rtl::Cyclone2::kDefaultDevice;
   std::vector<std::string> scenes;
@@ -89,6 +94,26 @@ void parallelFor(std::size_t n, int jobs, const std::function<void(std::size_t)>
   worker();
   for (std::thread& t : threads) t.join();
   if (error) std::rethrow_exception(error);
+}
+
+// The SAD mode's variants: every combination of the stage lists (--census-window only with census).
+std::vector<stereo::SadConfig> sadVariants(const Options& o) {
+  std::vector<stereo::SadConfig> variants;
+  for (const std::string& cost : o.costs) {
+    const bool census = cost == "census";
+    const std::vector<int> windows = census ? o.census_windows : std::vector<int>{stereo::SadConfig{}.census_window};
+    for (int c : windows)
+      for (int lr : o.lr_checks)
+        for (int median : o.medians) {
+          stereo::SadConfig s;
+          s.cost = census ? stereo::CostFunction::kCensus : stereo::CostFunction::kSad;
+          s.census_window = c;
+          s.lr_check = lr;
+          s.median = median;
+          variants.push_back(s);
+        }
+  }
+  return variants;
 }
 
 // The OpenCV mode's variants: every combination of the option lists.
@@ -166,9 +191,9 @@ std::optional<double> bad1On(const ScenePair& scene, const stereo::PipelineConfi
 // bad1 of every point: the mean over the scenes, once per matching configuration (mode, options, window,
 // disparities), the configurations x scenes on `jobs` threads; a point too large for one scene gets none.
 void measureAccuracy(dse::Sweep& sweep, const std::vector<ScenePair>& scenes, int jobs) {
-  using Key = std::tuple<bool, int, int, int>;  // OpenCV mode, variant, window, disparities
+  using Key = std::tuple<bool, int, int, int>;  // OpenCV mode, the mode's variant, window, disparities
   const auto keyOf = [](const dse::Point& p) {
-    return Key{p.config.openCvMode(), p.bm_variant, p.config.sad.window, p.config.sad.disparities};
+    return Key{p.config.openCvMode(), p.variant, p.config.sad.window, p.config.sad.disparities};
   };
   std::map<Key, std::size_t> first_point;  // a point of each configuration
   for (std::size_t i = 0; i < sweep.points().size(); ++i) first_point.emplace(keyOf(sweep.points()[i]), i);
@@ -238,6 +263,12 @@ bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_t
           "--speckle-window-size", std::to_string(bm.speckle_window_size),
           "--speckle-range", std::to_string(bm.speckle_range)};
       args.insert(args.end(), mode_args.begin(), mode_args.end());
+    } else {
+      const stereo::SadConfig& s = p.config.sad;
+      if (s.census())
+        args.insert(args.end(), {"--cost", "census", "--census-window", std::to_string(s.census_window)});
+      if (s.lrCheck()) args.insert(args.end(), {"--lr-check", std::to_string(s.lr_check)});
+      if (s.medianFilter()) args.insert(args.end(), {"--median", std::to_string(s.median)});
     }
     {
       const std::lock_guard<std::mutex> lock(print_mutex);
@@ -269,6 +300,15 @@ bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_t
 int run(const Options& o, const std::string& command) {
   if (o.sim_points < 0) throw stereo::ConfigError("--sim-points must be 0 or more");
   if (o.jobs < 0) throw stereo::ConfigError("--jobs must be 0 (every core) or more");
+  const auto has = [](const std::vector<std::string>& v, const char* x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  if (!o.opencv_options_given.empty() && !has(o.modes, stereo::kModeOpenCvBm))
+    throw stereo::InputError(o.opencv_options_given.front() + " has no effect without opencv-bm in --mode");
+  if (!o.sad_stage_options_given.empty() && !has(o.modes, stereo::kModeSad))
+    throw stereo::InputError(o.sad_stage_options_given.front() + " has no effect without sad in --mode");
+  if (o.census_window_given && !has(o.costs, "census"))
+    throw stereo::InputError("--census-window has no effect without census in --cost");
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
   if (o.max_bad1 && o.scenes.empty()) throw stereo::ConfigError("--max-bad1 needs --scene (bad1 is measured on it)");
@@ -281,6 +321,7 @@ int run(const Options& o, const std::string& command) {
   grid.modes.clear();
   for (const std::string& m : o.modes) grid.modes.push_back(m == stereo::kModeOpenCvBm ? stereo::Mode::kOpenCvBm : stereo::Mode::kSad);
   grid.bm_variants = bmVariants(o);
+  grid.sad_variants = sadVariants(o);
   // The frame the cycle budget is for: the first scene's, unless --width/--height say otherwise.
   grid.width = !scenes.empty() && !o.size_given ? scenes.front().left.cols : o.width;
   grid.height = !scenes.empty() && !o.size_given ? scenes.front().left.rows : o.height;
@@ -324,13 +365,19 @@ int sc_main(int argc, char* argv[]) {
   list("--parallel-units", o.parallel_units, "SAD unit counts P, comma-separated (default: P = D, fully parallel)");
   list("--mode", o.modes, "matching modes: sad, opencv-bm (comma-separated)")
       ->check(CLI::IsMember({stereo::kModeSad, stereo::kModeOpenCvBm}));
-  list("--prefilter", o.prefilters, "opencv-bm: xsobel, normalized")->check(CLI::IsMember({"xsobel", "normalized"}));
-  list("--prefilter-cap", o.prefilter_caps, "opencv-bm: preFilterCap values");
-  list("--prefilter-size", o.prefilter_sizes, "opencv-bm: preFilterSize values (normalized prefilter)");
-  list("--texture-threshold", o.texture_thresholds, "opencv-bm: textureThreshold values");
-  list("--uniqueness-ratio", o.uniqueness_ratios, "opencv-bm: uniquenessRatio values");
-  list("--speckle-window-size", o.speckle_window_sizes, "opencv-bm: speckleWindowSize values");
-  list("--speckle-range", o.speckle_ranges, "opencv-bm: speckleRange values");
+  const std::vector<CLI::Option*> sad_stages{
+      list("--cost", o.costs, "sad mode: sad, census (comma-separated)")->check(CLI::IsMember({"sad", "census"})),
+      list("--census-window", o.census_windows, "census windows c (with census in --cost)"),
+      list("--lr-check", o.lr_checks, "sad mode: left-right check tolerances N (-1 = off)"),
+      list("--median", o.medians, "sad mode: median filter, -1 (off) or 3")};
+  const std::vector<CLI::Option*> opencv_options{
+      list("--prefilter", o.prefilters, "opencv-bm: xsobel, normalized")->check(CLI::IsMember({"xsobel", "normalized"})),
+      list("--prefilter-cap", o.prefilter_caps, "opencv-bm: preFilterCap values"),
+      list("--prefilter-size", o.prefilter_sizes, "opencv-bm: preFilterSize values (normalized prefilter)"),
+      list("--texture-threshold", o.texture_thresholds, "opencv-bm: textureThreshold values"),
+      list("--uniqueness-ratio", o.uniqueness_ratios, "opencv-bm: uniquenessRatio values"),
+      list("--speckle-window-size", o.speckle_window_sizes, "opencv-bm: speckleWindowSize values"),
+      list("--speckle-range", o.speckle_ranges, "opencv-bm: speckleRange values")};
   CLI::Option* width = app.add_option("--width", o.width, "frame width the cycle budget is computed for "
                                                           "(default: the first scene's, else 640)");
   CLI::Option* height = app.add_option("--height", o.height, "frame height (default: the first scene's, else 480)");
@@ -354,6 +401,11 @@ int sc_main(int argc, char* argv[]) {
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   return stereo::runTool("stereo_dse", app, argc, argv, [&] {
     o.size_given = width->count() > 0 || height->count() > 0;
+    for (const CLI::Option* opt : opencv_options)
+      if (opt->count() > 0) o.opencv_options_given.push_back(opt->get_name());
+    for (const CLI::Option* opt : sad_stages)
+      if (opt->count() > 0) o.sad_stage_options_given.push_back(opt->get_name());
+    o.census_window_given = sad_stages[1]->count() > 0;
     return run(o, command);
   });
 }

@@ -12,20 +12,32 @@ namespace dse {
 std::string Point::label() const {
   std::string l = "w" + std::to_string(config.sad.window) + "_d" + std::to_string(config.sad.disparities) + "_p" +
                   std::to_string(config.parallel_units);
-  if (!config.openCvMode()) return l;
-  return "bm_" + l + (bm_variants > 1 ? "_v" + std::to_string(bm_variant) : "");
+  const stereo::SadConfig& s = config.sad;
+  if (!config.openCvMode())
+    return l + (s.census() ? "_census" + std::to_string(s.census_window) : "") +
+           (s.lrCheck() ? "_lr" + std::to_string(s.lr_check) : "") + (s.medianFilter() ? "_med3" : "");
+  return "bm_" + l + (variants > 1 ? "_v" + std::to_string(variant) : "");
 }
 
-std::string Point::matching() const { return config.openCvMode() ? config.bm.describe() : ""; }
+std::string Point::matching() const {
+  if (config.openCvMode()) return config.bm.describe();
+  const stereo::SadConfig& s = config.sad;
+  std::string m = s.census() ? "cost=census c=" + std::to_string(s.census_window) : "";
+  if (s.lrCheck()) m += (m.empty() ? "" : " ") + std::string("lr=") + std::to_string(s.lr_check);
+  if (s.medianFilter()) m += (m.empty() ? "" : " ") + std::string("median=3");
+  return m;
+}
 
 Sweep::Sweep(const Grid& grid, const rtl::Cyclone2Device& device) : grid_(grid), device_(device) {
-  if (grid.windows.empty() || grid.disparities.empty() || grid.modes.empty() || grid.bm_variants.empty())
+  if (grid.windows.empty() || grid.disparities.empty() || grid.modes.empty() || grid.bm_variants.empty() ||
+      grid.sad_variants.empty())
     throw stereo::ConfigError("the sweep needs at least one mode, window and disparity count");
   if (!(grid.clock_mhz > 0.0) || !(grid.target_fps > 0.0))
     throw stereo::ConfigError("--clock-mhz and --target-fps must be positive");
   if (grid_.max_width == 0) grid_.max_width = grid.width;
   for (stereo::Mode mode : grid.modes) {
-    const int variants = mode == stereo::Mode::kOpenCvBm ? static_cast<int>(grid.bm_variants.size()) : 1;
+    const int variants = static_cast<int>(mode == stereo::Mode::kOpenCvBm ? grid.bm_variants.size()
+                                                                         : grid.sad_variants.size());
     for (int v = 0; v < variants; ++v)
       for (int w : grid.windows)
         for (int d : grid.disparities)
@@ -47,11 +59,17 @@ void Sweep::addPoint(stereo::Mode mode, int variant, int variants, int w, int d,
     config.mode = mode;
     config.bm = grid_.bm_variants[static_cast<std::size_t>(variant)];
     config.bm.sad = config.sad;
+  } else {
+    const stereo::SadConfig& stages = grid_.sad_variants[static_cast<std::size_t>(variant)];
+    config.sad.cost = stages.cost;
+    config.sad.census_window = stages.census_window;
+    config.sad.lr_check = stages.lr_check;
+    config.sad.median = stages.median;
   }
   Point pt;
   pt.config = config;
-  pt.bm_variant = variant;
-  pt.bm_variants = variants;
+  pt.variant = variant;
+  pt.variants = variants;
   try {
     config.validate();
     config.validateFrame(grid_.width, grid_.height);

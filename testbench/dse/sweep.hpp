@@ -26,6 +26,9 @@ struct Grid {
   // The OpenCV mode's option combinations (their sad member is not read): one point per variant and window,
   // disparities and P in that mode.
   std::vector<stereo::BmConfig> bm_variants{stereo::BmConfig{}};
+  // The SAD mode's matching stages (issue 10): one point per variant; only cost, census_window, lr_check and
+  // median are read.
+  std::vector<stereo::SadConfig> sad_variants{stereo::SadConfig{}};
   int width = 640;       // frame size the cycle budget is computed for
   int height = 480;
   int max_width = stereo::PipelineConfig{}.max_width;  // line-buffer depth of the designs (stereo_tb's default)
@@ -41,17 +44,19 @@ struct Point {
   double fps = 0.0;                   // clock / steady-state cycles
   rtl::Resources resources;           // StereoTop::estimate().total
   rtl::DeviceFit fit;
-  int bm_variant = 0;                 // the OpenCV mode: index into Grid::bm_variants
-  int bm_variants = 1;                // how many the grid has in this point's mode (for the label)
+  int variant = 0;                    // index into the mode's variants (Grid::sad_variants or bm_variants)
+  int variants = 1;                   // how many the grid has in this point's mode (for the label)
   std::optional<double> bad1;         // golden model on the scenes (mean over them), when given (fraction)
   std::optional<long long> simulated_cycles_per_frame;  // from a stereo_tb run, for the sampled points
   std::optional<long long> simulated_steady_state_cycles;
   bool pareto = false;
 
   bool meetsTarget(double target_fps) const { return fps >= target_fps; }
-  // "w9_d64_p32"; the OpenCV mode "bm_w21_d64_p32", with "_v<k>" when the grid has several variants.
+  // "w9_d64_p32", with the stages that are on ("_census5", "_lr1", "_med3"); the OpenCV mode "bm_w21_d64_p32",
+  // with "_v<k>" when the grid has several variants.
   std::string label() const;
-  // The matching options beyond window and disparities: "" in the SAD mode, else BmConfig::describe().
+  // The matching options beyond window and disparities: the SAD mode's stages ("cost=census c=5 lr=1
+  // median=3", "" for plain SAD), or BmConfig::describe().
   std::string matching() const;
 };
 

@@ -42,6 +42,7 @@ std::ofstream openText(const std::string& path) {
 
 }  // namespace
 
+// matching holds no comma (space-separated name=value pairs), so no cell needs quoting.
 void writeCsv(const std::string& path, const Sweep& sweep) {
   std::ofstream out = openText(path);
   out << "window,disparities,parallel_units,max_width,width,height,cycles_per_frame,steady_state_cycles,fps,"
@@ -62,14 +63,15 @@ void writeCsv(const std::string& path, const Sweep& sweep) {
         << (p.bad1 ? fixed(*p.bad1, 5) : "") << ','
         << (p.simulated_cycles_per_frame ? std::to_string(*p.simulated_cycles_per_frame) : "") << ','
         << (p.simulated_steady_state_cycles ? std::to_string(*p.simulated_steady_state_cycles) : "") << ','
-        << (p.config.openCvMode() ? "opencv-bm" : "sad") << ",\"" << p.matching() << "\"," << (chosen == i) << '\n';
+        << (p.config.openCvMode() ? "opencv-bm" : "sad") << ',' << p.matching() << ',' << (chosen == i) << '\n';
   }
 }
 
 std::string pointDescription(const Point& p) {
   std::string s = "w = " + std::to_string(p.config.sad.window) + ", D = " + std::to_string(p.config.sad.disparities) +
                   ", P = " + std::to_string(p.config.parallel_units) +
-                  (p.config.openCvMode() ? " (opencv-bm, " + p.matching() + ")" : " (sad)");
+                  (p.config.openCvMode() ? " (opencv-bm, " + p.matching() + ")"
+                                         : p.matching().empty() ? " (sad)" : " (sad, " + p.matching() + ")");
   s += ": " + grouped(p.resources.logic_elements) + " LEs (" + fixed(100.0 * p.fit.le_utilisation, 1) +
        " % of the device), " + std::to_string(p.resources.m4k_blocks) + " M4K, " + fixed(p.fps, 1) + " fps";
   if (p.bad1) s += ", bad1 " + fixed(100.0 * *p.bad1, 2) + " %";
@@ -119,8 +121,8 @@ void writeMarkdown(const std::string& path, const Sweep& sweep, const ReportCont
                     p.simulated_steady_state_cycles == p.steady_state_cycles
                 ? "= formula"
                 : "**differs: " + grouped(*p.simulated_cycles_per_frame) + "**";
-    md << "| " << (p.config.openCvMode() ? "opencv-bm" + (p.bm_variants > 1 ? " v" + std::to_string(p.bm_variant) : "")
-                                         : "sad")
+    md << "| " << (p.config.openCvMode() ? "opencv-bm" + (p.variants > 1 ? " v" + std::to_string(p.variant) : "")
+                                         : p.matching().empty() ? std::string("sad") : "sad " + p.matching())
        << " | " << p.config.sad.window << " | " << p.config.sad.disparities << " | " << p.config.parallel_units
        << " | " << grouped(p.cycles_per_frame) << " | " << fixed(p.fps, 1) << " | "
        << (p.meetsTarget(g.target_fps) ? "met" : "missed") << " | " << grouped(r.logic_elements) << " | "
@@ -300,9 +302,17 @@ void writePlot(const std::string& path, const Sweep& sweep) {
     if (chosen && *chosen == i) cv::rectangle(img, c - cv::Point(15, 15), c + cv::Point(15, 15), chosen_colour, 2);
   }
   const auto shortLabel = [](const Point& p) {
-    return std::string(p.config.openCvMode() ? "bm " : "") + "w" + std::to_string(p.config.sad.window) + " D" +
-           std::to_string(p.config.sad.disparities) + " P" + std::to_string(p.config.parallel_units) +
-           (p.bm_variants > 1 ? " v" + std::to_string(p.bm_variant) : "");
+    const stereo::SadConfig& s = p.config.sad;
+    std::string stages;
+    if (!p.config.openCvMode()) {
+      if (s.census()) stages += " c" + std::to_string(s.census_window);
+      if (s.lrCheck()) stages += " lr" + std::to_string(s.lr_check);
+      if (s.medianFilter()) stages += " m3";
+    } else if (p.variants > 1) {
+      stages = " v" + std::to_string(p.variant);
+    }
+    return std::string(p.config.openCvMode() ? "bm " : "") + "w" + std::to_string(s.window) + " D" +
+           std::to_string(s.disparities) + " P" + std::to_string(p.config.parallel_units) + stages;
   };
   if (chosen) placeLabel("chosen: " + shortLabel(pts[*chosen]), centre(pts[*chosen]), 0.45, chosen_colour);
   for (int pass = 0; pass < 3; ++pass)

@@ -54,3 +54,32 @@ stereo_add_gtest(test_golden_cli_bad_input
   LABELS unit
   TIMEOUT 60)
 add_dependencies(test_golden_cli_bad_input stereo_golden)
+
+# Issue 10's matching parameters (cost, census window, left-right check, median) and their shared options.
+stereo_add_gtest(test_golden_matching_config
+  SOURCES matching_config_test.cpp
+  LIBS stereo_cli GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+
+# Issue 10's golden stages (census, left-right check, median) against brute-force references written in the test.
+stereo_add_gtest(test_golden_census
+  SOURCES census_lr_median_test.cpp
+  LIBS stereo_golden_lib GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+
+# stereo_golden with --cost, --census-window, --lr-check and --median: equal to the library, the JSON keys, bad values.
+stereo_add_gtest(test_golden_matching_cli
+  SOURCES matching_cli_test.cpp
+  LIBS stereo_golden_lib stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+add_dependencies(test_golden_matching_cli stereo_golden)
+
+# Census beats SAD (and, with the left-right check, cv::StereoBM) on teddy; skips without ../shared/middlebury.
+stereo_add_gtest(test_golden_census_middlebury
+  SOURCES census_middlebury_test.cpp
+  LIBS stereo_golden_lib GTest::gtest_main
+  LABELS middlebury
+  TIMEOUT 120)

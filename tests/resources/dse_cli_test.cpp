@@ -211,6 +211,33 @@ TEST_F(StereoDseScenes, TheOpenCvModeIsADimensionCheckedBySimulation) {
   EXPECT_NE(rows[1].at("bad1"), rows[2].at("bad1"));
 }
 
+TEST_F(StereoDseScenes, TheMatchingStagesAreDimensionsCheckedBySimulation) {
+  const fs::path out = dir_ / "out";
+  const tooltest::ToolRun r = dse({"--window", "5", "--disparities", "16", "--cost", "sad,census", "--lr-check",
+                                   "-1,1", "--scene", scenes_[0].string(), "--sim-points", "4", "--out-dir",
+                                   out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<Row> rows = readCsv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  const std::vector<std::string> matching{"", "lr=1", "cost=census c=5", "cost=census c=5 lr=1"};
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(matching[i]);
+    EXPECT_EQ(rows[i].at("matching"), matching[i]);
+    // stereo_tb ran each with the same stages (and passed its own verification): the cycles agree.
+    ASSERT_FALSE(rows[i].at("simulated_cycles_per_frame").empty());
+    EXPECT_EQ(rows[i].at("simulated_cycles_per_frame"), rows[i].at("cycles_per_frame"));
+    EXPECT_EQ(rows[i].at("simulated_steady_state_cycles"), rows[i].at("steady_state_cycles"));
+  }
+  // Each stage is its own design: census costs logic and memory, the check costs logic.
+  EXPECT_GT(std::stoll(rows[2].at("logic_elements")), std::stoll(rows[0].at("logic_elements")));
+  EXPECT_GT(std::stoll(rows[1].at("logic_elements")), std::stoll(rows[0].at("logic_elements")));
+  EXPECT_NE(rows[0].at("bad1"), rows[2].at("bad1"));
+  // A stage list with no point to apply it to is refused.
+  const tooltest::ToolRun bad = dse({"--census-window", "7", "--out-dir", (dir_ / "bad").string()});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--census-window"), std::string::npos);
+}
+
 TEST_F(StereoDseCli, StereoTbReportsResourcesAndTheDeviceFit) {
   const fs::path report = dir_ / "report.json";
   for (const std::string device : {"EP2C70", "ep2c5"}) {
