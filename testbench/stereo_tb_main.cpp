@@ -39,7 +39,7 @@
 namespace {
 
 struct Options {
-  std::string left, right, gt, out_dir, report, vcd;
+  std::string left, right, gt, out_dir, report;
   double gt_scale = 0.0;
   int window = 9;
   int disparities = 64;
@@ -48,7 +48,6 @@ struct Options {
   double clock_mhz = 50.0;
   double target_fps = 50.0;
   int frames = 2;
-  long long vcd_cycles = 20000;
   std::uint64_t seed = 1;
   double input_gap_prob = 0.0;
   double output_stall_prob = 0.0;
@@ -60,6 +59,7 @@ struct Options {
   bool frames_given = false;
   std::string model = "systemc";
   std::string synthesis;  // a stereo_synth synth.json of this configuration
+  tb::VcdOptions vcd;     // --vcd, --vcd-start, --vcd-cycles, --vcd-signals (waveform.hpp)
   stereo::MatchingOptions stages;  // issue 10: --cost, --census-window, --lr-check, --median
   // Pictures and report.html (docs/report.md): the command line the page shows.
   std::string command_line;
@@ -203,6 +203,10 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
     std::printf("  model        : the Verilated HDL (hdl/stereo_top.v)\n");
   std::printf("  simulation   : %lld cycles in %.2f s (%.0f cycles/s)\n", sim.simulated_cycles, sim.wall_seconds,
               report["simulation"]["cycles_per_second"].get<double>());
+  if (!o.vcd.path.empty() && sim.vcd_first_cycle >= 0)
+    std::printf("  waveform     : %s.vcd, cycles %lld .. %lld, %zu signals (%s); GTKWave: gtkwave %s\n",
+                tb::vcdBase(o.vcd.path).c_str(), sim.vcd_first_cycle, sim.vcd_end_cycle - 1, sim.vcd_signals.size(),
+                o.vcd.signals.c_str(), sim.gtkw_path.c_str());
 }
 
 // Where the run's files went, the summary's last line.
@@ -343,8 +347,10 @@ int run(const Options& o) {
   run.options.config = config;
   run.options.clock_mhz = o.clock_mhz;
   run.options.seed = o.seed;
-  run.options.vcd_path = o.vcd;
-  run.options.vcd_cycles = o.vcd_cycles;
+  run.options.vcd_path = o.vcd.path;
+  run.options.vcd_start = o.vcd.start;
+  run.options.vcd_cycles = o.vcd.cycles;
+  run.options.vcd_signals = tb::TraceSelection::parse(o.vcd.signals);
   run.options.input_gap_probability = o.input_gap_prob;
   run.options.output_stall_probability = o.output_stall_prob;
   run.options.reset_at_cycle = o.reset_at_cycle;
@@ -487,6 +493,9 @@ int run(const Options& o) {
                   opencv_compared, bm_config.describe().c_str());
     printWritten(written);
   }
+  if (!o.vcd.path.empty() && sim.vcd_first_cycle < 0)
+    std::fprintf(stderr, "warning: the run ended at cycle %lld, before --vcd-start %lld: no waveform written\n",
+                 sim.simulated_cycles, o.vcd.start);
   std::string reason = sim.failureReason();
   if (opencv_mismatches > 0)
     reason += (reason.empty() ? "" : "; ") + std::to_string(opencv_mismatches) + " pixel(s) differ from cv::StereoBM";
@@ -518,8 +527,7 @@ int sc_main(int argc, char* argv[]) {
           ->capture_default_str();
   app.add_option("--out-dir", o.out_dir, "writes report.html, report.json, disparity.pfm and the pictures (disparity.png, gt.png, error.png, stereobm.png)");
   app.add_option("--report", o.report, "report.json path (default: <out-dir>/report.json)");
-  app.add_option("--vcd", o.vcd, "VCD trace of ports and key internals");
-  app.add_option("--vcd-cycles", o.vcd_cycles, "trace only the first N cycles (0 = all)")->capture_default_str();
+  tb::addVcdOptions(app, o.vcd);
   app.add_option("--seed", o.seed, "seed of the testbench's random choices")->capture_default_str();
   app.add_option("--input-gap-prob", o.input_gap_prob, "sources idle between beats with this probability")
       ->capture_default_str();
