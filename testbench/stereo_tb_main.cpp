@@ -22,19 +22,24 @@
 #include "golden/sad.hpp"
 #include "matching_report.hpp"
 #include "report.hpp"
+#include "report_html.hpp"
 #include "stereo/cli.hpp"
+#include "stereo/disparity_pictures.hpp"
+#include "stereo/html_page.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/ground_truth.hpp"
 #include "stereo/image_io.hpp"
 #include "stereo/matching_options.hpp"
 #include "stereo/metrics.hpp"
+#include "stereo/metrics_json.hpp"
 #include "stereo/mode_options.hpp"
+#include "stereo/progress.hpp"
 #include "testbench.hpp"
 
 namespace {
 
 struct Options {
-  std::string left, right, gt, out_dir, report, vcd;
+  std::string left, right, gt, out_dir, report;
   double gt_scale = 0.0;
   int window = 9;
   int disparities = 64;
@@ -43,7 +48,6 @@ struct Options {
   double clock_mhz = 50.0;
   double target_fps = 50.0;
   int frames = 2;
-  long long vcd_cycles = 20000;
   std::uint64_t seed = 1;
   double input_gap_prob = 0.0;
   double output_stall_prob = 0.0;
@@ -55,7 +59,11 @@ struct Options {
   bool frames_given = false;
   std::string model = "systemc";
   std::string synthesis;  // a stereo_synth synth.json of this configuration
+  tb::VcdOptions vcd;     // --vcd, --vcd-start, --vcd-cycles, --vcd-signals (waveform.hpp)
   stereo::MatchingOptions stages;  // issue 10: --cost, --census-window, --lr-check, --median
+  // Pictures and report.html (docs/report.md): the command line the page shows.
+  std::string command_line;
+  std::string progress = "auto";  // --progress auto|always|never
 };
 
 std::string defaultScene(const std::string& file) {
@@ -74,11 +82,15 @@ double defaultGtScale(const std::string& gt, double given) {
 // load and one golden run.
 class PairSequence : public tb::FrameSequence {
  public:
-  PairSequence(std::vector<std::string> left, std::vector<std::string> right, const stereo::PipelineConfig& config)
+  // `progress` (may be null) shows the first frame's golden run, which comes before the simulation.
+  PairSequence(std::vector<std::string> left, std::vector<std::string> right, const stereo::PipelineConfig& config,
+               stereo::Progress* progress = nullptr)
       : left_(std::move(left)), right_(std::move(right)), config_(config) {
     hardware_bm_ = config.bmConfig();
     hardware_bm_.speckle_window_size = 0;
+    if (progress) progress->start("golden model (frame 0)", 1, "frames");
     cached_ = read(0);
+    if (progress) progress->finish();
     size_ = cached_.left.size();
     config_.validateFrame(size_.width, size_.height);
   }
@@ -191,6 +203,53 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
     std::printf("  model        : the Verilated HDL (hdl/stereo_top.v)\n");
   std::printf("  simulation   : %lld cycles in %.2f s (%.0f cycles/s)\n", sim.simulated_cycles, sim.wall_seconds,
               report["simulation"]["cycles_per_second"].get<double>());
+  if (!o.vcd.path.empty() && sim.vcd_first_cycle >= 0)
+    std::printf("  waveform     : %s.vcd, cycles %lld .. %lld, %zu signals (%s); GTKWave: gtkwave %s\n",
+                tb::vcdBase(o.vcd.path).c_str(), sim.vcd_first_cycle, sim.vcd_end_cycle - 1, sim.vcd_signals.size(),
+                o.vcd.signals.c_str(), sim.gtkw_path.c_str());
+}
+
+// Where the run's files went, the summary's last line.
+void printWritten(const std::vector<std::string>& files) {
+  if (files.empty()) {
+    std::printf("  files        : nothing written (--out-dir DIR writes report.html, report.json, the pictures and "
+                "disparity.pfm)\n");
+    return;
+  }
+  std::string list;
+  for (const std::string& f : files) list += (list.empty() ? "" : ", ") + f;
+  std::printf("  files        : %s\n", list.c_str());
+}
+
+// The pictures (disparity.png, gt.png, error.png, stereobm.png) and report.html, staged in the output folder.
+// Returns every file of the folder the run writes, report.json excepted, as paths.
+std::vector<std::string> writePicturesAndPage(stereo::OutputStage& stage, const Options& o, const nlohmann::json& report,
+                                              const rtl::Cyclone2Device& device, const stereo::DisparityMap& map,
+                                              const cv::Mat1b& left, const stereo::DisparityMap* stereobm,
+                                              const stereo::GroundTruth* truth) {
+  stereo::RunPictures p;
+  p.left = &left;
+  p.map = &map;
+  p.map_title = "model (" + report["config"]["model"].get<std::string>() + ")";
+  p.truth = truth;
+  p.stereobm = stereobm;
+  p.disparities = report["config"]["disparities"].get<int>();
+  tb::HtmlInputs html;
+  html.command_line = o.command_line;
+  html.report = &report;
+  html.device = &device;
+  html.pictures = stereo::writeRunPictures(stage, p);
+  html.files = {"report.html", "report.json", "disparity.pfm"};
+  for (const stereo::PictureFile& f : html.pictures) html.files.push_back(f.file);
+  const std::string page = stage.stage("report.html");
+  std::ofstream out(page);
+  out << tb::reportHtml(html);
+  out.close();
+  if (!out) throw stereo::InputError("cannot write '" + page + "'");
+  std::vector<std::string> written;
+  for (const std::string& f : html.files)
+    if (f != "report.json") written.push_back((std::filesystem::path(stage.dir()) / f).string());
+  return written;
 }
 
 int run(const Options& o) {
@@ -255,7 +314,10 @@ int run(const Options& o) {
     right_files.assign(static_cast<std::size_t>(o.frames), run.right);
     if (!run.gt.empty()) gt_files.assign(static_cast<std::size_t>(o.frames), run.gt);
   }
-  PairSequence pairs(left_files, right_files, config);
+  // --quiet silences the automatic progress line too; --progress always still shows it.
+  stereo::Progress progress("stereo_tb", o.quiet && o.progress == "auto" ? stereo::ProgressMode::kNever
+                                                                          : stereo::parseProgressMode(o.progress));
+  PairSequence pairs(left_files, right_files, config, progress.enabled() ? &progress : nullptr);
   run.width = pairs.frameSize(0).width;
   run.height = pairs.frameSize(0).height;
 
@@ -276,25 +338,24 @@ int run(const Options& o) {
   // Check the output places before the run, so a bad folder costs nothing and leaves nothing.
   std::optional<stereo::OutputStage> stage;
   if (!o.out_dir.empty() || !o.report.empty()) stage.emplace(o.out_dir.empty() ? "." : o.out_dir);
-  std::string pfm_tmp, png_tmp, json_tmp;
+  std::string pfm_tmp, json_tmp;
   if (stage) {
-    if (!o.out_dir.empty()) {
-      pfm_tmp = stage->stage("disparity.pfm");
-      png_tmp = stage->stage("disparity.png");
-    }
+    if (!o.out_dir.empty()) pfm_tmp = stage->stage("disparity.pfm");
     json_tmp = stage->stage(o.report.empty() ? "report.json" : o.report);
   }
 
   run.options.config = config;
   run.options.clock_mhz = o.clock_mhz;
   run.options.seed = o.seed;
-  run.options.vcd_path = o.vcd;
-  run.options.vcd_cycles = o.vcd_cycles;
-  run.options.progress = !o.quiet && ::isatty(2) != 0;
+  run.options.vcd_path = o.vcd.path;
+  run.options.vcd_start = o.vcd.start;
+  run.options.vcd_cycles = o.vcd.cycles;
+  run.options.vcd_signals = tb::TraceSelection::parse(o.vcd.signals);
   run.options.input_gap_probability = o.input_gap_prob;
   run.options.output_stall_probability = o.output_stall_prob;
   run.options.reset_at_cycle = o.reset_at_cycle;
   run.options.model = model;
+  run.options.progress = progress.enabled() ? &progress : nullptr;
   if (!o.quiet) std::fprintf(stderr, "stereo_tb: seed %llu\n", static_cast<unsigned long long>(o.seed));
 
   // Each frame as its outputs are checked: the delivered map (the hardware's, with the speckle filter after it
@@ -305,6 +366,11 @@ int run(const Options& o) {
       config.openCvMode() ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(config.sad);
   std::vector<FrameRow> rows;
   std::optional<stereo::DisparityMap> delivered;
+  // The pictures' inputs, of the same frame as `delivered`: its left image, cv::StereoBM's map, the golden map's scores.
+  cv::Mat1b delivered_left;
+  std::size_t delivered_index = 0;
+  std::optional<stereo::DisparityMap> delivered_stereobm;
+  std::optional<stereo::Metrics> golden_accuracy;
   tb::Accuracy acc;
   std::optional<tb::Accuracy> accuracy;
   long long opencv_mismatches = 0, opencv_compared = 0;
@@ -339,6 +405,11 @@ int run(const Options& o) {
       }
       if (!delivered) {
         acc.lr_rejected = tb::lrRejectedFraction(out, config.sad);
+        delivered_left = f.frame->left;
+        delivered_index = f.index;
+        if (!o.out_dir.empty() && !opencv_run) opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params);
+        if (opencv_run) delivered_stereobm = opencv_run->map;
+        if (!gt_files.empty()) golden_accuracy = stereo::score(f.frame->expected, groundTruth(f.index)).all;
         delivered = std::move(out);
         if (row.model) {
           acc.model = *row.model;
@@ -398,21 +469,33 @@ int run(const Options& o) {
                                   {"fits", fit.fits}};
   if (accuracy) report["simulation"]["opencv_bm_seconds"] = acc.opencv_bm_seconds;
   if (!synthesis.is_null()) report["hardware"]["synthesis"] = synthesis;
+  if (golden_accuracy) report["accuracy"]["golden"] = stereo::toJson(*golden_accuracy);
 
+  std::vector<std::string> written;
   if (stage) {
     if (!pfm_tmp.empty()) {
       stereo::writeDisparityPfm(pfm_tmp, out);
-      stereo::writeDisparityPng(png_tmp, out, config.sad.disparities - 1);
+      written = writePicturesAndPage(*stage, o, report, device, out, delivered_left,
+                                     delivered_stereobm ? &*delivered_stereobm : nullptr,
+                                     gt_files.empty() ? nullptr : &groundTruth(delivered_index));
     }
     std::ofstream(json_tmp) << report.dump(2) << '\n';
     stage->commit();
+    written.push_back(o.report.empty() ? (std::filesystem::path(stage->dir()) / "report.json").string()
+                                       : std::filesystem::path(o.report).has_parent_path()
+                                             ? o.report
+                                             : (std::filesystem::path(stage->dir()) / o.report).string());
   }
   if (!o.quiet) {
     printSummary(o, run, sim, accuracy, report);
     if (config.openCvMode())
       std::printf("  opencv       : %lld of %lld pixels differ from cv::StereoBM (%s)\n", opencv_mismatches,
                   opencv_compared, bm_config.describe().c_str());
+    printWritten(written);
   }
+  if (!o.vcd.path.empty() && sim.vcd_first_cycle < 0)
+    std::fprintf(stderr, "warning: the run ended at cycle %lld, before --vcd-start %lld: no waveform written\n",
+                 sim.simulated_cycles, o.vcd.start);
   std::string reason = sim.failureReason();
   if (opencv_mismatches > 0)
     reason += (reason.empty() ? "" : "; ") + std::to_string(opencv_mismatches) + " pixel(s) differ from cv::StereoBM";
@@ -442,10 +525,9 @@ int sc_main(int argc, char* argv[]) {
   CLI::Option* frames =
       app.add_option("--frames", o.frames, "frames streamed back to back: copies of one pair, or at most N of a sequence")
           ->capture_default_str();
-  app.add_option("--out-dir", o.out_dir, "writes disparity.pfm, disparity.png, report.json");
+  app.add_option("--out-dir", o.out_dir, "writes report.html, report.json, disparity.pfm and the pictures (disparity.png, gt.png, error.png, stereobm.png)");
   app.add_option("--report", o.report, "report.json path (default: <out-dir>/report.json)");
-  app.add_option("--vcd", o.vcd, "VCD trace of ports and key internals");
-  app.add_option("--vcd-cycles", o.vcd_cycles, "trace only the first N cycles (0 = all)")->capture_default_str();
+  tb::addVcdOptions(app, o.vcd);
   app.add_option("--seed", o.seed, "seed of the testbench's random choices")->capture_default_str();
   app.add_option("--input-gap-prob", o.input_gap_prob, "sources idle between beats with this probability")
       ->capture_default_str();
@@ -464,6 +546,8 @@ int sc_main(int argc, char* argv[]) {
                  "synth.json of stereo_synth for this configuration: its netlist figures join the report");
   stereo::addModeOptions(app, o.matching);
   stereo::addMatchingOptions(app, o.stages);
+  stereo::addProgressOption(app, o.progress);
+  o.command_line = stereo::commandLine(argc, argv);
   return stereo::runTool("stereo_tb", app, argc, argv, [&] {
     o.window_given = window->count() > 0;
     o.frames_given = frames->count() > 0;
