@@ -14,7 +14,18 @@ target_include_directories(stereo_eval PUBLIC include)
 target_link_libraries(stereo_eval PUBLIC stereo_config stereo_opencv)
 target_compile_definitions(stereo_eval PRIVATE STEREO_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# stereo_version: the project version and the git revision, regenerated at every build (cmake/GitRevision.cmake).
+set(STEREO_VERSION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/stereo_version.cpp)
+add_custom_target(stereo_version_source
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${STEREO_VERSION_SOURCE} -P ${CMAKE_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${STEREO_VERSION_SOURCE}
+  COMMENT "git revision for --version")
+add_library(stereo_version STATIC ${STEREO_VERSION_SOURCE})
+add_dependencies(stereo_version stereo_version_source)
+target_include_directories(stereo_version PUBLIC include)
+
 # stereo_cli: one-line errors with exit status 2, all-or-nothing output files and child processes, for every tool.
-add_library(stereo_cli STATIC src/cli.cpp src/mode_options.cpp src/process.cpp)
+add_library(stereo_cli STATIC src/cli.cpp src/mode_options.cpp src/process.cpp src/warnings.cpp)
 target_include_directories(stereo_cli PUBLIC include)
-target_link_libraries(stereo_cli PUBLIC stereo_config CLI11::CLI11)
+target_link_libraries(stereo_cli PUBLIC stereo_config CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE stereo_version)

@@ -30,8 +30,12 @@ target_compile_definitions(stereo_tb_lib PRIVATE
   STEREO_SYSTEMC_INCLUDE="${STEREO_SYSTEMC_INCLUDE}"
   STEREO_SYSTEMC_LIBDIR="${STEREO_SYSTEMC_LIBDIR}")
 
+# main() of every SystemC tool: SystemC's banner kept out of the tools' output (sc_tool_main.cpp).
+add_library(stereo_sc_tool_main OBJECT sc_tool_main.cpp)
+target_link_libraries(stereo_sc_tool_main PUBLIC stereo_systemc)
+
 add_executable(stereo_tb stereo_tb_main.cpp)
-target_link_libraries(stereo_tb PRIVATE stereo_tb_lib stereo_cli)
+target_link_libraries(stereo_tb PRIVATE stereo_tb_lib stereo_cli stereo_sc_tool_main)
 target_compile_definitions(stereo_tb PRIVATE STEREO_DEFAULT_SCENE_DIR="${CMAKE_SOURCE_DIR}/data/scenes/default")
 
 add_subdirectory(bench)

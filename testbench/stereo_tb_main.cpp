@@ -21,6 +21,7 @@
 #include "golden/opencv_bm.hpp"
 #include "golden/sad.hpp"
 #include "report.hpp"
+#include "sc_tool.hpp"
 #include "stereo/cli.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/ground_truth.hpp"
@@ -199,6 +200,8 @@ int run(const Options& o) {
   run.left = default_scene ? defaultScene("im0.png") : o.left;
   run.right = default_scene ? defaultScene("im1.png") : o.right;
   run.gt = default_scene && o.gt.empty() ? defaultScene("disp0GT.pfm") : o.gt;
+  if (o.gt_scale > 0.0 && o.gt.empty())
+    throw stereo::InputError("--gt-scale needs --gt (the embedded scene's ground truth is a PFM, in pixels)");
   run.target_fps = o.target_fps;
   run.frames = o.frames;
   if (o.frames < 1) throw stereo::ConfigError("--frames must be at least 1");
@@ -246,6 +249,10 @@ int run(const Options& o) {
     }
     run.frames = static_cast<int>(left_files.size());
   } else {
+    if (!run.gt.empty() && std::filesystem::is_directory(run.gt))
+      throw stereo::InputError("--gt '" + run.gt +
+                               "' is a folder: give the ground-truth file (a folder of frames goes with --left and "
+                               "--right folders)");
     left_files.assign(static_cast<std::size_t>(o.frames), run.left);
     right_files.assign(static_cast<std::size_t>(o.frames), run.right);
     if (!run.gt.empty()) gt_files.assign(static_cast<std::size_t>(o.frames), run.gt);
@@ -420,42 +427,60 @@ int sc_main(int argc, char* argv[]) {
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   Options o;
   CLI::App app{"Cycle-accurate SystemC model of an FPGA SAD stereo pipeline: run, verify, report.", "stereo_tb"};
+  stereo::setUpTool(app, "stereo_tb", tb::toolLibraries());
+  namespace group = stereo::cli;
   app.add_option("--left", o.left,
-                 "left image, or a sequence: a printf pattern (left_%04d.png) or a folder (default: the embedded scene)");
-  app.add_option("--right", o.right, "right image, or a sequence like --left's");
+                 "left image, or a sequence: a printf pattern (left_%04d.png) or a folder (default: the embedded scene)")
+      ->group(group::kInput);
+  app.add_option("--right", o.right, "right image, or a sequence like --left's")->group(group::kInput);
   app.add_option("--gt", o.gt,
-                 "left ground truth (PFM, or 8/16-bit PNG/PGM with --gt-scale); a pattern or folder for a sequence");
-  app.add_option("--gt-scale", o.gt_scale, "ground-truth value / scale = disparity (PFM: 1)")->check(CLI::PositiveNumber);
+                 "left ground truth (PFM, or 8/16-bit PNG/PGM with --gt-scale); a pattern or folder for a sequence")
+      ->group(group::kInput);
+  app.add_option("--gt-scale", o.gt_scale, "ground-truth value / scale = disparity (PFM: 1)")
+      ->check(stereo::positiveNumber())
+      ->group(group::kInput);
   CLI::Option* window = app.add_option("--window", o.window, "SAD window, odd, 3..31 (opencv-bm: 5..31, default 21)")
-                            ->capture_default_str();
-  app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str();
-  app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities (default: disparities)");
-  app.add_option("--max-width", o.max_width, "widest line the line buffers hold")->capture_default_str();
-  app.add_option("--clock-mhz", o.clock_mhz, "FPGA clock")->capture_default_str();
-  app.add_option("--target-fps", o.target_fps, "frame-rate target")->capture_default_str();
+                            ->capture_default_str()
+                            ->group(group::kMatching);
+  app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str()->group(group::kMatching);
+  app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities (default: disparities)")
+      ->group(group::kHardware);
+  app.add_option("--max-width", o.max_width, "widest line the line buffers hold")->capture_default_str()
+      ->group(group::kHardware);
+  app.add_option("--clock-mhz", o.clock_mhz, "FPGA clock")->capture_default_str()->group(group::kHardware);
+  app.add_option("--target-fps", o.target_fps, "frame-rate target")->capture_default_str()->group(group::kHardware);
   CLI::Option* frames =
       app.add_option("--frames", o.frames, "frames streamed back to back: copies of one pair, or at most N of a sequence")
-          ->capture_default_str();
-  app.add_option("--out-dir", o.out_dir, "writes disparity.pfm, disparity.png, report.json");
-  app.add_option("--report", o.report, "report.json path (default: <out-dir>/report.json)");
-  app.add_option("--vcd", o.vcd, "VCD trace of ports and key internals");
-  app.add_option("--vcd-cycles", o.vcd_cycles, "trace only the first N cycles (0 = all)")->capture_default_str();
-  app.add_option("--seed", o.seed, "seed of the testbench's random choices")->capture_default_str();
+          ->capture_default_str()
+          ->group(group::kInput);
+  app.add_option("--out-dir", o.out_dir, "writes disparity.pfm, disparity.png, report.json")->group(group::kOutput);
+  app.add_option("--report", o.report, "report.json path (default: <out-dir>/report.json)")->group(group::kOutput);
+  app.add_option("--vcd", o.vcd, "VCD trace of ports and key internals")->group(group::kOutput);
+  app.add_option("--vcd-cycles", o.vcd_cycles, "trace only the first N cycles (0 = all)")->capture_default_str()
+      ->group(group::kOutput);
+  app.add_option("--seed", o.seed, "seed of the testbench's random choices")->capture_default_str()
+      ->group(group::kFaults);
   app.add_option("--input-gap-prob", o.input_gap_prob, "sources idle between beats with this probability")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->group(group::kFaults);
   app.add_option("--output-stall-prob", o.output_stall_prob, "the sink drops ready with this probability")
-      ->capture_default_str();
-  app.add_option("--reset-at-cycle", o.reset_at_cycle, "assert reset at this cycle (frames it cuts are dropped)");
-  app.add_flag("--quiet", o.quiet, "no summary on stdout");
+      ->capture_default_str()
+      ->group(group::kFaults);
+  app.add_option("--reset-at-cycle", o.reset_at_cycle, "assert reset at this cycle (frames it cuts are dropped)")
+      ->group(group::kFaults);
+  app.add_flag("--quiet", o.quiet, "no summary on stdout")->group(group::kOutput);
   app.add_option("--model", o.model,
                  "systemc (the SystemC model), hdl (the Verilated Verilog of hdl/, built on first use) or lockstep "
                  "(both, every output port compared in every cycle)")
       ->check(CLI::IsMember({"systemc", "hdl", "lockstep"}))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->group(group::kHardware);
   app.add_option("--device", o.device, "Cyclone II part the resource estimate is checked against")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->group(group::kHardware);
   app.add_option("--synthesis", o.synthesis,
-                 "synth.json of stereo_synth for this configuration: its netlist figures join the report");
+                 "synth.json of stereo_synth for this configuration: its netlist figures join the report")
+      ->group(group::kHardware);
   stereo::addModeOptions(app, o.matching);
   return stereo::runTool("stereo_tb", app, argc, argv, [&] {
     o.window_given = window->count() > 0;

@@ -9,6 +9,7 @@ add_subdirectory(golden)
 add_subdirectory(data)
 add_subdirectory(rtl)
 add_subdirectory(tb)
+add_subdirectory(tools)
 
 # Fuzz targets (tests/fuzz): their seed corpora replay as unit tests; tools/fuzz.sh builds and runs the fuzzers.
 option(STEREO_FUZZ_TESTS "Replay the fuzz targets' seed corpora as unit tests" ON)

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "stereo/cli.hpp"
 #include "stereo/errors.hpp"
 
 namespace stereo {
@@ -9,7 +10,8 @@ namespace stereo {
 void addModeOptions(CLI::App& app, ModeOptions& o) {
   app.add_option("--mode", o.mode, "sad: SAD on raw grey (the reference design); opencv-bm: cv::StereoBM's algorithm")
       ->check(CLI::IsMember({kModeSad, kModeOpenCvBm}))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->group(cli::kMatching);
   o.bm_options = {
       app.add_option("--prefilter", o.prefilter, "prefilter: xsobel or normalized (preFilterType)")
           ->check(CLI::IsMember({"xsobel", "normalized"}))
@@ -28,6 +30,7 @@ void addModeOptions(CLI::App& app, ModeOptions& o) {
           ->capture_default_str(),
       app.add_option("--speckle-range", o.bm.speckle_range, "speckleRange in 1/16 pixel")->capture_default_str(),
   };
+  for (CLI::Option* opt : o.bm_options) opt->group(cli::kMatching);
 }
 
 void ModeOptions::checkGiven() const {

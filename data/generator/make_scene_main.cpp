@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
 
 #include "generator/scene_generator.hpp"
 #include "stereo/cli.hpp"
@@ -15,18 +16,27 @@ int main(int argc, char** argv) {
   scenegen::Params params;
   std::string out_dir;
   CLI::App app{"Writes a synthetic stereo scene with exact ground truth as a Middlebury 2014 folder."};
-  app.add_option("--out-dir", out_dir, "Folder to write the scene into (created when missing)")->required();
-  app.add_option("--width", params.width, "Image width in pixels")->capture_default_str();
-  app.add_option("--height", params.height, "Image height in pixels")->capture_default_str();
-  app.add_option("--seed", params.seed, "Seed of the scene layout and textures")->capture_default_str();
-  app.add_option("--max-disparity", params.max_disparity, "Disparity of the nearest layer (the largest)")
-      ->capture_default_str();
-  app.add_option("--layers", params.layers, "Foreground rectangles and discs")->capture_default_str();
+  stereo::setUpTool(app, "make_scene", {{"OpenCV", cv::getVersionString()}, {"SystemC", "(not used by this tool)"}});
+  namespace group = stereo::cli;
+  app.add_option("--out-dir", out_dir, "folder to write the scene into (created when missing)")
+      ->required()
+      ->group(group::kOutput);
+  app.add_option("--width", params.width, "image width in pixels")->capture_default_str()->group(group::kInput);
+  app.add_option("--height", params.height, "image height in pixels")->capture_default_str()->group(group::kInput);
+  app.add_option("--seed", params.seed, "seed of the scene layout and textures")->capture_default_str()
+      ->group(group::kInput);
+  app.add_option("--max-disparity", params.max_disparity, "disparity of the nearest layer (the largest)")
+      ->capture_default_str()
+      ->group(group::kInput);
+  app.add_option("--layers", params.layers, "foreground rectangles and discs")->capture_default_str()
+      ->group(group::kInput);
   CLI::Option* slanted =
-      app.add_option("--slanted", params.slanted, "How many foreground layers are slanted planes")
-          ->capture_default_str();
+      app.add_option("--slanted", params.slanted, "how many foreground layers are slanted planes")
+          ->capture_default_str()
+          ->group(group::kInput);
   app.add_flag("--integer-disparities", params.integer_disparities,
-               "Every surface fronto-parallel at an integer disparity (background included)");
+               "every surface fronto-parallel at an integer disparity (background included)")
+      ->group(group::kInput);
 
   return stereo::runTool("make_scene", app, argc, argv, [&]() {
     if (params.integer_disparities && slanted->count() > 0 && params.slanted > 0)

@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
 
 #include "golden/bm.hpp"
 #include "golden/opencv_bm.hpp"
@@ -208,6 +209,7 @@ int run(const Options& opt) {
 int main(int argc, char** argv) {
   Options opt;
   CLI::App app{"Golden SAD block matching on a rectified pair; writes DIR/disparity.pfm (+inf = invalid)."};
+  stereo::setUpTool(app, kTool, {{"OpenCV", cv::getVersionString()}, {"SystemC", "(not used by this tool)"}});
   golden::addToolOptions(app, opt);
   return stereo::runTool(kTool, app, argc, argv, [&] { return run(opt); });
 }

@@ -27,6 +27,7 @@
 #include "stereo/image_io.hpp"
 #include "stereo/scenes.hpp"
 #include "hdl_timing.hpp"
+#include "sc_tool.hpp"
 #include "testbench.hpp"
 
 namespace {
@@ -35,7 +36,7 @@ struct Options {
   std::string scene = "synthetic640";
   int window = 9;
   int disparities = 64;
-  int parallel_units = 64;
+  int parallel_units = 0;  // 0 = disparities (fully parallel), as in stereo_tb
   int repeats = 5;
   std::string json;
   bool hdl = false;  // also time the Verilated HDL on the same frame (hdl_timing.hpp)
@@ -95,7 +96,7 @@ int run(const Options& o) {
   stereo::PipelineConfig config;
   config.sad.window = o.window;
   config.sad.disparities = o.disparities;
-  config.parallel_units = o.parallel_units;
+  config.parallel_units = o.parallel_units == 0 ? o.disparities : o.parallel_units;
   config.validate();
 
   const BenchScene scene = loadScene(o.scene);
@@ -222,13 +223,20 @@ int sc_main(int argc, char* argv[]) {
   Options o;
   CLI::App app{"Simulation-speed benchmark: SystemC model vs golden model vs cv::StereoBM on one frame.",
                "stereo_bench"};
+  stereo::setUpTool(app, "stereo_bench", tb::toolLibraries());
+  namespace group = stereo::cli;
   app.add_option("--scene", o.scene, "synthetic640, teddy, or a Middlebury-layout scene folder")
-      ->capture_default_str();
-  app.add_option("--window", o.window, "SAD window, odd, 3..31")->capture_default_str();
-  app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str();
-  app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities")->capture_default_str();
-  app.add_option("--repeats", o.repeats, "runs of each baseline (their median is reported)")->capture_default_str();
-  app.add_option("--json", o.json, "writes every figure to this JSON file");
-  app.add_flag("--hdl", o.hdl, "also time the Verilated Verilog twin (hdl/) on the same frame (built on first use)");
+      ->capture_default_str()
+      ->group(group::kInput);
+  app.add_option("--window", o.window, "SAD window, odd, 3..31")->capture_default_str()->group(group::kMatching);
+  app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str()
+      ->group(group::kMatching);
+  app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities (default: disparities)")
+      ->group(group::kHardware);
+  app.add_option("--repeats", o.repeats, "runs of each baseline (their median is reported)")->capture_default_str()
+      ->group(group::kBenchmark);
+  app.add_option("--report,--json", o.json, "writes every figure to this JSON file")->group(group::kOutput);
+  app.add_flag("--hdl", o.hdl, "also time the Verilated Verilog twin (hdl/) on the same frame (built on first use)")
+      ->group(group::kBenchmark);
   return stereo::runTool("stereo_bench", app, argc, argv, [&] { return run(o); });
 }

@@ -34,6 +34,7 @@
 #include "stereo/process.hpp"
 #include "stereo/scenes.hpp"
 #include "sweep.hpp"
+#include "sc_tool.hpp"
 #include "sweep_report.hpp"
 
 namespace fs = std::filesystem;
@@ -187,25 +188,35 @@ int sc_main(int argc, char* argv[]) {
   Options o;
   CLI::App app{"Design-space sweep of the SAD pipeline: Cyclone II resources and frame rate per configuration.",
                "stereo_dse"};
-  app.add_option("--windows", o.windows, "SAD windows, comma-separated")->delimiter(',')->capture_default_str();
+  stereo::setUpTool(app, "stereo_dse", tb::toolLibraries());
+  namespace group = stereo::cli;
+  app.add_option("--windows", o.windows, "SAD windows, comma-separated")->delimiter(',')->capture_default_str()
+      ->group(group::kMatching);
   app.add_option("--disparities", o.disparities, "disparity counts, comma-separated")
       ->delimiter(',')
-      ->capture_default_str();
+      ->capture_default_str()
+      ->group(group::kMatching);
   app.add_option("--parallel-units", o.parallel_units, "SAD unit counts P, comma-separated")
       ->delimiter(',')
-      ->capture_default_str();
-  app.add_option("--width", o.width, "frame width the cycle budget is computed for")->capture_default_str();
-  app.add_option("--height", o.height, "frame height")->capture_default_str();
-  app.add_option("--max-width", o.max_width, "line-buffer depth of the designs (default: --width)");
-  app.add_option("--clock-mhz", o.clock_mhz, "FPGA clock")->capture_default_str();
-  app.add_option("--target-fps", o.target_fps, "frame-rate target")->capture_default_str();
-  app.add_option("--device", o.device, "Cyclone II part")->capture_default_str();
-  app.add_option("--scene", o.scene, "scene folder (Middlebury layout) to measure bad1 on with the golden model");
+      ->capture_default_str()
+      ->group(group::kHardware);
+  app.add_option("--width", o.width, "frame width the cycle budget is computed for")->capture_default_str()
+      ->group(group::kInput);
+  app.add_option("--height", o.height, "frame height")->capture_default_str()->group(group::kInput);
+  app.add_option("--max-width", o.max_width, "line-buffer depth of the designs (default: --width)")
+      ->group(group::kHardware);
+  app.add_option("--clock-mhz", o.clock_mhz, "FPGA clock")->capture_default_str()->group(group::kHardware);
+  app.add_option("--target-fps", o.target_fps, "frame-rate target")->capture_default_str()->group(group::kHardware);
+  app.add_option("--device", o.device, "Cyclone II part")->capture_default_str()->group(group::kHardware);
+  app.add_option("--scene", o.scene, "scene folder (Middlebury layout) to measure bad1 on with the golden model")
+      ->group(group::kInput);
   app.add_option("--max-bad1", o.max_bad1, "accuracy bound for the cheapest point: bad1 fraction, e.g. 0.1")
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--out-dir", o.out_dir, "writes sweep.csv, sweep.md, sweep.png")->required();
-  app.add_option("--sim-points", o.sim_points, "points checked by a stereo_tb simulation")->capture_default_str();
-  app.add_option("--stereo-tb", o.stereo_tb, "stereo_tb binary (default: beside stereo_dse)");
+      ->check(CLI::Range(0.0, 1.0))
+      ->group(group::kSweep);
+  app.add_option("--out-dir", o.out_dir, "writes sweep.csv, sweep.md, sweep.png")->required()->group(group::kOutput);
+  app.add_option("--sim-points", o.sim_points, "points checked by a stereo_tb simulation")->capture_default_str()
+      ->group(group::kSweep);
+  app.add_option("--stereo-tb", o.stereo_tb, "stereo_tb binary (default: beside stereo_dse)")->group(group::kSweep);
   std::string command = "stereo_dse";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   return stereo::runTool("stereo_dse", app, argc, argv, [&] { return run(o, command); });

@@ -1,0 +1,9 @@
+# tests/tools: the command-line style every tool shares (stereo/cli.hpp): grouped --help, --version, no SystemC
+# banner, one-line messages, the same defaults for the same options. Tools run on tiny inputs only (label unit).
+stereo_add_gtest(test_tools_cli_style
+  SOURCES cli_style_test.cpp
+  LIBS stereo_eval GTest::gtest_main
+  LABELS unit
+  TIMEOUT 120)
+target_compile_definitions(test_tools_cli_style PRIVATE STEREO_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(test_tools_cli_style stereo_tb stereo_golden stereo_dse stereo_bench make_scene)
