@@ -29,3 +29,9 @@ target_include_directories(stereo_version PUBLIC include)
 add_library(stereo_cli STATIC src/cli.cpp src/mode_options.cpp src/process.cpp src/warnings.cpp)
 target_include_directories(stereo_cli PUBLIC include)
 target_link_libraries(stereo_cli PUBLIC stereo_config CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE stereo_version)
+
+# stereo_checks: what stereo_tb and stereo_golden share about their inputs: --scene/--frame-id and the sanity
+# warnings (ground truth beyond D, a wrong scale, left and right swapped).
+add_library(stereo_checks STATIC src/scene_options.cpp src/sanity.cpp)
+target_include_directories(stereo_checks PUBLIC include)
+target_link_libraries(stereo_checks PUBLIC stereo_eval stereo_cli)

@@ -5,7 +5,7 @@ target_link_libraries(stereo_golden_lib PUBLIC stereo_eval stereo_opencv)
 # stereo_golden's option set, a library of its own so that tests/fuzz can parse it without the tool's main.
 add_library(stereo_golden_options STATIC src/tool_options.cpp)
 target_include_directories(stereo_golden_options PUBLIC include)
-target_link_libraries(stereo_golden_options PUBLIC stereo_cli)
+target_link_libraries(stereo_golden_options PUBLIC stereo_cli stereo_checks)
 
 add_executable(stereo_golden src/stereo_golden_main.cpp)
 target_link_libraries(stereo_golden PRIVATE stereo_golden_lib stereo_golden_options stereo_cli nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -25,9 +26,13 @@
 #include "stereo/cli.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/ground_truth.hpp"
+#include "stereo/metrics_json.hpp"
 #include "stereo/image_io.hpp"
 #include "stereo/metrics.hpp"
 #include "stereo/mode_options.hpp"
+#include "stereo/sanity.hpp"
+#include "stereo/scene_options.hpp"
+#include "stereo/warnings.hpp"
 #include "testbench.hpp"
 
 namespace {
@@ -54,7 +59,33 @@ struct Options {
   bool frames_given = false;
   std::string model = "systemc";
   std::string synthesis;  // a stereo_synth synth.json of this configuration
+  // --scene/--frame-id, --mask/--mask-kind, --require-target/--require-fit and what the sanity checks need (cli11)
+  stereo::SceneOptions scene;
+  std::string mask, mask_kind;
+  bool require_target = false, require_fit = false;
+  bool disparities_given = false, max_width_given = false;
 };
+
+// The evaluation mask: --mask (its kind from --mask-kind or the file's name), else the scene's published one.
+std::optional<stereo::SceneMask> evaluationMask(const Options& o, const std::optional<stereo::Scene>& scene,
+                                                bool has_truth, stereo::Warnings& warnings) {
+  if (o.mask.empty()) {
+    if (!o.mask_kind.empty()) warnings.add("no_effect", "--mask-kind has no effect without --mask");
+    if (!scene || !has_truth || !o.gt.empty()) return std::nullopt;  // a --gt of one's own has no published mask
+    return stereo::publishedMask(*scene);
+  }
+  if (!has_truth) throw stereo::InputError("--mask needs ground truth (--gt or a --scene that has it)");
+  static const std::map<std::string, stereo::MaskKind> kinds = {
+      {"nonocc", stereo::MaskKind::kNonOccluded}, {"all", stereo::MaskKind::kAll},
+      {"disc", stereo::MaskKind::kDiscontinuity}, {"mask0nocc", stereo::MaskKind::kMask0Nocc},
+      {"known", stereo::MaskKind::kKnownDisparity}};
+  if (!o.mask_kind.empty()) return stereo::SceneMask{o.mask, kinds.at(o.mask_kind)};
+  const std::optional<stereo::MaskKind> kind = stereo::maskKindFromName(o.mask);
+  if (!kind)
+    throw stereo::InputError("cannot tell what mask '" + o.mask +
+                             "' is from its name: give --mask-kind nonocc, all, disc, mask0nocc or known");
+  return stereo::SceneMask{o.mask, *kind};
+}
 
 std::string defaultScene(const std::string& file) {
   return (std::filesystem::path(STEREO_DEFAULT_SCENE_DIR) / file).string();
@@ -138,7 +169,8 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
   const auto& hw = report["hardware"];
   std::printf("stereo_tb: %s + %s, %dx%d, %s, window %d, %d disparities, %d SAD units, %d frame(s)\n",
               run.left.c_str(), run.right.c_str(), run.width, run.height,
-              run.options.config.openCvMode() ? "mode opencv-bm" : "mode sad", run.options.config.sad.window, o.disparities,
+              run.options.config.openCvMode() ? "mode opencv-bm" : "mode sad", run.options.config.sad.window,
+              run.options.config.sad.disparities,
               run.options.config.parallel_units,
               run.frames);
   std::printf("  verification : %s — %lld pixels compared with the golden model, %lld value and %lld validity "
@@ -173,6 +205,13 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
   if (acc) {
     std::printf("  accuracy     : bad>1px %.2f %%, bad>2px %.2f %%, avg err %.2f px, coverage %.1f %% (model)\n",
                 100 * acc->model.bad1, 100 * acc->model.bad2, acc->model.avg_err, 100 * acc->model.coverage);
+    std::printf("                 bad>3px %.2f %%, D1 (KITTI) %.2f %% (model)\n", 100 * acc->model.bad3, 100 * acc->model.d1);
+    if (report["accuracy"].contains("mask"))
+      std::printf("                 bad>1px %.2f %%, D1 %.2f %% over the %s mask %s (model)\n",
+                  100 * report["accuracy"]["mask"]["bad1"].get<double>(),
+                  100 * report["accuracy"]["mask"]["d1"].get<double>(),
+                  report["accuracy"]["mask"]["kind"].get<std::string>().c_str(),
+                  report["accuracy"]["mask"]["file"].get<std::string>().c_str());
     if (acc->opencv_bm)
       std::printf("                 bad>1px %.2f %%, bad>2px %.2f %%, avg err %.2f px, coverage %.1f %% "
                   "(cv::StereoBM %s)\n",
@@ -192,15 +231,20 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
 }
 
 int run(const Options& o) {
-  const bool default_scene = o.left.empty() && o.right.empty();
-  if (!default_scene && (o.left.empty() || o.right.empty()))
+  stereo::Warnings warnings("stereo_tb");
+  const std::optional<double> given_scale = o.gt_scale > 0.0 ? std::optional<double>(o.gt_scale) : std::nullopt;
+  const std::optional<stereo::Scene> scene = stereo::openGivenScene(o.scene, given_scale, warnings);
+  if (scene && (!o.left.empty() || !o.right.empty()))
+    throw stereo::InputError("--scene names the images: give --scene or --left/--right, not both");
+  const bool default_scene = !scene && o.left.empty() && o.right.empty();
+  if (!scene && !default_scene && (o.left.empty() || o.right.empty()))
     throw stereo::InputError(o.left.empty() ? "--left is missing (give both --left and --right, or neither)"
                                             : "--right is missing (give both --left and --right, or neither)");
   tb::RunDescription run;
-  run.left = default_scene ? defaultScene("im0.png") : o.left;
-  run.right = default_scene ? defaultScene("im1.png") : o.right;
-  run.gt = default_scene && o.gt.empty() ? defaultScene("disp0GT.pfm") : o.gt;
-  if (o.gt_scale > 0.0 && o.gt.empty())
+  run.left = scene ? scene->left : default_scene ? defaultScene("im0.png") : o.left;
+  run.right = scene ? scene->right : default_scene ? defaultScene("im1.png") : o.right;
+  run.gt = !o.gt.empty() ? o.gt : scene ? scene->gt : default_scene ? defaultScene("disp0GT.pfm") : "";
+  if (o.gt_scale > 0.0 && o.gt.empty() && !scene)
     throw stereo::InputError("--gt-scale needs --gt (the embedded scene's ground truth is a PFM, in pixels)");
   run.target_fps = o.target_fps;
   run.frames = o.frames;
@@ -215,9 +259,15 @@ int run(const Options& o) {
   const tb::Model model = tb::parseModel(o.model);
   stereo::PipelineConfig config;
   config.sad.window = o.matching.openCv() && !o.window_given ? stereo::kOpenCvDefaultWindow : o.window;
-  config.sad.disparities = o.disparities;
-  config.parallel_units = o.parallel_units == 0 ? o.disparities : o.parallel_units;
+  // A scene's disparity range, rounded up to what the mode (multiples of 16) and given SAD units allow; flags win.
+  const int disparity_step = o.matching.openCv() ? (o.parallel_units > 16 ? o.parallel_units : 16)
+                                                 : std::max(1, o.parallel_units);
+  config.sad.disparities = scene && !o.disparities_given
+                               ? stereo::sceneDisparities(*scene, disparity_step, o.disparities, 256)
+                               : o.disparities;
+  config.parallel_units = o.parallel_units == 0 ? config.sad.disparities : o.parallel_units;
   config.max_width = o.max_width;
+  if (scene && !o.max_width_given) config.max_width = std::max(o.max_width, stereo::loadGray(scene->left).cols);
   if (o.matching.openCv()) {
     config.mode = stereo::Mode::kOpenCvBm;
     config.bm = o.matching.resolve(config.sad);
@@ -262,7 +312,9 @@ int run(const Options& o) {
   run.height = pairs.frameSize(0).height;
 
   // Ground truth: checked before the run (the first frame's; a sequence's others as their frames finish).
-  const double gt_scale = gt_files.empty() ? 0.0 : defaultGtScale(gt_files.front(), o.gt_scale);
+  const double gt_scale = gt_files.empty()             ? 0.0
+                          : scene && o.gt.empty() ? scene->gt_scale
+                                                  : defaultGtScale(gt_files.front(), o.gt_scale);
   std::optional<stereo::GroundTruth> truth;
   std::string truth_file;
   const auto groundTruth = [&](std::size_t i) -> const stereo::GroundTruth& {
@@ -274,7 +326,23 @@ int run(const Options& o) {
     }
     return *truth;
   };
-  if (!gt_files.empty()) groundTruth(0);
+  // The sanity checks before the run: the ground truth's range and scale, the pair's order; the mask.
+  cv::Mat1b mask;
+  std::optional<stereo::SceneMask> mask_file = evaluationMask(o, scene, !gt_files.empty(), warnings);
+  if (!gt_files.empty()) {
+    const stereo::GroundTruth& first = groundTruth(0);
+    stereo::checkScaleForPfm(gt_files.front(), given_scale, warnings);
+    stereo::checkGroundTruthRange(first, config.sad.disparities, run.width, warnings);
+    if (mask_file) {
+      mask = stereo::loadMask(mask_file->path, mask_file->kind);
+      if (mask.size() != first.disparity.size())
+        throw stereo::InputError("mask " + mask_file->path + " is not the size of the images");
+    }
+  }
+  {
+    const tb::Frame first = pairs.load(0);
+    stereo::checkPairOrder(first.left, first.right, config.sad.disparities, warnings);
+  }
   // Check the output places before the run, so a bad folder costs nothing and leaves nothing.
   std::optional<stereo::OutputStage> stage;
   if (!o.out_dir.empty() || !o.report.empty()) stage.emplace(o.out_dir.empty() ? "." : o.out_dir);
@@ -310,6 +378,7 @@ int run(const Options& o) {
   tb::Accuracy acc;
   std::optional<tb::Accuracy> accuracy;
   long long opencv_mismatches = 0, opencv_compared = 0;
+  std::optional<stereo::Metrics> masked_model, masked_bm;  // the first scored frame's, over the mask
   const tb::SimResult sim = tb::runSimulation(run.options, pairs, [&](const tb::FrameOutcome& f) {
     FrameRow row;
     row.outcome = f;
@@ -335,9 +404,15 @@ int run(const Options& o) {
       }
       if (!gt_files.empty()) {
         const stereo::GroundTruth& gt = groundTruth(f.index);
-        row.model = stereo::score(out, gt).all;
+        const stereo::Scores model_scores = stereo::score(out, gt, mask);
+        row.model = model_scores.all;
         if (!opencv_run) opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params);
-        row.opencv_bm = stereo::score(opencv_run->map, gt).all;
+        const stereo::Scores bm_scores = stereo::score(opencv_run->map, gt, mask);
+        row.opencv_bm = bm_scores.all;
+        if (!masked_model && model_scores.masked) {
+          masked_model = model_scores.masked;
+          masked_bm = bm_scores.masked;
+        }
       }
       if (!delivered) {
         delivered = std::move(out);
@@ -399,6 +474,19 @@ int run(const Options& o) {
                                   {"fits", fit.fits}};
   if (accuracy) report["simulation"]["opencv_bm_seconds"] = acc.opencv_bm_seconds;
   if (!synthesis.is_null()) report["hardware"]["synthesis"] = synthesis;
+  // --scene, the mask's scores, the sanity warnings (docs/report.md).
+  if (scene)
+    report["input"]["scene"] = {{"folder", o.scene.dir}, {"set", scene->set}, {"name", scene->name},
+                                {"gt_scale", scene->gt_scale}, {"frame_id", scene->frame_id}};
+  if (accuracy && masked_model) {
+    report["accuracy"]["mask"] = stereo::toJson(*masked_model);
+    report["accuracy"]["mask"]["file"] = mask_file->path;
+    report["accuracy"]["mask"]["kind"] = stereo::maskKindName(mask_file->kind);
+    if (masked_bm && report["accuracy"].contains("opencv_bm"))
+      report["accuracy"]["opencv_bm"]["mask"] = stereo::toJson(*masked_bm);
+  }
+  if (accuracy) stereo::checkAccuracy(accuracy->model, "the model", warnings);
+  report["warnings"] = warnings.toJson();
 
   if (stage) {
     if (!pfm_tmp.empty()) {
@@ -415,6 +503,12 @@ int run(const Options& o) {
                   opencv_compared, bm_config.describe().c_str());
   }
   std::string reason = sim.failureReason();
+  if (o.require_target && !report["hardware"]["meets_target"].get<bool>())
+    reason += std::string(reason.empty() ? "" : "; ") + "the frame rate " +
+              std::to_string(static_cast<long long>(report["hardware"]["fps"].get<double>())) + " fps misses " +
+              "--target-fps " + std::to_string(static_cast<long long>(o.target_fps)) + " (--require-target)";
+  if (o.require_fit && !fit.fits)
+    reason += std::string(reason.empty() ? "" : "; ") + "the design does not fit the " + device.name + " (--require-fit)";
   if (opencv_mismatches > 0)
     reason += (reason.empty() ? "" : "; ") + std::to_string(opencv_mismatches) + " pixel(s) differ from cv::StereoBM";
   return tb::verdict("stereo_tb", reason);
@@ -482,7 +576,22 @@ int sc_main(int argc, char* argv[]) {
                  "synth.json of stereo_synth for this configuration: its netlist figures join the report")
       ->group(group::kHardware);
   stereo::addModeOptions(app, o.matching);
+  // --scene, --mask, --require-target/--require-fit (cli11)
+  stereo::addSceneOptions(app, o.scene);
+  app.add_option("--mask", o.mask,
+                 "evaluation mask (metrics also over it; kind from the name: nonocc, all, disc, mask0nocc, a KITTI "
+                 "disp_noc file; default: the scene's published mask)")
+      ->group(group::kInput);
+  app.add_option("--mask-kind", o.mask_kind, "how to read --mask when its name does not tell")
+      ->check(CLI::IsMember({"nonocc", "all", "disc", "mask0nocc", "known"}))
+      ->group(group::kInput);
+  app.add_flag("--require-target", o.require_target, "exit 1 when the frame rate misses --target-fps (for CI)")
+      ->group(group::kHardware);
+  app.add_flag("--require-fit", o.require_fit, "exit 1 when the design does not fit --device (for CI)")
+      ->group(group::kHardware);
   return stereo::runTool("stereo_tb", app, argc, argv, [&] {
+    o.disparities_given = app.count("--disparities") > 0;
+    o.max_width_given = app.count("--max-width") > 0;
     o.window_given = window->count() > 0;
     o.frames_given = frames->count() > 0;
     return run(o);

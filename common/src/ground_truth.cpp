@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -82,8 +83,41 @@ GroundTruth loadGroundTruth(const std::string& path, double scale) {
   throw InputError("'" + path + "': ground truth must be 8- or 16-bit unsigned, or PFM");
 }
 
+std::string maskKindName(MaskKind kind) {
+  switch (kind) {
+    case MaskKind::kNonOccluded: return "nonocc";
+    case MaskKind::kAll: return "all";
+    case MaskKind::kDiscontinuity: return "disc";
+    case MaskKind::kMask0Nocc: return "mask0nocc";
+    case MaskKind::kKnownDisparity: return "known";
+  }
+  return "?";
+}
+
+std::optional<MaskKind> maskKindFromName(const std::string& path) {
+  const auto lower = [](std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+  };
+  const std::filesystem::path p(path);
+  const std::string file = lower(p.filename().string());
+  const std::string folder = lower(p.parent_path().filename().string());
+  if (file.rfind("mask0nocc", 0) == 0) return MaskKind::kMask0Nocc;
+  if (file.find("nonocc") != std::string::npos) return MaskKind::kNonOccluded;
+  if (file.find("disc") != std::string::npos) return MaskKind::kDiscontinuity;
+  if (file.find("all") != std::string::npos) return MaskKind::kAll;
+  if (folder.rfind("disp_noc", 0) == 0 || folder.rfind("disp_occ", 0) == 0) return MaskKind::kKnownDisparity;
+  return std::nullopt;
+}
+
 cv::Mat1b loadMask(const std::string& path, MaskKind kind) {
   const cv::Mat image = singleChannel(loadImage(path, cv::IMREAD_UNCHANGED), path, "the mask");
+  if (kind == MaskKind::kKnownDisparity) {
+    if (image.depth() != CV_8U && image.depth() != CV_16U)
+      throw InputError("'" + path + "': a ground-truth mask must be an 8- or 16-bit image");
+    cv::Mat1b region = image != 0;
+    return region;
+  }
   if (image.depth() != CV_8U) throw InputError("'" + path + "': a mask must be an 8-bit image");
   // Masks hold only the published codes; anything else means the wrong file was passed as this kind.
   const bool allows_128 = kind == MaskKind::kDiscontinuity || kind == MaskKind::kMask0Nocc;

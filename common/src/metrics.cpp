@@ -31,7 +31,7 @@ Metrics evaluate(const cv::Mat1f& estimate, const cv::Mat1b& estimate_valid, con
   if (!whole_image) requireSize(size, region.size(), "the region mask");
 
   Metrics m;
-  long long bad05 = 0, bad1 = 0, bad2 = 0, bad4 = 0;
+  long long bad05 = 0, bad1 = 0, bad2 = 0, bad3 = 0, bad4 = 0, d1 = 0;
   double sum_abs = 0.0, sum_sq = 0.0;
   for (int y = 0; y < size.height; ++y) {
     for (int x = 0; x < size.width; ++x) {
@@ -45,7 +45,9 @@ Metrics evaluate(const cv::Mat1f& estimate, const cv::Mat1b& estimate_valid, con
       bad05 += err > 0.5;
       bad1 += err > 1.0;
       bad2 += err > 2.0;
+      bad3 += err > 3.0;
       bad4 += err > 4.0;
+      d1 += err > 3.0 && err > 0.05 * std::fabs(static_cast<double>(truth.disparity(y, x)));
       sum_abs += err;
       sum_sq += err * err;
     }
@@ -56,7 +58,9 @@ Metrics evaluate(const cv::Mat1f& estimate, const cv::Mat1b& estimate_valid, con
     m.bad05 = bad05 / n;
     m.bad1 = bad1 / n;
     m.bad2 = bad2 / n;
+    m.bad3 = bad3 / n;
     m.bad4 = bad4 / n;
+    m.d1 = d1 / n;
     m.avg_err = sum_abs / n;
     m.rms = std::sqrt(sum_sq / n);
   }

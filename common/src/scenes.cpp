@@ -56,7 +56,7 @@ bool isFile(const fs::path& p) {
 std::string rightViewGroundTruth(const fs::path& dir, const std::string& gt_file) {
   constexpr std::pair<std::string_view, std::string_view> kRightOf[] = {
       {"disp2.pgm", "disp6.pgm"}, {"disp2.png", "disp6.png"}, {"disp1.png", "disp5.png"},
-      {"disp0GT.pfm", "disp1GT.pfm"}};
+      {"disp0GT.pfm", "disp1GT.pfm"}, {"disp0.pfm", "disp1.pfm"}};
   for (const auto& [left_file, right_file] : kRightOf) {
     if (gt_file == left_file && isFile(dir / right_file)) return (dir / right_file).string();
   }
@@ -269,12 +269,13 @@ Scene openMiddleburyFolder(const std::string& dir, std::optional<double> gt_scal
     s.right = path_of("view5.png");
     gt_file = "disp1.png";
   } else if (isFile(root / "im0.png") && isFile(root / "im1.png") &&
-             (isFile(root / "disp0GT.pfm") || isFile(root / "calib.txt"))) {
-    // MiddEval3: PFM disparities are in pixels at every size; test scenes come without disp0GT.pfm.
+             (isFile(root / "disp0GT.pfm") || isFile(root / "disp0.pfm") || isFile(root / "calib.txt"))) {
+    // MiddEval3 (disp0GT.pfm) and the 2014 full-size downloads (disp0.pfm): PFM disparities are in pixels at every
+    // size; test scenes come without ground truth.
     layout = {"2014", {}, 1.0};
     s.left = path_of("im0.png");
     s.right = path_of("im1.png");
-    if (isFile(root / "disp0GT.pfm")) gt_file = "disp0GT.pfm";
+    gt_file = first_of({"disp0GT.pfm", "disp0.pfm"});
   } else {
     throw InputError("'" + dir +
                      "': not a Middlebury folder (expected scene1.row3.col3/col4.ppm + truedisp.row3.col3.pgm, "
@@ -327,6 +328,124 @@ Scene openMiddleburyFolder(const std::string& dir, std::optional<double> gt_scal
   }
   s.mask_kind = maskKindOf(s);
   return s;
+}
+
+namespace {
+
+bool isDir(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
+// KITTI's subfolders, by release: left/right images, ground truth (occluded pixels included), non-occluded.
+struct KittiLayout {
+  const char* set;
+  const char* left;
+  const char* right;
+  const char* gt;
+  const char* noc;
+};
+constexpr KittiLayout kKittiLayouts[] = {
+    {"KITTI 2015", "image_2", "image_3", "disp_occ_0", "disp_noc_0"},
+    {"KITTI 2012", "image_0", "image_1", "disp_occ", "disp_noc"},
+};
+constexpr double kKittiScale = 256.0;
+
+const KittiLayout* kittiLayoutOf(const fs::path& root) {
+  for (const KittiLayout& k : kKittiLayouts)
+    if (isDir(root / k.left) && isDir(root / k.right)) return &k;
+  return nullptr;
+}
+
+Scene openKittiFolder(const fs::path& root, const KittiLayout& k, const SceneRequest& request) {
+  // Frames are <id>.png in the left folder; ground truth exists for the _10 frames of the training set only.
+  std::vector<std::string> ids;
+  for (const fs::directory_entry& e : fs::directory_iterator(root / k.left)) {
+    if (e.path().extension() == ".png") ids.push_back(e.path().stem().string());
+  }
+  std::sort(ids.begin(), ids.end());
+  if (ids.empty()) throw InputError("'" + (root / k.left).string() + "': no PNG frames");
+  std::string id = request.frame_id;
+  if (id.empty()) {
+    id = ids.front();
+    for (const std::string& candidate : ids) {
+      if (isFile(root / k.gt / (candidate + ".png"))) {
+        id = candidate;
+        break;
+      }
+    }
+  } else if (!std::binary_search(ids.begin(), ids.end(), id)) {
+    throw InputError("'" + root.string() + "': no frame '" + id + "' in " + k.left + " (" + std::to_string(ids.size()) +
+                     " frames, " + ids.front() + " .. " + ids.back() + ")");
+  }
+  Scene s;
+  s.layout = "kitti";
+  s.set = k.set;
+  s.frame_id = id;
+  s.name = folderName(root) + "/" + id;
+  s.left = (root / k.left / (id + ".png")).string();
+  s.right = (root / k.right / (id + ".png")).string();
+  if (!isFile(s.right)) throw InputError("'" + s.right + "': the right image of frame " + id + " is missing");
+  s.gt_scale = request.gt_scale.value_or(kKittiScale);
+  const fs::path gt = root / k.gt / (id + ".png");
+  const fs::path noc = root / k.noc / (id + ".png");
+  if (isFile(gt)) {
+    s.gt = gt.string();
+  } else if (isFile(noc)) {
+    s.gt = noc.string();  // a download with disp_noc only: the non-occluded ground truth is all there is
+  }
+  if (isFile(noc) && s.gt != noc.string()) {
+    s.nonocc_mask = noc.string();
+    s.mask_kind = "kitti";
+  }
+  const cv::Mat1b left = loadGray(s.left);
+  if (left.size() != loadGray(s.right).size())
+    throw InputError("'" + root.string() + "': frame " + id + "'s left and right images differ in size");
+  if (!s.gt.empty()) {
+    const GroundTruth truth = loadGroundTruth(s.gt, s.gt_scale);
+    if (truth.disparity.size() != left.size())
+      throw InputError("'" + s.gt + "': ground truth size differs from the images'");
+    if (cv::countNonZero(truth.known) > 0) {
+      double max_disp = 0.0;
+      cv::minMaxLoc(truth.disparity, nullptr, &max_disp, nullptr, nullptr, truth.known);
+      s.max_disp_px = max_disp;
+      s.num_disparities = max_disp > 0.0 && max_disp <= kMaxPlausibleDisparity ? roundUpTo16(max_disp) : 0;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+Scene openScene(const std::string& dir, const SceneRequest& request) {
+  if (!isDir(dir)) throw InputError("'" + dir + "': not a folder");
+  if (request.gt_scale && (!(*request.gt_scale > 0.0) || !std::isfinite(*request.gt_scale)))
+    throw InputError("'" + dir + "': the ground-truth scale must be positive");
+  if (const KittiLayout* k = kittiLayoutOf(dir)) return openKittiFolder(dir, *k, request);
+  try {
+    return openMiddleburyFolder(dir, request.gt_scale);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find("not a Middlebury folder") == std::string::npos) throw;
+    throw InputError("'" + dir +
+                     "': not a scene folder (expected Middlebury: scene1.row3.col3/col4.ppm + truedisp.row3.col3.pgm, "
+                     "im2/im6 + disp2.pgm, view1/view5 + disp1.png, im0/im1.png + disp0GT.pfm/calib.txt (also "
+                     "make_scene's); or KITTI: image_0/image_1 or image_2/image_3 folders)");
+  }
+}
+
+std::optional<SceneMask> publishedMask(const Scene& scene) {
+  if (scene.nonocc_mask.empty()) return std::nullopt;
+  if (scene.mask_kind == "kitti") return SceneMask{scene.nonocc_mask, MaskKind::kKnownDisparity};
+  if (scene.mask_kind == "2014") return SceneMask{scene.nonocc_mask, MaskKind::kMask0Nocc};
+  return SceneMask{scene.nonocc_mask, MaskKind::kNonOccluded};
+}
+
+int sceneDisparities(const Scene& scene, int multiple, int fallback, int max_disparities) {
+  if (scene.num_disparities <= 0) return fallback;
+  const int step = std::max(1, multiple);
+  const int rounded = (scene.num_disparities + step - 1) / step * step;
+  if (rounded <= max_disparities) return rounded;
+  return std::max(step, max_disparities / step * step);
 }
 
 std::optional<std::string> findSharedMiddlebury() {

@@ -30,6 +30,8 @@
 #include "stereo/image_io.hpp"
 #include "stereo/metrics.hpp"
 #include "stereo/mode_options.hpp"
+#include "stereo/sanity.hpp"
+#include "stereo/warnings.hpp"
 
 namespace {
 
@@ -43,6 +45,7 @@ const std::map<std::string, stereo::MaskKind>& maskKinds() {
       {"all", stereo::MaskKind::kAll},
       {"disc", stereo::MaskKind::kDiscontinuity},
       {"mask0nocc", stereo::MaskKind::kMask0Nocc},
+      {"known", stereo::MaskKind::kKnownDisparity},
   };
   return kinds;
 }
@@ -77,7 +80,27 @@ void printMetricsRow(const std::string& label, const stereo::Metrics& m) {
 
 long long validPixels(const stereo::DisparityMap& map) { return cv::countNonZero(map.valid); }
 
-int run(const Options& opt) {
+int run(const Options& given) {
+  // --scene fills in the images, ground truth, mask and disparity count the command line leaves open.
+  stereo::Warnings warnings(kTool);
+  const std::optional<stereo::Scene> scene = stereo::openGivenScene(given.scene, given.gt_scale, warnings);
+  Options opt = given;
+  if (scene) {
+    opt.left = scene->left;
+    opt.right = scene->right;
+    if (opt.gt.empty() && !scene->gt.empty()) {
+      opt.gt = scene->gt;
+      opt.gt_scale = scene->gt_scale;
+      if (opt.mask.empty()) {
+        if (const std::optional<stereo::SceneMask> m = stereo::publishedMask(*scene)) {
+          opt.mask = m->path;
+          opt.mask_kind = stereo::maskKindName(m->kind);
+        }
+      }
+    }
+    if (!opt.disparities_given)
+      opt.sad.disparities = stereo::sceneDisparities(*scene, opt.matching.openCv() ? 16 : 1, opt.sad.disparities, 256);
+  }
   // Load and check every input before any work, so a bad file costs nothing and writes nothing.
   const cv::Mat1b left = stereo::loadGray(opt.left);
   const cv::Mat1b right = stereo::loadGray(opt.right);
@@ -110,7 +133,10 @@ int run(const Options& opt) {
       mask = stereo::loadMask(opt.mask, maskKinds().at(opt.mask_kind));
       requireSameSize(mask, left, "mask", opt.mask);
     }
+    stereo::checkScaleForPfm(opt.gt, given.gt_scale, warnings);
+    stereo::checkGroundTruthRange(*truth, matching.disparities, left.cols, warnings);
   }
+  stereo::checkPairOrder(left, right, matching.disparities, warnings);
   // Beside the BM model, cv::StereoBM runs with exactly its parameters; beside plain SAD, with the nearest legal ones.
   const golden::BmParams bm_params = bm_mode ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(opt.sad);
 
@@ -131,6 +157,7 @@ int run(const Options& opt) {
   if (truth) {
     golden_scores = score(golden_map, *truth, mask);
     if (bm) bm_scores = score(bm->map, *truth, mask);
+    stereo::checkAccuracy(golden_scores->all, "the golden model", warnings);
   }
 
   const std::string pfm_path = (std::filesystem::path(output.dir()) / "disparity.pfm").string();
@@ -168,6 +195,10 @@ int run(const Options& opt) {
       if (bm_mismatches) j["opencv"]["mismatches"] = *bm_mismatches;
       if (bm_scores) j["opencv"]["metrics"] = toJson(*bm_scores);
     }
+    if (scene)
+      j["scene"] = {{"folder", opt.scene.dir}, {"set", scene->set}, {"name", scene->name},
+                    {"gt_scale", scene->gt_scale}, {"frame_id", scene->frame_id}};
+    j["warnings"] = warnings.toJson();
     const std::string json_temp = output.stage(opt.json);
     std::ofstream out(json_temp);
     out << j.dump(2) << '\n';

@@ -16,16 +16,16 @@ void addToolOptions(CLI::App& app, ToolOptions& opt) {
       [](std::string& value) { return value.empty() ? std::string("a file name must not be empty") : std::string(); },
       "FILE");
   namespace group = stereo::cli;
-  app.add_option("--left", opt.left, "left image (converted to grey)")->required()->check(file_name)->group(group::kInput);
-  app.add_option("--right", opt.right, "right image (converted to grey)")
-      ->required()
-      ->check(file_name)
-      ->group(group::kInput);
+  auto* left = app.add_option("--left", opt.left, "left image (converted to grey)")
+                   ->check(file_name)
+                   ->group(group::kInput);
+  auto* right = app.add_option("--right", opt.right, "right image (converted to grey)")
+                    ->check(file_name)
+                    ->group(group::kInput);
   auto* gt = app.add_option("--gt", opt.gt, "left-view ground truth (PGM/PNG with 0 = unknown, or PFM)")
                  ->check(file_name)
                  ->group(group::kInput);
-  app.add_option("--gt-scale", opt.gt_scale, "ground-truth value / scale = disparity in pixels (PFM: 1)")
-      ->needs(gt)
+  auto* gt_scale = app.add_option("--gt-scale", opt.gt_scale, "ground-truth value / scale = disparity in pixels (PFM: 1)")
       ->check(stereo::positiveNumber())
       ->group(group::kInput);
   auto* window = app.add_option("--window", opt.sad.window,
@@ -38,7 +38,6 @@ void addToolOptions(CLI::App& app, ToolOptions& opt) {
       ->capture_default_str()
       ->group(group::kOutput);
   auto* mask = app.add_option("--mask", opt.mask, "evaluation mask (metrics also over the mask)")
-                   ->needs(gt)
                    ->check(file_name)
                    ->group(group::kInput);
   auto* kind = app.add_option("--mask-kind", opt.mask_kind, "how to read --mask")
@@ -54,8 +53,21 @@ void addToolOptions(CLI::App& app, ToolOptions& opt) {
   app.add_option("--report,--json", opt.json, "write the numbers as JSON (a bare file name goes into --out-dir)")
       ->group(group::kOutput);
   stereo::addModeOptions(app, opt.matching);
-  // --mode opencv-bm changes the window's default, so the tool must know whether --window was given.
-  app.parse_complete_callback([&opt, window] { opt.window_given = window->count() > 0; });
+  stereo::addSceneOptions(app, opt.scene);
+  CLI::Option* scene = app.get_option("--scene");
+  scene->excludes(left)->excludes(right);
+  CLI::Option* disparities = app.get_option("--disparities");
+  // --mode opencv-bm changes the window's default, and a scene the disparities', so the tool must know whether
+  // they were given. The images and ground truth come from --left/--right/--gt or from --scene.
+  app.parse_complete_callback([&opt, window, disparities, left, right, gt, gt_scale, mask, scene] {
+    opt.window_given = window->count() > 0;
+    opt.disparities_given = disparities->count() > 0;
+    const bool from_scene = scene->count() > 0;
+    if (!from_scene && left->count() == 0) throw CLI::RequiredError("--left (or --scene)");
+    if (!from_scene && right->count() == 0) throw CLI::RequiredError("--right (or --scene)");
+    if (gt_scale->count() > 0 && gt->count() == 0 && !from_scene) throw CLI::RequiresError("--gt-scale", "--gt or --scene");
+    if (mask->count() > 0 && gt->count() == 0 && !from_scene) throw CLI::RequiresError("--mask", "--gt or --scene");
+  });
 }
 
 }  // namespace golden

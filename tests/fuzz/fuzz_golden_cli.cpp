@@ -72,11 +72,14 @@ Outcome fuzzOne(const std::uint8_t* data, std::size_t size) {
   } catch (const stereo::InputError&) {
     return Outcome::kRejected;
   }
-  require(app.count("--left") == 1 && app.count("--right") == 1, "both images are named exactly once");
-  require(!options.left.empty() && !options.right.empty(), "both image names are non-empty");
-  require(options.mask.empty() || (!options.mask_kind.empty() && !options.gt.empty()),
+  const bool from_scene = !options.scene.dir.empty();
+  require(from_scene ? app.count("--left") == 0 && app.count("--right") == 0
+                     : app.count("--left") == 1 && app.count("--right") == 1,
+          "both images are named exactly once, or a scene names them");
+  require(from_scene || (!options.left.empty() && !options.right.empty()), "both image names are non-empty");
+  require(options.mask.empty() || (!options.mask_kind.empty() && (!options.gt.empty() || from_scene)),
           "a mask comes with its kind and with ground truth");
-  require(!options.gt_scale || !options.gt.empty(), "a ground-truth scale comes with ground truth");
+  require(!options.gt_scale || !options.gt.empty() || from_scene, "a ground-truth scale comes with ground truth");
   return Outcome::kAccepted;
 }
 

@@ -7,3 +7,9 @@ stereo_add_gtest(test_tools_cli_style
   TIMEOUT 120)
 target_compile_definitions(test_tools_cli_style PRIVATE STEREO_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(test_tools_cli_style stereo_tb stereo_golden stereo_dse stereo_bench make_scene)
+stereo_add_gtest(test_tools_scene_cli
+  SOURCES scene_cli_test.cpp
+  LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS sim
+  TIMEOUT 300)
+add_dependencies(test_tools_scene_cli stereo_tb stereo_golden make_scene)

@@ -1,6 +1,7 @@
 // Middlebury ground truth and evaluation masks in every form the benchmark publishes.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -25,9 +26,17 @@ enum class MaskKind {
   kAll,          // 2001/2003 all.png: 255 = evaluated
   kDiscontinuity,// 2001/2003 disc.png: 255 = near a depth discontinuity
   kMask0Nocc,    // 2014 mask0nocc.png: 255 = non-occluded (128 = occluded, 0 = no ground truth)
+  kKnownDisparity,  // a ground-truth image as a region, any value but 0 = in it (KITTI's disp_noc: non-occluded)
 };
+// "nonocc", "all", "disc", "mask0nocc", "known" (kKnownDisparity).
+std::string maskKindName(MaskKind kind);
+// The kind of a mask file from its name, as the benchmarks name them: mask0nocc*, *nonocc*, *disc*, *all*
+// (Middlebury), a file inside disp_noc* or disp_occ* (KITTI: ground truth as a region); nullopt when the name
+// does not tell.
+std::optional<MaskKind> maskKindFromName(const std::string& path);
 // Loads a published mask and returns it as 255 = pixel in the named region, 0 = not. Values other than the
 // kind's codes (0/255; 0/128/255 for disc and mask0nocc) are an InputError; grey palette PNGs are accepted.
+// kKnownDisparity reads an 8- or 16-bit ground-truth image: every non-zero pixel is in the region.
 cv::Mat1b loadMask(const std::string& path, MaskKind kind);
 
 // Non-occlusion mask derived from left and right ground truth where no mask is published.

@@ -16,6 +16,10 @@ struct Metrics {
   double coverage = 0.0;           // evaluated_pixels / region_pixels
   // Fractions of evaluated pixels with |estimate - truth| > threshold (Middlebury's "bad" at 0.5 / 1 / 2 / 4 px).
   double bad05 = 0.0, bad1 = 0.0, bad2 = 0.0, bad4 = 0.0;
+  double bad3 = 0.0;  // > 3 px (KITTI's usual threshold)
+  // KITTI's D1 outliers: |estimate - truth| > 3 px and > 5 % of the true disparity. Over evaluated pixels like
+  // the others (KITTI's devkit first fills pixels without an estimate; coverage says how many there were).
+  double d1 = 0.0;
   double avg_err = 0.0;  // mean absolute error over evaluated pixels, pixels
   double rms = 0.0;      // root mean square error over evaluated pixels, pixels
 };

@@ -12,7 +12,8 @@ inline nlohmann::json toJson(const Metrics& m) {
   return {{"region_pixels", m.region_pixels}, {"evaluated_pixels", m.evaluated_pixels},
           {"coverage", m.coverage},           {"bad05", m.bad05},
           {"bad1", m.bad1},                   {"bad2", m.bad2},
-          {"bad4", m.bad4},                   {"avg_err", m.avg_err},
+          {"bad3", m.bad3},                   {"bad4", m.bad4},
+          {"d1", m.d1},                       {"avg_err", m.avg_err},
           {"rms", m.rms}};
 }
 

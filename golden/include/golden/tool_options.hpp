@@ -8,6 +8,7 @@
 
 #include "stereo/config.hpp"
 #include "stereo/mode_options.hpp"
+#include "stereo/scene_options.hpp"
 
 namespace CLI {
 class App;
@@ -27,9 +28,12 @@ struct ToolOptions {
   std::string mask_kind;         // one of nonocc, all, disc, mask0nocc when mask is given
   bool with_opencv = false;
   std::string json;
+  stereo::SceneOptions scene;     // --scene/--frame-id: images, ground truth, mask and disparities from a folder
+  bool disparities_given = false; // --disparities was on the command line (set when parsing completes)
 };
 
-// Declares stereo_golden's options on app, bound to options (which must outlive app's parse).
+// Declares stereo_golden's options on app, bound to options (which must outlive app's parse). The images come
+// from --left and --right or from --scene (not both); --gt-scale and --mask need ground truth (--gt or --scene).
 void addToolOptions(CLI::App& app, ToolOptions& options);
 
 }  // namespace golden
