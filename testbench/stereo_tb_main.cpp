@@ -21,6 +21,7 @@
 #include "golden/bm.hpp"
 #include "golden/opencv_bm.hpp"
 #include "golden/sad.hpp"
+#include "matching_report.hpp"
 #include "report.hpp"
 #include "sc_tool.hpp"
 #include "stereo/cli.hpp"
@@ -28,6 +29,7 @@
 #include "stereo/ground_truth.hpp"
 #include "stereo/metrics_json.hpp"
 #include "stereo/image_io.hpp"
+#include "stereo/matching_options.hpp"
 #include "stereo/metrics.hpp"
 #include "stereo/mode_options.hpp"
 #include "stereo/sanity.hpp"
@@ -59,6 +61,7 @@ struct Options {
   bool frames_given = false;
   std::string model = "systemc";
   std::string synthesis;  // a stereo_synth synth.json of this configuration
+  stereo::MatchingOptions stages;  // issue 10: --cost, --census-window, --lr-check, --median
   // --scene/--frame-id, --mask/--mask-kind, --require-target/--require-fit and what the sanity checks need (cli11)
   stereo::SceneOptions scene;
   std::string mask, mask_kind;
@@ -272,6 +275,8 @@ int run(const Options& o) {
     config.mode = stereo::Mode::kOpenCvBm;
     config.bm = o.matching.resolve(config.sad);
   }
+  o.stages.checkGiven(o.matching.openCv());
+  o.stages.applyTo(config.sad);
   config.validate();
   if (model != tb::Model::kSystemC) tb::hdl::checkSupported(config, tb::hdl::defaultToolchain());
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
@@ -415,6 +420,7 @@ int run(const Options& o) {
         }
       }
       if (!delivered) {
+        acc.lr_rejected = tb::lrRejectedFraction(out, config.sad);
         delivered = std::move(out);
         if (row.model) {
           acc.model = *row.model;
@@ -576,6 +582,7 @@ int sc_main(int argc, char* argv[]) {
                  "synth.json of stereo_synth for this configuration: its netlist figures join the report")
       ->group(group::kHardware);
   stereo::addModeOptions(app, o.matching);
+  stereo::addMatchingOptions(app, o.stages);
   // --scene, --mask, --require-target/--require-fit (cli11)
   stereo::addSceneOptions(app, o.scene);
   app.add_option("--mask", o.mask,

@@ -53,6 +53,7 @@ void addToolOptions(CLI::App& app, ToolOptions& opt) {
   app.add_option("--report,--json", opt.json, "write the numbers as JSON (a bare file name goes into --out-dir)")
       ->group(group::kOutput);
   stereo::addModeOptions(app, opt.matching);
+  stereo::addMatchingOptions(app, opt.stages);
   stereo::addSceneOptions(app, opt.scene);
   CLI::Option* scene = app.get_option("--scene");
   scene->excludes(left)->excludes(right);
