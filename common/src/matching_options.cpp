@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "stereo/cli.hpp"
 #include "stereo/errors.hpp"
 
 namespace stereo {
@@ -23,6 +24,8 @@ void addMatchingOptions(CLI::App& app, MatchingOptions& o) {
                                      "default off)");
   o.median_option =
       app.add_option("--median", o.median, "3: 3x3 median of the disparities after the check (default off)");
+  for (CLI::Option* opt : {o.cost_option, o.census_window_option, o.lr_check_option, o.median_option})
+    opt->group(cli::kMatching);
 }
 
 void MatchingOptions::checkGiven(bool opencv_mode) const {

@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "stereo/cli.hpp"
+
 namespace stereo {
 
 void addProgressOption(CLI::App& app, std::string& mode) {
@@ -16,7 +18,8 @@ void addProgressOption(CLI::App& app, std::string& mode) {
                  "progress with percentage and time left on stderr: auto (only on a terminal), always (a line every "
                  "few seconds when stderr is not a terminal), never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->group(cli::kOutput);
 }
 
 ProgressMode parseProgressMode(const std::string& mode) {

@@ -44,6 +44,7 @@
 #include "stereo/process.hpp"
 #include "stereo/scenes.hpp"
 #include "sweep.hpp"
+#include "sc_tool.hpp"
 #include "sweep_report.hpp"
 
 namespace fs = std::filesystem;
@@ -160,7 +161,7 @@ struct ScenePair {
 };
 
 ScenePair loadScene(const std::string& dir) {
-  const stereo::Scene scene = stereo::openMiddleburyFolder(dir);
+  const stereo::Scene scene = stereo::openScene(dir);
   if (scene.gt.empty()) throw stereo::InputError("scene '" + dir + "' has no ground truth");
   ScenePair s{dir, stereo::loadGray(scene.left), stereo::loadGray(scene.right),
               stereo::loadGroundTruth(scene.gt, scene.gt_scale)};
@@ -357,12 +358,16 @@ int sc_main(int argc, char* argv[]) {
   CLI::App app{"Design-space sweep of the SAD pipeline: Cyclone II resources and frame rate per configuration.",
                "stereo_dse"};
   // List options take the single options' names (stereo_tb's); the plural --windows is kept as an alias.
-  const auto list = [&](const std::string& names, auto& values, const std::string& help) {
-    return app.add_option(names, values, help)->delimiter(',')->capture_default_str();
+  stereo::setUpTool(app, "stereo_dse", tb::toolLibraries());
+  namespace group = stereo::cli;
+  const auto list = [&](const std::string& names, auto& values, const std::string& help,
+                        const char* in_group = group::kMatching) {
+    return app.add_option(names, values, help)->delimiter(',')->capture_default_str()->group(in_group);
   };
   list("--window,--windows", o.windows, "SAD windows, comma-separated");
   list("--disparities", o.disparities, "disparity counts, comma-separated");
-  list("--parallel-units", o.parallel_units, "SAD unit counts P, comma-separated (default: P = D, fully parallel)");
+  list("--parallel-units", o.parallel_units, "SAD unit counts P, comma-separated (default: P = D, fully parallel)",
+       group::kHardware);
   list("--mode", o.modes, "matching modes: sad, opencv-bm (comma-separated)")
       ->check(CLI::IsMember({stereo::kModeSad, stereo::kModeOpenCvBm}));
   const std::vector<CLI::Option*> sad_stages{
@@ -379,24 +384,31 @@ int sc_main(int argc, char* argv[]) {
       list("--speckle-window-size", o.speckle_window_sizes, "opencv-bm: speckleWindowSize values"),
       list("--speckle-range", o.speckle_ranges, "opencv-bm: speckleRange values")};
   CLI::Option* width = app.add_option("--width", o.width, "frame width the cycle budget is computed for "
-                                                          "(default: the first scene's, else 640)");
-  CLI::Option* height = app.add_option("--height", o.height, "frame height (default: the first scene's, else 480)");
+                                                          "(default: the first scene's, else 640)")
+                        ->group(group::kInput);
+  CLI::Option* height = app.add_option("--height", o.height, "frame height (default: the first scene's, else 480)")
+                        ->group(group::kInput);
   app.add_option("--max-width", o.max_width, "line-buffer depth of the designs (stereo_tb's default)")
-      ->capture_default_str();
-  app.add_option("--clock-mhz", o.clock_mhz, "FPGA clock")->capture_default_str();
-  app.add_option("--target-fps", o.target_fps, "frame-rate target")->capture_default_str();
-  app.add_option("--device", o.device, "Cyclone II part")->capture_default_str();
+      ->capture_default_str()
+      ->group(group::kHardware);
+  app.add_option("--clock-mhz", o.clock_mhz, "FPGA clock")->capture_default_str()->group(group::kHardware);
+  app.add_option("--target-fps", o.target_fps, "frame-rate target")->capture_default_str()->group(group::kHardware);
+  app.add_option("--device", o.device, "Cyclone II part")->capture_default_str()->group(group::kHardware);
   app.add_option("--scene", o.scenes,
                  "scene folder (Middlebury layout) to measure bad1 on with the golden model; several: the mean")
-      ->take_all();
+      ->take_all()
+      ->group(group::kInput);
   app.add_option("--max-bad1", o.max_bad1,
                  "choose the cheapest point with bad1 at most this fraction (e.g. 0.1) instead of the most accurate")
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--out-dir", o.out_dir, "writes sweep.csv, sweep.md, sweep.png")->required();
-  app.add_option("--sim-points", o.sim_points, "points checked by a stereo_tb simulation")->capture_default_str();
-  app.add_option("--stereo-tb", o.stereo_tb, "stereo_tb binary (default: beside stereo_dse)");
+      ->check(CLI::Range(0.0, 1.0))
+      ->group(group::kSweep);
+  app.add_option("--out-dir", o.out_dir, "writes sweep.csv, sweep.md, sweep.png")->required()->group(group::kOutput);
+  app.add_option("--sim-points", o.sim_points, "points checked by a stereo_tb simulation")->capture_default_str()
+      ->group(group::kSweep);
+  app.add_option("--stereo-tb", o.stereo_tb, "stereo_tb binary (default: beside stereo_dse)")->group(group::kSweep);
   app.add_option("--jobs", o.jobs, "accuracy runs and simulations in parallel (default 0: every core)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->group(group::kSweep);
   std::string command = "stereo_dse";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   return stereo::runTool("stereo_dse", app, argc, argv, [&] {

@@ -9,6 +9,7 @@
 #include "stereo/config.hpp"
 #include "stereo/matching_options.hpp"
 #include "stereo/mode_options.hpp"
+#include "stereo/scene_options.hpp"
 
 namespace CLI {
 class App;
@@ -32,9 +33,12 @@ struct ToolOptions {
   // Pictures, report.html and progress (docs/report.md): the command line the page shows, --progress.
   std::string command_line;
   std::string progress = "auto";
+  stereo::SceneOptions scene;     // --scene/--frame-id: images, ground truth, mask and disparities from a folder
+  bool disparities_given = false; // --disparities was on the command line (set when parsing completes)
 };
 
-// Declares stereo_golden's options on app, bound to options (which must outlive app's parse).
+// Declares stereo_golden's options on app, bound to options (which must outlive app's parse). The images come
+// from --left and --right or from --scene (not both); --gt-scale and --mask need ground truth (--gt or --scene).
 void addToolOptions(CLI::App& app, ToolOptions& options);
 
 }  // namespace golden
