@@ -28,6 +28,12 @@ CensusImage censusTransform(const cv::Mat1b& image, int window) {
   return census;
 }
 
+// Two builds of this function, chosen when the program starts: one for CPUs with the POPCNT instruction, which
+// std::bitset::count then compiles to, and one for any x86-64 (a libgcc call per 64-bit word, which took half of
+// this stage's time in a profile; docs/performance.md). The result is the same; only the speed differs.
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__ELF__)
+__attribute__((target_clones("popcnt", "default")))
+#endif
 void hammingDistance(const CensusImage& left, const CensusImage& right, int d, cv::Mat1w& out) {
   CV_Assert(left.rows == right.rows && left.cols == right.cols && d >= 0);
   out.create(left.rows, left.cols);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <climits>
 #include <cstdlib>
+#include <ostream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -18,6 +19,11 @@
 #include "stereo/config.hpp"
 #include "stereo/errors.hpp"
 #include "test_images.hpp"
+
+namespace stereo {
+// How GoogleTest prints the cost in a parameter tuple (found by argument-dependent lookup).
+void PrintTo(CostFunction cost, std::ostream* os) { *os << (cost == CostFunction::kCensus ? "census" : "sad"); }
+}  // namespace stereo
 
 namespace {
 
@@ -267,6 +273,15 @@ using Case = std::tuple<CostFunction, int /*w*/, int /*D*/, int /*c*/, int /*lr*
 
 class GoldenMatchVsReference : public ::testing::TestWithParam<Case> {};
 
+// e.g. census_c5_w5_d12_lroff_med3_levels4; the census window only for census.
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+  const auto [cost, w, D, c, lr, median, levels] = info.param;
+  const auto off = [](int v) { return v == SadConfig::kOff ? std::string("off") : std::to_string(v); };
+  return std::string(cost == CostFunction::kCensus ? "census_c" + std::to_string(c) : "sad") + "_w" +
+         std::to_string(w) + "_d" + std::to_string(D) + "_lr" + off(lr) + "_med" + off(median) + "_levels" +
+         std::to_string(levels);
+}
+
 TEST_P(GoldenMatchVsReference, EveryPixelAndTheRejectedCountAgree) {
   const auto [cost, w, D, c, lr, median, levels] = GetParam();
   const SadConfig s = makeConfig(cost, w, D, c, lr, median);
@@ -294,7 +309,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{CostFunction::kCensus, 5, 7, 9, 1, SadConfig::kOff, 256},
                       Case{CostFunction::kSad, 5, 12, 5, 0, SadConfig::kOff, 256},
                       Case{CostFunction::kSad, 3, 10, 5, 1, 3, 4},
-                      Case{CostFunction::kSad, 5, 8, 5, SadConfig::kOff, 3, 256}));
+                      Case{CostFunction::kSad, 5, 8, 5, SadConfig::kOff, 3, 256}),
+    caseName);
 
 TEST(GoldenMatch, TexturelessPairGivesTheLargestDisparityAndPassesTheCheck) {
   // Every cost is 0, so every tie goes to D - 1, on the left and on the right: nothing is rejected.
