@@ -10,6 +10,29 @@ stereo_add_gtest(test_tb_sequence
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+stereo_add_gtest(test_tb_waveform
+  SOURCES waveform_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 60)
+# Issue 10's stages (census, left-right check, median) against the golden model, with their timing formulas.
+stereo_add_gtest(test_tb_matching
+  SOURCES matching_sim_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 300)
+stereo_add_gtest(test_tb_matching_cli
+  SOURCES matching_tb_cli_test.cpp
+  LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS sim
+  TIMEOUT 300)
+add_dependencies(test_tb_matching_cli stereo_tb)
+stereo_add_gtest(test_tb_matching_middlebury
+  SOURCES matching_middlebury_test.cpp
+  LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS middlebury
+  TIMEOUT 600)
+add_dependencies(test_tb_matching_middlebury stereo_tb)
 stereo_add_gtest(test_tb_cli
   SOURCES stereo_tb_cli_test.cpp
   LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
@@ -47,3 +70,17 @@ stereo_add_gtest(test_tb_checker_cli
   LABELS sim
   TIMEOUT 120)
 add_dependencies(test_tb_checker_cli tb_fault_run)
+# report.html, the pictures and the progress line as stereo_tb writes them (report_files_test.cpp), and the page
+# opened in headless Chromium (report_browser_test.cpp, label browser; skips without chromium).
+stereo_add_gtest(test_tb_report_files
+  SOURCES report_files_test.cpp
+  LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LABELS sim
+  TIMEOUT 120)
+add_dependencies(test_tb_report_files stereo_tb)
+stereo_add_gtest(test_tb_report_browser
+  SOURCES report_browser_test.cpp
+  LIBS stereo_eval GTest::gtest_main
+  LABELS browser
+  TIMEOUT 300)
+add_dependencies(test_tb_report_browser stereo_tb)
