@@ -74,6 +74,7 @@ struct Options {
   std::string mask, mask_kind;
   bool require_target = false, require_fit = false;
   bool disparities_given = false, max_width_given = false;
+  std::vector<std::string> waveform_options_given;  // --vcd-start/--vcd-cycles/--vcd-signals on the command line
 };
 
 // The evaluation mask: --mask (its kind from --mask-kind or the file's name), else the scene's published one.
@@ -293,6 +294,9 @@ std::vector<std::string> writePicturesAndPage(stereo::OutputStage& stage, const 
 
 int run(const Options& o) {
   stereo::Warnings warnings("stereo_tb");
+  if (o.vcd.path.empty())
+    for (const std::string& name : o.waveform_options_given)
+      warnings.add("no_effect", name + " has no effect without --vcd");
   const std::optional<double> given_scale = o.gt_scale > 0.0 ? std::optional<double>(o.gt_scale) : std::nullopt;
   const std::optional<stereo::Scene> scene = stereo::openGivenScene(o.scene, given_scale, warnings);
   if (scene && (!o.left.empty() || !o.right.empty()))
@@ -684,6 +688,8 @@ int sc_main(int argc, char* argv[]) {
   return stereo::runTool("stereo_tb", app, argc, argv, [&] {
     o.disparities_given = app.count("--disparities") > 0;
     o.max_width_given = app.count("--max-width") > 0;
+    for (const char* name : {"--vcd-start", "--vcd-cycles", "--vcd-signals"})
+      if (app.count(name) > 0) o.waveform_options_given.push_back(name);
     o.window_given = window->count() > 0;
     o.frames_given = frames->count() > 0;
     return run(o);

@@ -5,5 +5,7 @@ target_include_directories(stereo_synth_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stereo_synth_lib PUBLIC stereo_rtl stereo_cli nlohmann_json::nlohmann_json)
 
 add_executable(stereo_synth stereo_synth_main.cpp)
-target_link_libraries(stereo_synth PRIVATE stereo_synth_lib stereo_cli)
+# sc_tool.hpp (testbench/): --version's library list; its main() is sc_tool_main.cpp (no SystemC banner).
+target_include_directories(stereo_synth PRIVATE ${CMAKE_SOURCE_DIR}/testbench)
+target_link_libraries(stereo_synth PRIVATE stereo_synth_lib stereo_cli stereo_opencv stereo_sc_tool_main)
 target_compile_definitions(stereo_synth PRIVATE STEREO_HDL_DIR="${CMAKE_SOURCE_DIR}/hdl")

@@ -17,6 +17,7 @@
 
 #include "cyclone2.hpp"
 #include "netlist_stats.hpp"
+#include "sc_tool.hpp"
 #include "stereo/cli.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/process.hpp"
@@ -136,15 +137,21 @@ int sc_main(int argc, char* argv[]) {
   CLI::App app{"Synthesises the Verilog twin with Yosys onto Cyclone II logic elements and compares the counts "
                "with the SystemC model's resource estimate.",
                "stereo_synth"};
-  app.add_option("--window", o.window, "SAD window (odd)")->capture_default_str();
-  app.add_option("--disparities", o.disparities, "disparity count D")->capture_default_str();
-  app.add_option("--parallel-units", o.parallel_units, "SAD units P (divides D)")->capture_default_str();
+  stereo::setUpTool(app, "stereo_synth", tb::toolLibraries());
+  namespace group = stereo::cli;
+  app.add_option("--window", o.window, "SAD window (odd)")->capture_default_str()->group(group::kMatching);
+  app.add_option("--disparities", o.disparities, "disparity count D")->capture_default_str()->group(group::kMatching);
+  app.add_option("--parallel-units", o.parallel_units, "SAD units P (divides D)")->capture_default_str()
+      ->group(group::kHardware);
   app.add_option("--max-width", o.max_width, "line-buffer depth: widest line the design accepts")
-      ->capture_default_str();
-  app.add_option("--device", o.device, "Cyclone II part for the fit")->capture_default_str();
-  app.add_option("--out-dir", o.out_dir, "writes synth.json, synth.md, the Yosys log and netlist")->required();
-  app.add_option("--yosys", o.yosys, "Yosys executable (default: yosys on PATH)");
-  app.add_option("--hdl-dir", o.hdl_dir, "the Verilog twin's folder (stereo_top.v, synth/)")->capture_default_str();
+      ->capture_default_str()
+      ->group(group::kHardware);
+  app.add_option("--device", o.device, "Cyclone II part for the fit")->capture_default_str()->group(group::kHardware);
+  app.add_option("--yosys", o.yosys, "Yosys executable (default: yosys on PATH)")->group(group::kHardware);
+  app.add_option("--hdl-dir", o.hdl_dir, "the Verilog twin's folder (stereo_top.v, synth/)")->capture_default_str()
+      ->group(group::kInput);
+  app.add_option("--out-dir", o.out_dir, "writes synth.json, synth.md, the Yosys log and netlist")->required()
+      ->group(group::kOutput);
   std::string command = "stereo_synth";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
   return stereo::runTool("stereo_synth", app, argc, argv, [&] { return run(o, command); });

@@ -180,6 +180,7 @@ TEST_F(SceneCli, WrongInputsWarn) {
       {{"--scene", made.string(), "--disparities", "16"}, "gt_beyond_disparities"},
       {{"--left", im0, "--right", im1, "--gt", gt_png, "--gt-scale", "1", "--disparities", "32"}, "mostly_bad"},
       {{"--scene", made.string(), "--frame-id", "000000_10", "--disparities", "32"}, "no_effect"},
+      {{"--scene", made.string(), "--vcd-cycles", "100", "--disparities", "32"}, "no_effect"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = c.args;
