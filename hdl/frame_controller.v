@@ -15,8 +15,10 @@
 //   in [D + w, MAX_WIDTH] x [w, 8192] (the pair is dropped), 5 output FIFO overflow. Codes as rtl::ProtocolError
 //   (6, a prefilter's error, exists only in the OpenCV mode).
 //
-// Parameters: WINDOW, DISPARITIES, PARALLEL_UNITS, MAX_WIDTH, FIFO_DEPTH (the output FIFO's credits), and the
-// derived GROUP_BITS, COLUMN_BITS (stereo_top computes them).
+// Parameters: WINDOW, DISPARITIES, PARALLEL_UNITS, MAX_WIDTH, FIFO_DEPTH (the output FIFO's credits), the
+// derived GROUP_BITS, COLUMN_BITS (stereo_top computes them), and CENSUS_RADIUS (c / 2 with census cost, else 0):
+// with census every r above is the margin R = r + c / 2 (the census transforms delay the image by c / 2 rows and
+// columns), and the frame size limits are [D + w + 2 (c / 2), MAX_WIDTH] x [w + 2 (c / 2), 8192].
 // Latency: 2 cycles (input FIFO register, slot register), as rtl::FrameController::kLatency.
 // Reset (synchronous, reset_i high): FIFOs empty, ready low, idle, no slot, status cleared.
 module frame_controller #(
@@ -26,7 +28,8 @@ module frame_controller #(
   parameter integer MAX_WIDTH      = 1024,
   parameter integer FIFO_DEPTH     = 19,
   parameter integer GROUP_BITS     = 1,
-  parameter integer COLUMN_BITS    = 10
+  parameter integer COLUMN_BITS    = 10,
+  parameter integer CENSUS_RADIUS  = 0
 ) (
   input  wire                   clk_i,
   input  wire                   rst_i,
@@ -55,7 +58,7 @@ module frame_controller #(
 
 `include "stereo_ctrl.vh"
 
-  localparam integer R          = WINDOW / 2;
+  localparam integer R          = WINDOW / 2 + CENSUS_RADIUS;  // the margin
   localparam integer SWEEPS     = DISPARITIES / PARALLEL_UNITS;
   localparam integer MAX_HEIGHT = 8192;  // stereo::Limits::kMaxHeight
   // Frame width register (0 .. MAX_WIDTH), row counter (0 .. 8191), the flush counter (up to rW + r) and the
@@ -66,13 +69,14 @@ module frame_controller #(
   localparam integer CREDIT_BITS = $clog2(FIFO_DEPTH + 1);
   localparam integer NEXT_BITS   = $clog2(SWEEPS + 1);  // the group counter runs 0 .. D / P
 
-  localparam integer MIN_W = DISPARITIES + WINDOW;
+  localparam integer MIN_W = DISPARITIES + WINDOW + 2 * CENSUS_RADIUS;
+  localparam integer MIN_H = WINDOW + 2 * CENSUS_RADIUS;
   localparam integer FIRST_X = DISPARITIES - 1 + 2 * R;
   localparam integer LAST_GROUP = SWEEPS - 1;
   localparam integer TWO_R = 2 * R;
   localparam [15:0]            MIN_WIDTH   = MIN_W[15:0];
   localparam [15:0]            MAX_WIDTH16 = MAX_WIDTH[15:0];
-  localparam [15:0]            MIN_HEIGHT  = WINDOW[15:0];
+  localparam [15:0]            MIN_HEIGHT  = MIN_H[15:0];
   localparam [15:0]            MAX_HEIGHT16 = MAX_HEIGHT[15:0];
   localparam [COLUMN_BITS-1:0] X_R         = R[COLUMN_BITS-1:0];
   localparam [COLUMN_BITS-1:0] X_VALID     = FIRST_X[COLUMN_BITS-1:0];

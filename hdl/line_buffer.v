@@ -8,7 +8,9 @@
 // read (column x) and the write of the pixel before it (column x - 1) never hit the same address.
 //
 // Parameters: WINDOW (3 .. 31, odd), MAX_WIDTH (RAM depth), COLUMN_BITS = bitsFor(MAX_WIDTH - 1),
-// GROUP_BITS (width of the slot's group field).
+// GROUP_BITS (width of the slot's group field), ELEMENT_BITS (bits of one element: 8 for a pixel, or a census
+// vector of c^2 - 1 bits with census cost, stereo::PipelineConfig::bufferedPixelBits(); with census px_i and the
+// slot come from the image's census_transform, and "byte" above means one ELEMENT_BITS element).
 // Latency: 2 cycles (RAM address and pixel registers, then the column register), as rtl::LineBuffer::kLatency.
 // A slot without a new pixel passes through with the previous column held.
 // Reset: the slot registers clear; pixel registers and RAM keep their contents (no valid output depends on them).
@@ -16,32 +18,34 @@ module line_buffer #(
   parameter integer WINDOW      = 9,
   parameter integer MAX_WIDTH   = 1024,
   parameter integer COLUMN_BITS = 10,
-  parameter integer GROUP_BITS  = 1
+  parameter integer GROUP_BITS  = 1,
+  parameter integer ELEMENT_BITS = 8
 ) (
   input  wire                   clk_i,
   input  wire                   rst_i,
   input  wire [GROUP_BITS+6:0]  ctrl_i,
-  input  wire [7:0]             px_i,
+  input  wire [ELEMENT_BITS-1:0]  px_i,
   input  wire [COLUMN_BITS-1:0] column_i,
   output wire [GROUP_BITS+6:0]  ctrl_o,
-  output wire [8*WINDOW-1:0]    column_o
+  output wire [ELEMENT_BITS*WINDOW-1:0] column_o
 );
 
 `include "stereo_ctrl.vh"
 
-  localparam integer WORD_BITS = 8 * (WINDOW - 1);
+  localparam integer E         = ELEMENT_BITS;
+  localparam integer WORD_BITS = E * (WINDOW - 1);
 
   // Stage 1: the slot, its pixel and the write-back address; the RAM's own address register holds column_i.
   reg  [CTRL_BITS-1:0]   ctrl1_q;
-  reg  [7:0]             px1_q;
+  reg  [E-1:0]           px1_q;
   reg  [COLUMN_BITS-1:0] addr1_q;
   // Stage 2: the column register.
   reg  [CTRL_BITS-1:0]   ctrl2_q;
-  reg  [8*WINDOW-1:0]    column_q;
+  reg  [E*WINDOW-1:0]    column_q;
 
   wire [WORD_BITS-1:0] ram_q;
   wire                 write_back = ctrl1_q[CTRL_NEW_COLUMN];
-  wire [8*WINDOW-1:0]  column_d = {px1_q, ram_q};
+  wire [E*WINDOW-1:0]  column_d = {px1_q, ram_q};
 
   m4k_ram #(
     .DEPTH    (MAX_WIDTH),
@@ -51,7 +55,7 @@ module line_buffer #(
     .clk_i  (clk_i),
     .we_i   (write_back),
     .waddr_i(addr1_q),
-    .wdata_i(column_d[8*WINDOW-1:8]),
+    .wdata_i(column_d[E*WINDOW-1:E]),
     .raddr_i(column_i),
     .q_o    (ram_q)
   );

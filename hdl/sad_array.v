@@ -5,7 +5,9 @@
 // Slots without work pass through and leave the units untouched.
 //
 // Parameters: WINDOW, DISPARITIES, PARALLEL_UNITS (divides DISPARITIES), GROUP_BITS = bitsFor(D / P - 1),
-// COST_BITS, COLUMN_COST_BITS (stereo::PipelineConfig's costBits() and columnCostBits()).
+// COST_BITS, COLUMN_COST_BITS (stereo::PipelineConfig's costBits() and columnCostBits()), COST (0 SAD, 1 census:
+// the columns are census vectors and the units' lanes Hamming lanes), ELEMENT_BITS (bufferedPixelBits()),
+// LANE_BITS (pixelCostBits()).
 // Latency: 3 cycles, as rtl::SadArray::kLatency.
 // Reset: the slot registers and the units' chains clear; the window registers keep their pixels.
 module sad_array #(
@@ -14,20 +16,23 @@ module sad_array #(
   parameter integer PARALLEL_UNITS   = 64,
   parameter integer GROUP_BITS       = 1,
   parameter integer COST_BITS        = 15,
-  parameter integer COLUMN_COST_BITS = 12
+  parameter integer COLUMN_COST_BITS = 12,
+  parameter integer COST             = 0,
+  parameter integer ELEMENT_BITS     = 8,
+  parameter integer LANE_BITS        = 8
 ) (
   input  wire                                clk_i,
   input  wire                                rst_i,
   input  wire [GROUP_BITS+6:0]               ctrl_i,
-  input  wire [8*WINDOW-1:0]                 left_column_i,
-  input  wire [8*WINDOW-1:0]                 right_column_i,
+  input  wire [ELEMENT_BITS*WINDOW-1:0]      left_column_i,
+  input  wire [ELEMENT_BITS*WINDOW-1:0]      right_column_i,
   output wire [GROUP_BITS+6:0]               ctrl_o,
   output wire [COST_BITS*PARALLEL_UNITS-1:0] costs_o
 );
 
 `include "stereo_ctrl.vh"
 
-  localparam integer COLUMN = 8 * WINDOW;
+  localparam integer COLUMN = ELEMENT_BITS * WINDOW;
   localparam integer GROUPS = DISPARITIES / PARALLEL_UNITS;
 
   reg [CTRL_BITS-1:0] ctrl1_q, ctrl2_q, ctrl3_q;
@@ -48,7 +53,8 @@ module sad_array #(
 
   window_registers #(
     .WINDOW     (WINDOW),
-    .DISPARITIES(DISPARITIES)
+    .DISPARITIES (DISPARITIES),
+    .ELEMENT_BITS(ELEMENT_BITS)
   ) u_window (
     .clk_i  (clk_i),
     .load_i (ctrl_i[CTRL_NEW_COLUMN]),
@@ -71,7 +77,10 @@ module sad_array #(
         .GROUPS          (GROUPS),
         .GROUP_BITS      (GROUP_BITS),
         .COST_BITS       (COST_BITS),
-        .COLUMN_COST_BITS(COLUMN_COST_BITS)
+        .COLUMN_COST_BITS(COLUMN_COST_BITS),
+        .COST            (COST),
+        .ELEMENT_BITS    (ELEMENT_BITS),
+        .LANE_BITS       (LANE_BITS)
       ) u_sad (
         .clk_i      (clk_i),
         .rst_i      (rst_i),

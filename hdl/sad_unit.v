@@ -11,9 +11,14 @@
 // position keeps sum = (sum of the column costs of its class) mod 2^COST_BITS, so a window sum is exact once
 // its group has seen w columns.
 //
+// The one cost parameter COST picks the w lanes: 0 (SAD) |L - R| of 8-bit pixels; 1 (census) the Hamming distance
+// of two census vectors of ELEMENT_BITS = c^2 - 1 bits (XOR, then a popcount of LANE_BITS = bitsFor(c^2 - 1)).
+// Everything after the lanes is the same, at the widths stereo::PipelineConfig gives for the cost.
+//
 // Parameters: WINDOW, GROUPS = DISPARITIES / PARALLEL_UNITS, GROUP_BITS = bitsFor(GROUPS - 1),
-// COST_BITS = bitsFor(w^2 255), COLUMN_COST_BITS = bitsFor(w 255).
-// Ports: right_i holds the G right columns this unit can read, column g at [g*8*WINDOW +: 8*WINDOW] (right
+// COST_BITS = bitsFor(w^2 m), COLUMN_COST_BITS = bitsFor(w m) (m = 255, or c^2 - 1 with census), COST,
+// ELEMENT_BITS (8, or c^2 - 1), LANE_BITS (8, or bitsFor(c^2 - 1)).
+// Ports: right_i holds the G right columns this unit can read, column g at [g*COLUMN +: COLUMN] (right
 // column x - (g P + u)); group_i selects one with column_en_i (stage 2); sum_en_i advances the chains (stage 3).
 // Latency: 2 cycles (column-cost register, then the window-sum register), within sad_array's 3.
 // Reset: the sum and column-cost chains clear (as rtl::SadUnit::clear()).
@@ -22,19 +27,23 @@ module sad_unit #(
   parameter integer GROUPS           = 1,
   parameter integer GROUP_BITS       = 1,
   parameter integer COST_BITS        = 15,
-  parameter integer COLUMN_COST_BITS = 12
+  parameter integer COLUMN_COST_BITS = 12,
+  parameter integer COST             = 0,
+  parameter integer ELEMENT_BITS     = 8,
+  parameter integer LANE_BITS        = 8
 ) (
   input  wire                       clk_i,
   input  wire                       rst_i,
   input  wire                       column_en_i,
   input  wire [GROUP_BITS-1:0]      group_i,
-  input  wire [8*WINDOW-1:0]        left_i,
-  input  wire [8*WINDOW*GROUPS-1:0] right_i,
+  input  wire [ELEMENT_BITS*WINDOW-1:0]        left_i,
+  input  wire [ELEMENT_BITS*WINDOW*GROUPS-1:0] right_i,
   input  wire                       sum_en_i,
   output wire [COST_BITS-1:0]       cost_o
 );
 
-  localparam integer COLUMN = 8 * WINDOW;
+  localparam integer E = ELEMENT_BITS;
+  localparam integer COLUMN = E * WINDOW;
   localparam integer HISTORY = GROUPS * WINDOW;
 
   // Stage 2: select the group's right column, w absolute differences, the adder tree.
@@ -56,24 +65,35 @@ module sad_unit #(
     end
   endgenerate
 
-  // |L - R| per row: one subtraction whose borrow is the sign, then the conditional two's complement
-  // (d ^ s) + s; the w differences summed by a balanced tree of pairwise adders (level by level, an odd one
-  // passing on), each adder as wide as its sum can grow.
-  wire [8*WINDOW-1:0] abs_diff;
+  // The w lanes, lane k on row k: for SAD |L - R| as one subtraction whose borrow is the sign, then the
+  // conditional two's complement (d ^ s) + s; for census the ones of L ^ R counted by a chain of increments.
+  wire [LANE_BITS*WINDOW-1:0] lane_cost;
   genvar k;
   generate
-    for (k = 0; k < WINDOW; k = k + 1) begin : g_abs
-      wire [8:0] d = {1'b0, left_i[8*k +: 8]} - {1'b0, right_sel[8*k +: 8]};
-      assign abs_diff[8*k +: 8] = (d[7:0] ^ {8{d[8]}}) + {7'd0, d[8]};
+    for (k = 0; k < WINDOW; k = k + 1) begin : g_lane
+      if (COST == 0) begin : g_abs
+        wire [8:0] d = {1'b0, left_i[E*k +: 8]} - {1'b0, right_sel[E*k +: 8]};
+        assign lane_cost[LANE_BITS*k +: LANE_BITS] = (d[7:0] ^ {8{d[8]}}) + {7'd0, d[8]};
+      end else begin : g_hamming
+        wire [E-1:0] differ = left_i[E*k +: E] ^ right_sel[E*k +: E];
+        reg  [LANE_BITS-1:0] ones;
+        integer b;
+        always @* begin
+          ones = {LANE_BITS{1'b0}};
+          for (b = 0; b < E; b = b + 1) ones = ones + {{(LANE_BITS-1){1'b0}}, differ[b]};
+        end
+        assign lane_cost[LANE_BITS*k +: LANE_BITS] = ones;
+      end
     end
   endgenerate
-  // Tree level t holds ceil(w / 2^t) values of 8 + t bits, at [t][i]; level T = clog2(w) is the column cost.
+  // The w lane costs summed by a balanced tree of pairwise adders (level by level, an odd one passing on).
+  // Tree level t holds ceil(w / 2^t) values at [t][i]; level T = clog2(w) is the column cost.
   localparam integer TREE_LEVELS = $clog2(WINDOW);
   wire [COLUMN_COST_BITS-1:0] tree [0:TREE_LEVELS][0:WINDOW-1] /*verilator split_var*/;
   genvar t, i;
   generate
     for (i = 0; i < WINDOW; i = i + 1) begin : g_leaf
-      assign tree[0][i] = {{(COLUMN_COST_BITS-8){1'b0}}, abs_diff[8*i +: 8]};
+      assign tree[0][i] = {{(COLUMN_COST_BITS-LANE_BITS){1'b0}}, lane_cost[LANE_BITS*i +: LANE_BITS]};
     end
     for (t = 1; t <= TREE_LEVELS; t = t + 1) begin : g_level
       localparam integer BELOW = (WINDOW + (1 << (t - 1)) - 1) >> (t - 1);

@@ -14,18 +14,26 @@
 //   WINDOW         odd, 3 .. 31             (w, the SAD window)
 //   DISPARITIES    1 .. 256                 (D)
 //   PARALLEL_UNITS divides DISPARITIES      (P; each pixel takes D / P cycles)
-//   MAX_WIDTH      D + w .. 8192            (line-buffer depth)
-// Derived widths, computed as stereo::PipelineConfig computes them (bitsFor(v) = bits of 0 .. v, at least 1):
-//   COST_BITS = bitsFor(w^2 255), COLUMN_COST_BITS = bitsFor(w 255), DISPARITY_BITS = bitsFor(D - 1),
+//   MAX_WIDTH      D + w (+ 2 (c / 2)) .. 8192  (line-buffer depth)
+//   COST           0 SAD, 1 census          (the matching cost)
+//   CENSUS_WINDOW  odd, 3 .. 9              (c, read with COST = 1 only)
+// With census a census_transform per image sits between the controller and its line buffer; the line buffers,
+// window registers and SAD units then carry c^2 - 1 bit census vectors, and the units' lanes are Hamming lanes.
+// Derived widths, computed as stereo::PipelineConfig computes them (bitsFor(v) = bits of 0 .. v, at least 1;
+// m = maxPixelCost() = 255, or c^2 - 1 with census):
+//   ELEMENT_BITS = bufferedPixelBits() (8, or c^2 - 1), LANE_BITS = pixelCostBits() = bitsFor(m),
+//   COST_BITS = bitsFor(w^2 m), COLUMN_COST_BITS = bitsFor(w m), DISPARITY_BITS = bitsFor(D - 1),
 //   COLUMN_BITS = bitsFor(MAX_WIDTH - 1), WTA_LEVELS = ceil(log2 P), SWEEPS = D / P, GROUP_BITS = bitsFor(D/P - 1),
-//   PIPELINE_LATENCY = 2 + 2 + 3 + (WTA_LEVELS + 1) + 1, FIFO_DEPTH = PIPELINE_LATENCY + 4.
+//   PIPELINE_LATENCY = 2 (+ 3 census) + 2 + 3 + (WTA_LEVELS + 1) + 1, FIFO_DEPTH = PIPELINE_LATENCY + 4.
 // Latency: PIPELINE_LATENCY cycles from the edge that accepts the pixel completing a window to the edge at which
 // the sink accepts its disparity (P = D; with P < D add 3 (D / P - 1), rtl::Timing::latencyCycles).
 module stereo_top #(
   parameter integer WINDOW         /*verilator public*/ = 9,
   parameter integer DISPARITIES    /*verilator public*/ = 64,
   parameter integer PARALLEL_UNITS /*verilator public*/ = 64,
-  parameter integer MAX_WIDTH      /*verilator public*/ = 1024
+  parameter integer MAX_WIDTH      /*verilator public*/ = 1024,
+  parameter integer COST           /*verilator public*/ = 0,
+  parameter integer CENSUS_WINDOW  /*verilator public*/ = 5
 ) (
   input  wire        clk,
   input  wire        reset,
@@ -58,14 +66,19 @@ module stereo_top #(
     end
   endfunction
 
-  localparam integer COST_BITS        /*verilator public*/ = bits_for(WINDOW * WINDOW * 255);
-  localparam integer COLUMN_COST_BITS /*verilator public*/ = bits_for(WINDOW * 255);
+  localparam integer CENSUS_RADIUS    /*verilator public*/ = COST == 1 ? CENSUS_WINDOW / 2 : 0;
+  localparam integer MAX_PIXEL_COST   = COST == 1 ? CENSUS_WINDOW * CENSUS_WINDOW - 1 : 255;
+  localparam integer ELEMENT_BITS     /*verilator public*/ = COST == 1 ? CENSUS_WINDOW * CENSUS_WINDOW - 1 : 8;
+  localparam integer LANE_BITS        /*verilator public*/ = bits_for(MAX_PIXEL_COST);
+  localparam integer COST_BITS        /*verilator public*/ = bits_for(WINDOW * WINDOW * MAX_PIXEL_COST);
+  localparam integer COLUMN_COST_BITS /*verilator public*/ = bits_for(WINDOW * MAX_PIXEL_COST);
+  localparam integer CENSUS_LATENCY   = COST == 1 ? 3 : 0;
   localparam integer DISPARITY_BITS   /*verilator public*/ = bits_for(DISPARITIES - 1);
   localparam integer COLUMN_BITS      /*verilator public*/ = bits_for(MAX_WIDTH - 1);
   localparam integer WTA_LEVELS       /*verilator public*/ = PARALLEL_UNITS <= 1 ? 0 : bits_for(PARALLEL_UNITS - 1);
   localparam integer SWEEPS           /*verilator public*/ = DISPARITIES / PARALLEL_UNITS;
   localparam integer GROUP_BITS       /*verilator public*/ = bits_for(SWEEPS - 1);
-  localparam integer PIPELINE_LATENCY /*verilator public*/ = 2 + 2 + 3 + (WTA_LEVELS + 1) + 1;
+  localparam integer PIPELINE_LATENCY /*verilator public*/ = 2 + CENSUS_LATENCY + 2 + 3 + (WTA_LEVELS + 1) + 1;
   localparam integer FIFO_DEPTH       /*verilator public*/ = PIPELINE_LATENCY + 4;
   localparam integer CTRL_BITS = GROUP_BITS + 7;
 
@@ -81,8 +94,14 @@ module stereo_top #(
     begin : g_bad_units
       stereo_top_error_PARALLEL_UNITS_must_divide_DISPARITIES u_error ();
     end
-    if (MAX_WIDTH < DISPARITIES + WINDOW || MAX_WIDTH > 8192) begin : g_bad_width
+    if (MAX_WIDTH < DISPARITIES + WINDOW + 2 * CENSUS_RADIUS || MAX_WIDTH > 8192) begin : g_bad_width
       stereo_top_error_MAX_WIDTH_must_be_in_DISPARITIES_plus_WINDOW_to_8192 u_error ();
+    end
+    if (COST != 0 && COST != 1) begin : g_bad_cost
+      stereo_top_error_COST_must_be_0_sad_or_1_census u_error ();
+    end
+    if (COST == 1 && (CENSUS_WINDOW < 3 || CENSUS_WINDOW > 9 || CENSUS_WINDOW % 2 == 0)) begin : g_bad_census
+      stereo_top_error_CENSUS_WINDOW_must_be_odd_and_in_3_to_9 u_error ();
     end
   endgenerate
 
@@ -98,7 +117,8 @@ module stereo_top #(
     .MAX_WIDTH     (MAX_WIDTH),
     .FIFO_DEPTH    (FIFO_DEPTH),
     .GROUP_BITS    (GROUP_BITS),
-    .COLUMN_BITS   (COLUMN_BITS)
+    .COLUMN_BITS   (COLUMN_BITS),
+    .CENSUS_RADIUS (CENSUS_RADIUS)
   ) u_controller (
     .clk_i            (clk),
     .rst_i            (reset),
@@ -124,35 +144,84 @@ module stereo_top #(
     .status_code_o    (status_code)
   );
 
-  wire [CTRL_BITS-1:0] left_column_ctrl, right_column_ctrl;
-  wire [8*WINDOW-1:0]  left_column, right_column;
+  // What the line buffers take: the slot and each image's pixel, or (census) each census_transform's slot and
+  // vector.
+  wire [CTRL_BITS-1:0]    left_lines_ctrl, right_lines_ctrl;
+  wire [COLUMN_BITS-1:0]  left_lines_column, right_lines_column;
+  wire [ELEMENT_BITS-1:0] left_element, right_element;
+  generate
+    if (COST == 1) begin : g_census
+      census_transform #(
+        .CENSUS_WINDOW(CENSUS_WINDOW),
+        .MAX_WIDTH    (MAX_WIDTH),
+        .COLUMN_BITS  (COLUMN_BITS),
+        .GROUP_BITS   (GROUP_BITS)
+      ) u_left_census (
+        .clk_i   (clk),
+        .rst_i   (reset),
+        .ctrl_i  (slot_ctrl),
+        .px_i    (slot_left),
+        .column_i(slot_column),
+        .ctrl_o  (left_lines_ctrl),
+        .column_o(left_lines_column),
+        .vector_o(left_element)
+      );
+      census_transform #(
+        .CENSUS_WINDOW(CENSUS_WINDOW),
+        .MAX_WIDTH    (MAX_WIDTH),
+        .COLUMN_BITS  (COLUMN_BITS),
+        .GROUP_BITS   (GROUP_BITS)
+      ) u_right_census (
+        .clk_i   (clk),
+        .rst_i   (reset),
+        .ctrl_i  (slot_ctrl),
+        .px_i    (slot_right),
+        .column_i(slot_column),
+        .ctrl_o  (right_lines_ctrl),
+        .column_o(right_lines_column),
+        .vector_o(right_element)
+      );
+    end else begin : g_pixels
+      assign left_lines_ctrl    = slot_ctrl;
+      assign right_lines_ctrl   = slot_ctrl;
+      assign left_lines_column  = slot_column;
+      assign right_lines_column = slot_column;
+      assign left_element       = slot_left;
+      assign right_element      = slot_right;
+    end
+  endgenerate
+
+  wire [CTRL_BITS-1:0]           left_column_ctrl, right_column_ctrl;
+  wire [ELEMENT_BITS*WINDOW-1:0] left_column, right_column;
 
   line_buffer #(
-    .WINDOW     (WINDOW),
-    .MAX_WIDTH  (MAX_WIDTH),
-    .COLUMN_BITS(COLUMN_BITS),
-    .GROUP_BITS (GROUP_BITS)
+    .WINDOW      (WINDOW),
+    .MAX_WIDTH   (MAX_WIDTH),
+    .COLUMN_BITS (COLUMN_BITS),
+    .GROUP_BITS  (GROUP_BITS),
+    .ELEMENT_BITS(ELEMENT_BITS)
   ) u_left_lines (
     .clk_i   (clk),
     .rst_i   (reset),
-    .ctrl_i  (slot_ctrl),
-    .px_i    (slot_left),
-    .column_i(slot_column),
+    .ctrl_i  (left_lines_ctrl),
+    .px_i    (left_element),
+    .column_i(left_lines_column),
     .ctrl_o  (left_column_ctrl),
     .column_o(left_column)
   );
 
   line_buffer #(
-    .WINDOW     (WINDOW),
-    .MAX_WIDTH  (MAX_WIDTH),
-    .COLUMN_BITS(COLUMN_BITS),
-    .GROUP_BITS (GROUP_BITS)
+    .WINDOW      (WINDOW),
+    .MAX_WIDTH   (MAX_WIDTH),
+    .COLUMN_BITS (COLUMN_BITS),
+    .GROUP_BITS  (GROUP_BITS),
+    .ELEMENT_BITS(ELEMENT_BITS)
   ) u_right_lines (
     .clk_i   (clk),
     .rst_i   (reset),
-    .ctrl_i  (slot_ctrl),
-    .px_i    (slot_right),
-    .column_i(slot_column),
+    .ctrl_i  (right_lines_ctrl),
+    .px_i    (right_element),
+    .column_i(right_lines_column),
     .ctrl_o  (right_column_ctrl),
     .column_o(right_column)
   );
@@ -168,7 +237,10 @@ module stereo_top #(
     .PARALLEL_UNITS  (PARALLEL_UNITS),
     .GROUP_BITS      (GROUP_BITS),
     .COST_BITS       (COST_BITS),
-    .COLUMN_COST_BITS(COLUMN_COST_BITS)
+    .COLUMN_COST_BITS(COLUMN_COST_BITS),
+    .COST            (COST),
+    .ELEMENT_BITS    (ELEMENT_BITS),
+    .LANE_BITS       (LANE_BITS)
   ) u_sad_array (
     .clk_i         (clk),
     .rst_i         (reset),

@@ -2,24 +2,26 @@
 // and a shift register of the last DISPARITIES right columns (right column x - d feeds disparity d).
 // Both load when a slot brings a new column (load_i); the shift enable is the registers' clock enable.
 //
-// Parameters: WINDOW (3 .. 31), DISPARITIES (1 .. 256).
+// Parameters: WINDOW (3 .. 31), DISPARITIES (1 .. 256), ELEMENT_BITS (8 for pixels; c^2 - 1 with census cost,
+// where each column holds w census vectors and "byte k" below is element k).
 // Ports: left_o is the current left column; right_o holds column d (0 = the one that arrived with left_o) at
-// bits [d*8*WINDOW +: 8*WINDOW]; in every column byte k is row y - w + 1 + k.
+// bits [d*COLUMN +: COLUMN]; in every column byte k is row y - w + 1 + k.
 // Latency: 1 cycle (part of sad_array's first stage).
 // Reset: none (pixel data; no valid output depends on columns from before a reset, docs/architecture.md).
 module window_registers #(
   parameter integer WINDOW      = 9,
-  parameter integer DISPARITIES = 64
+  parameter integer DISPARITIES = 64,
+  parameter integer ELEMENT_BITS = 8
 ) (
   input  wire                              clk_i,
   input  wire                              load_i,
-  input  wire [8*WINDOW-1:0]               left_i,
-  input  wire [8*WINDOW-1:0]               right_i,
-  output wire [8*WINDOW-1:0]               left_o,
-  output wire [8*WINDOW*DISPARITIES-1:0]   right_o
+  input  wire [ELEMENT_BITS*WINDOW-1:0]               left_i,
+  input  wire [ELEMENT_BITS*WINDOW-1:0]               right_i,
+  output wire [ELEMENT_BITS*WINDOW-1:0]               left_o,
+  output wire [ELEMENT_BITS*WINDOW*DISPARITIES-1:0]   right_o
 );
 
-  localparam integer COLUMN = 8 * WINDOW;
+  localparam integer COLUMN = ELEMENT_BITS * WINDOW;
 
   reg [COLUMN-1:0]             left_q;
   reg [COLUMN*DISPARITIES-1:0] right_q;

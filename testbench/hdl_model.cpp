@@ -92,8 +92,10 @@ std::uint64_t fnv1a(const std::string& data, std::uint64_t h = 14695981039346656
 }
 
 std::string configName(const stereo::PipelineConfig& c) {
-  return "w" + std::to_string(c.sad.window) + "_d" + std::to_string(c.sad.disparities) + "_p" +
-         std::to_string(c.parallel_units) + "_mw" + std::to_string(c.max_width);
+  std::string name = "w" + std::to_string(c.sad.window) + "_d" + std::to_string(c.sad.disparities) + "_p" +
+                     std::to_string(c.parallel_units) + "_mw" + std::to_string(c.max_width);
+  if (c.sad.census()) name += "_census" + std::to_string(c.sad.census_window);
+  return name;
 }
 
 std::string tail(const fs::path& log, std::size_t lines) {
@@ -115,7 +117,8 @@ bool build(const stereo::PipelineConfig& c, const Toolchain& t, const fs::path& 
                                                                                       " -I" + t.plugin_dir)
       << " -LDFLAGS -shared --top-module stereo_top -GWINDOW=" << c.sad.window
       << " -GDISPARITIES=" << c.sad.disparities << " -GPARALLEL_UNITS=" << c.parallel_units
-      << " -GMAX_WIDTH=" << c.max_width << " -I" << quote(t.hdl_dir);
+      << " -GMAX_WIDTH=" << c.max_width << " -GCOST=" << (c.sad.census() ? 1 : 0)
+      << " -GCENSUS_WINDOW=" << (c.sad.census() ? c.sad.census_window : 5) << " -I" << quote(t.hdl_dir);
   for (const fs::path& f : verilogSources(t.hdl_dir))
     if (f.extension() == ".v") cmd << " " << quote(f.string());
   cmd << " --exe " << quote((fs::path(t.plugin_dir) / "hdl_plugin.cpp").string())
@@ -163,10 +166,10 @@ void checkSupported(const stereo::PipelineConfig& config, const Toolchain& tools
     throw stereo::ConfigError(
         "--model hdl/lockstep: the OpenCV mode's blocks (prefilter, texture, uniqueness, sub-pixel) are not in the "
         "HDL yet; use --mode sad");
-  if (config.sad.extended())
+  if (config.sad.lrCheck() || config.sad.medianFilter())
     throw stereo::ConfigError(
-        "--model hdl/lockstep: the census, left-right check and median blocks are not in the HDL yet; use --model "
-        "systemc");
+        "--model hdl/lockstep: the left-right check and median blocks are not in the HDL yet (--cost census is); "
+        "use --model systemc");
   if (tools.verilator.empty())
     throw stereo::ConfigError("--model hdl/lockstep needs verilator, which is not installed (tools/setup.sh "
                               "installs it)");

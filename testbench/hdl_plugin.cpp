@@ -55,6 +55,11 @@ class VerilatedStereoTop final : public tb::hdl::Instance {
     w.group_bits = static_cast<int>(P::GROUP_BITS);
     w.pipeline_latency = static_cast<int>(P::PIPELINE_LATENCY);
     w.fifo_depth = static_cast<int>(P::FIFO_DEPTH);
+    w.cost = static_cast<int>(P::COST);
+    w.census_window = static_cast<int>(P::CENSUS_WINDOW);
+    w.element_bits = static_cast<int>(P::ELEMENT_BITS);
+    w.lane_bits = static_cast<int>(P::LANE_BITS);
+    w.census_radius = static_cast<int>(P::CENSUS_RADIUS);
     return w;
   }
 

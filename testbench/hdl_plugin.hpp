@@ -10,7 +10,7 @@
 
 namespace tb::hdl {
 
-constexpr int kAbiVersion = 1;
+constexpr int kAbiVersion = 2;
 
 // The signals a DUT binds to, named as stereo_top's ports (the same types as rtl::StereoTop's ports).
 struct PortSignals {
@@ -44,6 +44,9 @@ struct Widths {
   int window, disparities, parallel_units, max_width;
   int cost_bits, column_cost_bits, disparity_bits, column_bits, wta_levels, sweeps, group_bits;
   int pipeline_latency, fifo_depth;
+  // Census cost (issue 10): COST (0 SAD, 1 census), CENSUS_WINDOW, ELEMENT_BITS (bufferedPixelBits()),
+  // LANE_BITS (pixelCostBits()), CENSUS_RADIUS (c / 2, 0 with SAD).
+  int cost, census_window, element_bits, lane_bits, census_radius;
 };
 
 class Instance {

@@ -13,7 +13,7 @@ set_global_assignment -name TOP_LEVEL_ENTITY stereo_top
 # $clog2 and constant functions are Verilog-2005; Quartus reads them in this mode.
 set_global_assignment -name VERILOG_INPUT_VERSION SYSTEMVERILOG_2005
 set_global_assignment -name SEARCH_PATH $hdl_dir
-foreach f {m4k_ram line_buffer window_registers sad_unit sad_array wta_tree frame_controller disparity_output
+foreach f {m4k_ram census_transform line_buffer window_registers sad_unit sad_array wta_tree frame_controller disparity_output
            stereo_top} {
   set_global_assignment -name VERILOG_FILE [file join $hdl_dir $f.v]
 }

@@ -9,7 +9,7 @@ endif()
 file(GLOB STEREO_HDL_SOURCES ${CMAKE_SOURCE_DIR}/hdl/*.v)
 # Lint of every module at its default parameters, and of the top at configurations that exercise each generate
 # branch: P < D, one unit, a non-power-of-two tree, one disparity, the largest window.
-foreach(module m4k_ram line_buffer window_registers sad_unit sad_array wta_tree frame_controller disparity_output
+foreach(module m4k_ram census_transform line_buffer window_registers sad_unit sad_array wta_tree frame_controller disparity_output
                stereo_top)
   add_test(NAME hdl_lint_${module}
            COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module ${module}
@@ -26,6 +26,24 @@ foreach(params "5;16;4;128" "3;16;1;64" "5;24;3;64" "3;1;1;64" "31;32;32;256" "9
                    -GWINDOW=${w} -GDISPARITIES=${d} -GPARALLEL_UNITS=${p} -GMAX_WIDTH=${mw} ${STEREO_HDL_SOURCES})
   set_tests_properties(hdl_lint_stereo_top_w${w}_d${d}_p${p}_mw${mw} PROPERTIES LABELS hdl TIMEOUT 120)
 endforeach()
+# Census cost (COST=1): c w D P MAX_WIDTH, the smallest and the largest census window.
+foreach(params "5;5;16;4;128" "3;3;8;8;64" "9;9;64;64;640")
+  list(GET params 0 c)
+  list(GET params 1 w)
+  list(GET params 2 d)
+  list(GET params 3 p)
+  list(GET params 4 mw)
+  add_test(NAME hdl_lint_stereo_top_census_c${c}_w${w}_d${d}_p${p}_mw${mw}
+           COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                   -GCOST=1 -GCENSUS_WINDOW=${c} -GWINDOW=${w} -GDISPARITIES=${d} -GPARALLEL_UNITS=${p}
+                   -GMAX_WIDTH=${mw} ${STEREO_HDL_SOURCES})
+  set_tests_properties(hdl_lint_stereo_top_census_c${c}_w${w}_d${d}_p${p}_mw${mw} PROPERTIES LABELS hdl TIMEOUT 120)
+endforeach()
+add_test(NAME hdl_lint_stereo_top_rejects_bad_census_window
+         COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                 -GCOST=1 -GCENSUS_WINDOW=4 -GDISPARITIES=16 -GPARALLEL_UNITS=4 -GMAX_WIDTH=64 ${STEREO_HDL_SOURCES})
+set_tests_properties(hdl_lint_stereo_top_rejects_bad_census_window PROPERTIES LABELS hdl TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "CENSUS_WINDOW_must_be_odd_and_in_3_to_9")
 # A parameter outside its constraint does not elaborate, and says which.
 add_test(NAME hdl_lint_stereo_top_rejects_bad_units
          COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top

@@ -22,6 +22,7 @@ struct LockstepCase {
   double gap = 0.0, stall = 0.0;
   long long reset_at = -1;
   SceneKind scene = SceneKind::kSynthetic;
+  int census_window = 0;  // c with census cost (0: SAD)
 };
 
 // gtest prints a case by its name (not its bytes) in test lists.
@@ -43,6 +44,13 @@ void expectWidths(const tb::SimResult& r, const stereo::PipelineConfig& c) {
   EXPECT_EQ(w.group_bits, stereo::PipelineConfig::bitsFor(static_cast<std::uint32_t>(c.sweeps() - 1)));
   EXPECT_EQ(w.pipeline_latency, rtl::Timing::pipelineLatency(c));
   EXPECT_EQ(w.fifo_depth, rtl::Timing::outputFifoDepth(c));
+  EXPECT_EQ(w.cost, c.sad.census() ? 1 : 0);
+  if (c.sad.census()) {
+    EXPECT_EQ(w.census_window, c.sad.census_window);
+  }
+  EXPECT_EQ(w.element_bits, c.bufferedPixelBits());
+  EXPECT_EQ(w.lane_bits, c.pixelCostBits());
+  EXPECT_EQ(w.census_radius, c.sad.censusRadius());
 }
 
 class Lockstep : public ::testing::TestWithParam<LockstepCase> {};
@@ -51,6 +59,10 @@ TEST_P(Lockstep, NoDivergenceAndBitExact) {
   const LockstepCase& k = GetParam();
   tb::SimOptions options;
   options.config = simtest::pipeline(k.window, k.disparities, k.units, k.max_width);
+  if (k.census_window > 0) {
+    options.config.sad.cost = stereo::CostFunction::kCensus;
+    options.config.sad.census_window = k.census_window;
+  }
   options.model = tb::Model::kLockstep;
   options.input_gap_probability = k.gap;
   options.output_stall_probability = k.stall;
@@ -90,7 +102,13 @@ INSTANTIATE_TEST_SUITE_P(
         LockstepCase{"w5_d16_p16_reset_stripes", 5, 16, 16, 128, {{64, 17}, {64, 17}, {64, 17}}, 0.0, 0.0, 1500,
                      SceneKind::kStripes},
         LockstepCase{"w3_d1_p1_noise", 3, 1, 1, 64, {{37, 9}, {40, 7}}, 0.2, 0.2, -1, SceneKind::kNoise},
-        LockstepCase{"w5_d16_p4_flat", 5, 16, 4, 128, {{64, 17}}, 0.0, 0.0, -1, SceneKind::kFlat}),
+        LockstepCase{"w5_d16_p4_flat", 5, 16, 4, 128, {{64, 17}}, 0.0, 0.0, -1, SceneKind::kFlat},
+        // Census cost (census_transform per image, census-vector line buffers, Hamming lanes): P < D with two
+        // sizes back to back; P = D with gaps, stalls and a reset in the middle of the second frame.
+        LockstepCase{"census_c5_w5_d16_p4_two_sizes", 5, 16, 4, 128, {{48, 24}, {53, 19}}, 0.0, 0.0, -1,
+                     SceneKind::kSynthetic, 5},
+        LockstepCase{"census_c3_w3_d8_p8_gaps_stalls_reset", 3, 8, 8, 64, {{48, 24}, {48, 24}, {41, 15}}, 0.3, 0.4,
+                     2600, SceneKind::kSynthetic, 3}),
     [](const ::testing::TestParamInfo<LockstepCase>& info) { return std::string(info.param.name); });
 
 // The checker is only trusted once it has failed: the HDL's disp_data changed (bit 0 flipped, from cycle 300 on,
@@ -110,6 +128,23 @@ TEST(LockstepChecker, NamesTheFirstDivergence) {
   EXPECT_EQ(r.lockstep.compared_cycles, 301);  // cycles 0 .. 300
   EXPECT_FALSE(r.passed());
   EXPECT_NE(r.lockstep.first->describe().find("cycle 300, port disp_data"), std::string::npos);
+}
+
+// The same with census cost (the c = w = 3 configuration of the suite above, so no extra Verilator build).
+TEST(LockstepChecker, NamesTheFirstDivergenceWithCensus) {
+  tb::SimOptions options;
+  options.config = simtest::pipeline(3, 8, 8, 64);
+  options.config.sad.cost = stereo::CostFunction::kCensus;
+  options.config.sad.census_window = 3;
+  options.model = tb::Model::kLockstep;
+  options.lockstep_tamper.disp_data_from_cycle = 400;
+  std::vector<tb::Frame> frames{simtest::makeFrame(SceneKind::kSynthetic, 48, 24, 1, options.config.sad)};
+  const tb::SimResult r = tb::runSimulation(options, frames);
+  ASSERT_TRUE(r.lockstep.first.has_value());
+  EXPECT_EQ(r.lockstep.first->cycle, 400);
+  EXPECT_EQ(r.lockstep.first->port, "disp_data");
+  EXPECT_EQ(r.lockstep.divergences, 1);
+  EXPECT_FALSE(r.passed());
 }
 
 // --model hdl: the Verilated model alone under the same sources, monitors, scoreboard and watchdog, with the

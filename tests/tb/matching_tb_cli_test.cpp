@@ -1,5 +1,5 @@
-// stereo_tb --model hdl|lockstep refuses issue 10's stages (census, left-right check, median), whose blocks have no
-// Verilog twin yet: exit status 2, one line, no report.
+// stereo_tb --model hdl|lockstep refuses issue 10's left-right check and median, whose blocks have no Verilog twin
+// yet (also beside --cost census, which hdl/ has): exit status 2, one line, no report.
 #include <unistd.h>
 
 #include <filesystem>
@@ -28,7 +28,8 @@ TEST(MatchingTbCli, HdlAndLockstepRefuseTheStagesWithOneLine) {
   const fs::path dir = scratch("hdl");
   for (const char* model : {"hdl", "lockstep"})
     for (const std::vector<std::string>& stage :
-         {std::vector<std::string>{"--cost", "census"}, {"--lr-check", "0"}, {"--median", "3"}}) {
+         {std::vector<std::string>{"--lr-check", "0"}, {"--median", "3"}, {"--cost", "census", "--lr-check", "1"},
+          {"--cost", "census", "--median", "3"}}) {
       std::vector<std::string> args{"--model", model, "--out-dir", (dir / "out").string()};
       args.insert(args.end(), stage.begin(), stage.end());
       const tooltest::ToolRun r = tooltest::runTool(binary, args, dir);
