@@ -31,6 +31,8 @@ namespace {
 
 struct Options {
   int window = 9, disparities = 64, parallel_units = 64, max_width = 640;
+  std::string cost = "sad";  // issue 10: the Verilog twin's COST parameter (sad or census) and its window
+  int census_window = 5;
   std::string device = rtl::Cyclone2::kDefaultDevice;
   std::string out_dir, yosys, hdl_dir = STEREO_HDL_DIR;
 };
@@ -52,6 +54,10 @@ int run(const Options& o, const std::string& command) {
   config.sad.disparities = o.disparities;
   config.parallel_units = o.parallel_units;
   config.max_width = o.max_width;
+  if (o.cost == "census") {
+    config.sad.cost = stereo::CostFunction::kCensus;
+    config.sad.census_window = o.census_window;
+  }
   config.validate();
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
   const std::string yosys = synth::findYosys(o.yosys);
@@ -70,7 +76,9 @@ int run(const Options& o, const std::string& command) {
   flow.parameters = {{"WINDOW", o.window},
                      {"DISPARITIES", o.disparities},
                      {"PARALLEL_UNITS", o.parallel_units},
-                     {"MAX_WIDTH", o.max_width}};
+                     {"MAX_WIDTH", o.max_width},
+                     {"COST", o.cost == "census" ? 1 : 0},
+                     {"CENSUS_WINDOW", o.census_window}};
   flow.synth_dir = fs::absolute(fs::path(o.hdl_dir) / "synth").string();
   flow.netlist = "netlist.json";
   flow.stat = "yosys_stat.txt";
@@ -141,6 +149,13 @@ int sc_main(int argc, char* argv[]) {
   namespace group = stereo::cli;
   app.add_option("--window", o.window, "SAD window (odd)")->capture_default_str()->group(group::kMatching);
   app.add_option("--disparities", o.disparities, "disparity count D")->capture_default_str()->group(group::kMatching);
+  app.add_option("--cost", o.cost, "matching cost: sad or census (hdl/'s COST parameter)")
+      ->check(CLI::IsMember({"sad", "census"}))
+      ->capture_default_str()
+      ->group(group::kMatching);
+  app.add_option("--census-window", o.census_window, "census window c (odd, 3..9), with --cost census")
+      ->capture_default_str()
+      ->group(group::kMatching);
   app.add_option("--parallel-units", o.parallel_units, "SAD units P (divides D)")->capture_default_str()
       ->group(group::kHardware);
   app.add_option("--max-width", o.max_width, "line-buffer depth: widest line the design accepts")

@@ -91,6 +91,7 @@ std::string ratioText(const json& r) { return r.is_null() ? "-" : fmt("%.3f", r.
 const std::vector<std::pair<std::string, std::vector<std::string>>>& moduleBlocks() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> kMap{
       {"frame_controller", {"controller"}},
+      {"census_transform", {"left_census", "right_census"}},
       {"line_buffer", {"left_lines", "right_lines"}},
       {"sad_array", {"sad_array"}},
       {"window_registers", {"sad_array.window"}},
