@@ -66,23 +66,33 @@ module sad_unit #(
   endgenerate
 
   // The w lanes, lane k on row k: for SAD |L - R| as one subtraction whose borrow is the sign, then the
-  // conditional two's complement (d ^ s) + s; for census the ones of L ^ R counted by a chain of increments.
+  // conditional two's complement (d ^ s) + s; for census the ones of L ^ R counted by a balanced adder tree.
   wire [LANE_BITS*WINDOW-1:0] lane_cost;
-  genvar k;
+  genvar k, pt, pi;
   generate
     for (k = 0; k < WINDOW; k = k + 1) begin : g_lane
       if (COST == 0) begin : g_abs
         wire [8:0] d = {1'b0, left_i[E*k +: 8]} - {1'b0, right_sel[E*k +: 8]};
         assign lane_cost[LANE_BITS*k +: LANE_BITS] = (d[7:0] ^ {8{d[8]}}) + {7'd0, d[8]};
       end else begin : g_hamming
-        wire [E-1:0] differ = left_i[E*k +: E] ^ right_sel[E*k +: E];
-        reg  [LANE_BITS-1:0] ones;
-        integer b;
-        always @* begin
-          ones = {LANE_BITS{1'b0}};
-          for (b = 0; b < E; b = b + 1) ones = ones + {{(LANE_BITS-1){1'b0}}, differ[b]};
+        // The popcount as a balanced tree of pairwise adders over the E bits (ceil(log2 E) levels).
+        localparam integer PC_LEVELS = $clog2(E);
+        wire [E-1:0]         differ = left_i[E*k +: E] ^ right_sel[E*k +: E];
+        wire [LANE_BITS-1:0] pc [0:PC_LEVELS][0:E-1] /*verilator split_var*/;
+        for (pi = 0; pi < E; pi = pi + 1) begin : g_bit
+          assign pc[0][pi] = {{(LANE_BITS-1){1'b0}}, differ[pi]};
         end
-        assign lane_cost[LANE_BITS*k +: LANE_BITS] = ones;
+        for (pt = 1; pt <= PC_LEVELS; pt = pt + 1) begin : g_pc_level
+          localparam integer PC_BELOW = (E + (1 << (pt - 1)) - 1) >> (pt - 1);
+          for (pi = 0; pi < (PC_BELOW + 1) / 2; pi = pi + 1) begin : g_pc_node
+            if (2 * pi + 1 < PC_BELOW) begin : g_add
+              assign pc[pt][pi] = pc[pt-1][2*pi] + pc[pt-1][2*pi+1];
+            end else begin : g_pass
+              assign pc[pt][pi] = pc[pt-1][2*pi];
+            end
+          end
+        end
+        assign lane_cost[LANE_BITS*k +: LANE_BITS] = pc[PC_LEVELS][0];
       end
     end
   endgenerate
