@@ -8,19 +8,22 @@
 // keep the last beat's values otherwise, also through a reset).
 //
 // Parameters: FIFO_DEPTH (= pipeline latency + 4, rtl::Timing::outputFifoDepth), GROUP_BITS,
-// DISPARITY_BITS = bitsFor(D - 1).
+// DISPARITY_BITS = bitsFor(D - 1), PIXEL_VALID_GATES (1 with delayed output, the left-right check or the median:
+// a pixel also leaves invalid when its beat's pixel_valid_i is low, i.e. the check rejected it; 0 ignores the input).
 // Latency: 1 cycle (a pushed pixel is on the port after the next edge when the FIFO was empty), as
 // rtl::DisparityOutput::kLatency.
 // Reset: FIFO empty, disp_valid low, credit_return low, overflow (sticky) cleared.
 module disparity_output #(
   parameter integer FIFO_DEPTH     = 19,
   parameter integer GROUP_BITS     = 1,
-  parameter integer DISPARITY_BITS = 6
+  parameter integer DISPARITY_BITS = 6,
+  parameter integer PIXEL_VALID_GATES = 0
 ) (
   input  wire                      clk_i,
   input  wire                      rst_i,
   input  wire [GROUP_BITS+6:0]     ctrl_i,
   input  wire [DISPARITY_BITS-1:0] disparity_i,
+  input  wire                      pixel_valid_i,
   output wire [15:0]               disp_data_o,
   output wire                      disp_invalid_o,
   output wire                      disp_valid_o,
@@ -51,7 +54,16 @@ module disparity_output #(
   wire [COUNT_BITS-1:0] count_pop = count_q - {{(COUNT_BITS-1){1'b0}}, popped};
   wire       push     = ctrl_i[CTRL_EMIT] && count_pop != FULL;
   wire       overflow = ctrl_i[CTRL_EMIT] && count_pop == FULL;
-  wire       invalid  = ctrl_i[CTRL_OUT_INVALID] || !ctrl_i[CTRL_EMIT_FROM_WORK];
+  wire       rejected;
+  generate
+    if (PIXEL_VALID_GATES != 0) begin : g_gates
+      assign rejected = !pixel_valid_i;
+    end else begin : g_no_gates
+      wire unused_pixel_valid = pixel_valid_i;
+      assign rejected = 1'b0;
+    end
+  endgenerate
+  wire       invalid  = ctrl_i[CTRL_OUT_INVALID] || !ctrl_i[CTRL_EMIT_FROM_WORK] || rejected;
   wire [ENTRY-1:0] pushed = {invalid ? {DISPARITY_BITS{1'b0}} : disparity_i, invalid, ctrl_i[CTRL_OUT_SOP],
                              ctrl_i[CTRL_OUT_EOP]};
   wire [COUNT_BITS-1:0] count_d = count_pop + {{(COUNT_BITS-1){1'b0}}, push};

@@ -19,6 +19,14 @@
 // derived GROUP_BITS, COLUMN_BITS (stereo_top computes them), and CENSUS_RADIUS (c / 2 with census cost, else 0):
 // with census every r above is the margin R = r + c / 2 (the census transforms delay the image by c / 2 rows and
 // columns), and the frame size limits are [D + w + 2 (c / 2), MAX_WIDTH] x [w + 2 (c / 2), 8192].
+// Delayed output (DELAYED = 1: the left-right check and/or the median after the tree): the outputs lag by
+// E = LR_LAG (D - 1 with the check) + MEDIAN_ON (W + 1) more pixels, so output pixel k - (R W + R + E) leaves
+// with input pixel k (a down-counter from the frame's lag, loaded at its first pixel: no multiplier beyond the
+// constant R W), its validity from its own position (output column and row counters); each work slot carries in
+// pixel_valid_o the validity of the pixel its window completes (the non-delayed rule above); a frame's
+// R W + R + E last outputs are flushed on slots of their own (no pair is taken meanwhile: the next frame waits),
+// each marked "from work" with the column the position would have had (its own counter), so that lr_check and
+// median_filter see every stream position. rtl::FrameController's delayed mode, cycle for cycle.
 // Latency: 2 cycles (input FIFO register, slot register), as rtl::FrameController::kLatency.
 // Reset (synchronous, reset_i high): FIFOs empty, ready low, idle, no slot, status cleared.
 module frame_controller #(
@@ -29,7 +37,10 @@ module frame_controller #(
   parameter integer FIFO_DEPTH     = 19,
   parameter integer GROUP_BITS     = 1,
   parameter integer COLUMN_BITS    = 10,
-  parameter integer CENSUS_RADIUS  = 0
+  parameter integer CENSUS_RADIUS  = 0,
+  parameter integer DELAYED        = 0,
+  parameter integer LR_LAG         = 0,
+  parameter integer MEDIAN_ON      = 0
 ) (
   input  wire                   clk_i,
   input  wire                   rst_i,
@@ -50,6 +61,7 @@ module frame_controller #(
   output wire [7:0]             left_px_o,
   output wire [7:0]             right_px_o,
   output wire [COLUMN_BITS-1:0] column_o,
+  output wire                   pixel_valid_o,
   input  wire                   credit_return_i,
   input  wire                   output_overflow_i,
   output wire                   status_error_o,
@@ -68,6 +80,9 @@ module frame_controller #(
   localparam integer LAG_BITS    = $clog2(R * (MAX_WIDTH + 1) + 1);
   localparam integer CREDIT_BITS = $clog2(FIFO_DEPTH + 1);
   localparam integer NEXT_BITS   = $clog2(SWEEPS + 1);  // the group counter runs 0 .. D / P
+  // Delayed output: the lag R W + R + E, at most R (MAX_WIDTH + 1) + LR_LAG + MEDIAN_ON (MAX_WIDTH + 1).
+  localparam integer DLAG_BITS   = $clog2(R * (MAX_WIDTH + 1) + LR_LAG + MEDIAN_ON * (MAX_WIDTH + 1) + 1);
+  localparam integer FLUSH_BITS  = DELAYED != 0 ? DLAG_BITS : LAG_BITS;
 
   localparam integer MIN_W = DISPARITIES + WINDOW + 2 * CENSUS_RADIUS;
   localparam integer MIN_H = WINDOW + 2 * CENSUS_RADIUS;
@@ -108,9 +123,9 @@ module frame_controller #(
   reg [NEXT_BITS-1:0]   group_q;
   reg [7:0]             px_l_q, px_r_q;
   reg [COLUMN_BITS-1:0] px_x_q;
-  reg                   tag_emit_q, tag_invalid_q, tag_sop_q, ends_frame_q;
+  reg                   tag_emit_q, tag_invalid_q, tag_sop_q, ends_frame_q, pv_q;
   // Output bookkeeping and status.
-  reg [LAG_BITS-1:0]    flush_q;
+  reg [FLUSH_BITS-1:0]  flush_q;
   reg [CREDIT_BITS-1:0] in_flight_q;
   reg                   error_q;
   reg [2:0]             code_q;
@@ -118,6 +133,7 @@ module frame_controller #(
   reg [CTRL_BITS-1:0]   slot_ctrl_q;
   reg [7:0]             slot_l_q, slot_r_q;
   reg [COLUMN_BITS-1:0] slot_x_q;
+  reg                   slot_pv_q;
 
   // ---------------------------------------------------------------------------------------------------------------
   // The pair at the FIFO heads.
@@ -132,8 +148,10 @@ module frame_controller #(
   wire        r_sop = r_head[1];
   wire        r_eop = r_head[0];
 
-  // A pair is taken (popped) when no pixel is being swept and both FIFOs hold a beat.
-  wire take = !active_q && l_count_q != 2'd0 && r_count_q != 2'd0;
+  wire flushing = flush_q != {FLUSH_BITS{1'b0}};
+  // A pair is taken (popped) when no pixel is being swept and both FIFOs hold a beat (with delayed output, and
+  // no flush running).
+  wire take = !active_q && l_count_q != 2'd0 && r_count_q != 2'd0 && !(DELAYED != 0 && flushing);
   wire size_ok = l_width >= MIN_WIDTH && l_width <= MAX_WIDTH16 && l_height >= MIN_HEIGHT &&
                  l_height <= MAX_HEIGHT16;
   wire err_missing_sop = take && !run_q && !(l_sop && r_sop);
@@ -150,10 +168,14 @@ module frame_controller #(
   wire last = row_last && adm_y_wide == frame_h - 1'b1;
   wire err_unexpected_sop = admit && run_q && (l_sop || r_sop);
   wire err_eop_mismatch   = admit && (l_eop != last || r_eop != last);
-  // The output the admitted pixel completes.
-  wire adm_emit    = adm_y > Y_R || (adm_y == Y_R && adm_x >= X_R);
-  wire adm_sop     = adm_y == Y_R && adm_x == X_R;
-  wire adm_invalid = !(adm_y >= Y_VALID && adm_x >= X_VALID);
+  // The output the admitted pixel completes (with delayed output: the output that leaves with it).
+  wire adm_emit, adm_sop, adm_invalid;
+  wire adm_pixel_valid = adm_y >= Y_VALID && adm_x >= X_VALID;  // its window lies in the valid region
+  wire flush_invalid;  // a flushed output's flag
+  wire flush_from_work;
+  wire [COLUMN_BITS-1:0] flush_column;
+  wire [FLUSH_BITS-1:0]  flush_load;  // the frame's flush count (loaded after its last pixel)
+  wire pixel_valid_d;
 
   // The (pixel, group) to process this slot: the swept pixel's next group, or the pair just admitted.
   wire                   have_work   = active_q || admit;
@@ -162,6 +184,7 @@ module frame_controller #(
   wire                   cur_invalid = active_q ? tag_invalid_q : adm_invalid;
   wire                   cur_sop     = active_q ? tag_sop_q : adm_sop;
   wire                   cur_ends    = active_q ? ends_frame_q : last;
+  wire                   cur_pixel_valid = active_q ? pv_q : adm_pixel_valid;
   wire [7:0]             cur_l       = active_q ? px_l_q : l_px;
   wire [7:0]             cur_r       = active_q ? px_r_q : r_px;
   wire [COLUMN_BITS-1:0] cur_x       = active_q ? px_x_q : adm_x;
@@ -170,7 +193,6 @@ module frame_controller #(
 
   wire [CREDIT_BITS-1:0] in_flight_ret = in_flight_q - {{(CREDIT_BITS-1){1'b0}}, credit_return_i};
   wire                   credit = in_flight_ret < CREDITS;
-  wire                   flushing = flush_q != {LAG_BITS{1'b0}};
   // Border pixels of the previous frame go first; they ride on slots that emit nothing.
   wire issue      = flushing ? have_work && !work_emits : have_work && (!work_emits || credit);
   wire flush_emit = flushing && credit;
@@ -179,6 +201,80 @@ module frame_controller #(
   // rW + r border pixels follow a frame's last pixel (r W: a constant multiplier, shifts and adds).
   wire [LAG_BITS-1:0] width_lag = {{(LAG_BITS-WIDTH_BITS){1'b0}}, width_q};
   wire [LAG_BITS-1:0] frame_lag = width_lag * LAG_R + LAG_R;
+  wire frame_start = admit && !run_q;
+
+  generate
+    if (DELAYED == 0) begin : g_direct
+      assign adm_emit        = adm_y > Y_R || (adm_y == Y_R && adm_x >= X_R);
+      assign adm_sop         = adm_y == Y_R && adm_x == X_R;
+      assign adm_invalid     = !adm_pixel_valid;
+      assign flush_invalid   = 1'b1;
+      assign flush_from_work = 1'b0;
+      assign flush_column    = {COLUMN_BITS{1'b0}};
+      assign flush_load      = frame_lag;
+      assign pixel_valid_d   = 1'b0;
+      wire unused_delayed = ^{frame_start, cur_pixel_valid};
+    end else begin : g_delayed
+      localparam integer FIRST_XO = DISPARITIES - 1 + R;
+      localparam [DLAG_BITS-1:0] LAG_RD  = R[DLAG_BITS-1:0];
+      localparam integer EXTRA_CONST = LR_LAG + MEDIAN_ON;  // D - 1, + 1 of the median's W + 1
+      localparam [DLAG_BITS-1:0] LAG_E   = EXTRA_CONST[DLAG_BITS-1:0];
+      localparam [16:0] R17 = R[16:0];
+      localparam [16:0] FIRST_XO17 = FIRST_XO[16:0];
+      reg [DLAG_BITS-1:0]   lag_q, lead_q;
+      reg                   first_q;
+      reg [COLUMN_BITS-1:0] xo_q, fcol_q;
+      reg [ROW_BITS:0]      yo_q;
+      // The frame's lag R W + R + E from the width of its first pair (frame_w).
+      wire [DLAG_BITS-1:0] w_lag = {{(DLAG_BITS-WIDTH_BITS){1'b0}}, frame_w};
+      wire [DLAG_BITS-1:0] lag_now = w_lag * LAG_RD + LAG_RD + LAG_E + (MEDIAN_ON != 0 ? w_lag : {DLAG_BITS{1'b0}});
+      // The next output's own position against the valid region: rows [R, H - R), columns [D - 1 + R, W - R).
+      wire [16:0] xo17 = {{(17-COLUMN_BITS){1'b0}}, xo_q};
+      wire [16:0] yo17 = {{(16-ROW_BITS){1'b0}}, yo_q};
+      wire [16:0] w17  = {{(17-WIDTH_BITS){1'b0}}, width_q};
+      wire [16:0] h17  = {{(16-ROW_BITS){1'b0}}, height_q};
+      wire out_valid = yo17 >= R17 && yo17 + R17 < h17 && xo17 >= FIRST_XO17 && xo17 + R17 < w17;
+      wire [COLUMN_BITS-1:0] xo_next = xo17 + 17'd1 == w17 ? {COLUMN_BITS{1'b0}} : xo_q + 1'b1;
+      wire [COLUMN_BITS-1:0] fcol_next = {{(17-COLUMN_BITS){1'b0}}, fcol_q} + 17'd1 == w17 ? {COLUMN_BITS{1'b0}}
+                                                                                          : fcol_q + 1'b1;
+      assign adm_emit        = run_q && lead_q == {DLAG_BITS{1'b0}};
+      assign adm_sop         = adm_emit && first_q;
+      assign adm_invalid     = !out_valid;
+      assign flush_invalid   = !out_valid;
+      assign flush_from_work = 1'b1;
+      assign flush_column    = fcol_q;
+      assign flush_load      = lag_q;
+      assign pixel_valid_d   = issue && cur_pixel_valid;
+      wire unused_frame_lag = ^frame_lag;
+      always @(posedge clk_i) begin
+        if (rst_i) begin
+          lag_q   <= {DLAG_BITS{1'b0}};
+          lead_q  <= {DLAG_BITS{1'b0}};
+          first_q <= 1'b0;
+          xo_q    <= {COLUMN_BITS{1'b0}};
+          yo_q    <= {(ROW_BITS+1){1'b0}};
+          fcol_q  <= {COLUMN_BITS{1'b0}};
+        end else begin
+          if (frame_start) begin
+            lag_q   <= lag_now;
+            lead_q  <= lag_now - 1'b1;
+            first_q <= 1'b1;
+            xo_q    <= {COLUMN_BITS{1'b0}};
+            yo_q    <= {(ROW_BITS+1){1'b0}};
+          end else begin
+            if (admit && lead_q != {DLAG_BITS{1'b0}}) lead_q <= lead_q - 1'b1;
+            if (admit && adm_emit) first_q <= 1'b0;
+            if (emit) begin
+              xo_q <= xo_next;
+              if (xo_next == {COLUMN_BITS{1'b0}}) yo_q <= yo_q + 1'b1;
+            end
+          end
+          if (pixel_done && cur_ends) fcol_q <= {COLUMN_BITS{1'b0}};
+          else if (flush_emit) fcol_q <= fcol_next;
+        end
+      end
+    end
+  endgenerate
 
   // First error of this edge, in the SystemC model's order.
   reg [2:0] new_code;
@@ -203,10 +299,10 @@ module frame_controller #(
 
   // The slot's control word.
   wire [GROUP_BITS-1:0] slot_group = issue ? cur_group[GROUP_BITS-1:0] : {GROUP_BITS{1'b0}};
-  wire [6:0] slot_flags = {flushing ? flush_emit && flush_q == {{(LAG_BITS-1){1'b0}}, 1'b1} : 1'b0,  // eop
+  wire [6:0] slot_flags = {flushing ? flush_emit && flush_q == {{(FLUSH_BITS-1){1'b0}}, 1'b1} : 1'b0,  // eop
                            emit && !flushing && cur_sop,                                           // sop
-                           emit && (flushing || cur_invalid),                                      // invalid
-                           issue && work_emits,                                                   // from work
+                           emit && (flushing ? flush_invalid : cur_invalid),                       // invalid
+                           (issue && work_emits) || (flush_emit && flush_from_work),              // from work
                            emit,
                            issue && cur_group == {NEXT_BITS{1'b0}},                                // new column
                            issue};
@@ -225,7 +321,7 @@ module frame_controller #(
       active_q <= 1'b0;
       group_q <= {NEXT_BITS{1'b0}};
       ends_frame_q <= 1'b0;
-      flush_q <= {LAG_BITS{1'b0}};
+      flush_q <= {FLUSH_BITS{1'b0}};
       in_flight_q <= {CREDIT_BITS{1'b0}};
       error_q <= 1'b0;
       code_q <= E_NONE;
@@ -233,6 +329,7 @@ module frame_controller #(
       slot_l_q <= 8'd0;
       slot_r_q <= 8'd0;
       slot_x_q <= {COLUMN_BITS{1'b0}};
+      slot_pv_q <= 1'b0;
     end else begin
       // Input FIFOs.
       l_head_q <= l_head_pop;
@@ -265,7 +362,7 @@ module frame_controller #(
         if (pixel_done) active_q <= 1'b0;
       end
       // Flush and credits.
-      if (pixel_done && cur_ends) flush_q <= frame_lag;
+      if (pixel_done && cur_ends) flush_q <= flush_load;
       else if (flush_emit) flush_q <= flush_q - 1'b1;
       in_flight_q <= in_flight_ret + {{(CREDIT_BITS-1){1'b0}}, emit};
       // Status.
@@ -277,7 +374,8 @@ module frame_controller #(
       slot_ctrl_q <= {slot_group, slot_flags};
       slot_l_q <= issue ? cur_l : 8'd0;
       slot_r_q <= issue ? cur_r : 8'd0;
-      slot_x_q <= issue ? cur_x : {COLUMN_BITS{1'b0}};
+      slot_x_q <= issue ? cur_x : flush_emit ? flush_column : {COLUMN_BITS{1'b0}};
+      slot_pv_q <= pixel_valid_d;
     end
   end
 
@@ -290,6 +388,7 @@ module frame_controller #(
       tag_emit_q <= adm_emit;
       tag_invalid_q <= adm_invalid;
       tag_sop_q <= adm_sop;
+      pv_q <= adm_pixel_valid;
     end
     if (!rst_i && l_push) l_entry_q[l_head_pop ^ l_count_pop[0]] <= {left_data_i, left_sop_i, left_eop_i,
                                                                      cfg_width_i, cfg_height_i};
@@ -302,6 +401,7 @@ module frame_controller #(
   assign left_px_o      = slot_l_q;
   assign right_px_o     = slot_r_q;
   assign column_o       = slot_x_q;
+  assign pixel_valid_o  = slot_pv_q;
   assign status_error_o = error_q;
   assign status_code_o  = {5'd0, code_q};
 

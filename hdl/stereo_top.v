@@ -17,23 +17,35 @@
 //   MAX_WIDTH      D + w (+ 2 (c / 2)) .. 8192  (line-buffer depth)
 //   COST           0 SAD, 1 census          (the matching cost)
 //   CENSUS_WINDOW  odd, 3 .. 9              (c, read with COST = 1 only)
+//   LR_CHECK       -1 off, or N >= 0        (the left-right check's largest |dR - dL|, stereo::SadConfig::lr_check)
+//   MEDIAN         0 off, or 3              (the 3 x 3 median, stereo::SadConfig::median)
 // With census a census_transform per image sits between the controller and its line buffer; the line buffers,
 // window registers and SAD units then carry c^2 - 1 bit census vectors, and the units' lanes are Hamming lanes.
+// With the left-right check and/or the median (delayed output) lr_check (fed by the cost bus and the winner) and
+// median_filter sit between wta_tree and disparity_output, the frame controller runs in its delayed mode, and
+// slot_sideband carries the slot's pixel-valid flag and column beside the control word down to them:
+//
+//   sad_array -costs-> wta_tree -winner-> [lr_check] -> [median_filter] -> disparity_output
+//           \-costs------------------------/^
 // Derived widths, computed as stereo::PipelineConfig computes them (bitsFor(v) = bits of 0 .. v, at least 1;
 // m = maxPixelCost() = 255, or c^2 - 1 with census):
 //   ELEMENT_BITS = bufferedPixelBits() (8, or c^2 - 1), LANE_BITS = pixelCostBits() = bitsFor(m),
 //   COST_BITS = bitsFor(w^2 m), COLUMN_COST_BITS = bitsFor(w m), DISPARITY_BITS = bitsFor(D - 1),
 //   COLUMN_BITS = bitsFor(MAX_WIDTH - 1), WTA_LEVELS = ceil(log2 P), SWEEPS = D / P, GROUP_BITS = bitsFor(D/P - 1),
-//   PIPELINE_LATENCY = 2 (+ 3 census) + 2 + 3 + (WTA_LEVELS + 1) + 1, FIFO_DEPTH = PIPELINE_LATENCY + 4.
+//   PIPELINE_LATENCY = 2 (+ 3 census) + 2 + 3 + (WTA_LEVELS + 1) (+ 1 check) (+ 3 median) + 1,
+//   FIFO_DEPTH = PIPELINE_LATENCY + 4.
 // Latency: PIPELINE_LATENCY cycles from the edge that accepts the pixel completing a window to the edge at which
-// the sink accepts its disparity (P = D; with P < D add 3 (D / P - 1), rtl::Timing::latencyCycles).
+// the sink accepts its disparity (P = D; with P < D add 3 (D / P - 1), rtl::Timing::latencyCycles); the check
+// and the median also delay the outputs by D - 1 and W + 1 positions (rtl::Timing::windowLag).
 module stereo_top #(
   parameter integer WINDOW         /*verilator public*/ = 9,
   parameter integer DISPARITIES    /*verilator public*/ = 64,
   parameter integer PARALLEL_UNITS /*verilator public*/ = 64,
   parameter integer MAX_WIDTH      /*verilator public*/ = 1024,
   parameter integer COST           /*verilator public*/ = 0,
-  parameter integer CENSUS_WINDOW  /*verilator public*/ = 5
+  parameter integer CENSUS_WINDOW  /*verilator public*/ = 5,
+  parameter integer LR_CHECK       /*verilator public*/ = -1,
+  parameter integer MEDIAN         /*verilator public*/ = 0
 ) (
   input  wire        clk,
   input  wire        reset,
@@ -78,7 +90,11 @@ module stereo_top #(
   localparam integer WTA_LEVELS       /*verilator public*/ = PARALLEL_UNITS <= 1 ? 0 : bits_for(PARALLEL_UNITS - 1);
   localparam integer SWEEPS           /*verilator public*/ = DISPARITIES / PARALLEL_UNITS;
   localparam integer GROUP_BITS       /*verilator public*/ = bits_for(SWEEPS - 1);
-  localparam integer PIPELINE_LATENCY /*verilator public*/ = 2 + CENSUS_LATENCY + 2 + 3 + (WTA_LEVELS + 1) + 1;
+  localparam integer LR_ON            = LR_CHECK >= 0 ? 1 : 0;
+  localparam integer MEDIAN_ON        = MEDIAN == 3 ? 1 : 0;
+  localparam integer DELAYED          = LR_ON != 0 || MEDIAN_ON != 0 ? 1 : 0;
+  localparam integer PIPELINE_LATENCY /*verilator public*/ = 2 + CENSUS_LATENCY + 2 + 3 + (WTA_LEVELS + 1) + LR_ON +
+                                                             3 * MEDIAN_ON + 1;
   localparam integer FIFO_DEPTH       /*verilator public*/ = PIPELINE_LATENCY + 4;
   localparam integer CTRL_BITS = GROUP_BITS + 7;
 
@@ -103,11 +119,18 @@ module stereo_top #(
     if (COST == 1 && (CENSUS_WINDOW < 3 || CENSUS_WINDOW > 9 || CENSUS_WINDOW % 2 == 0)) begin : g_bad_census
       stereo_top_error_CENSUS_WINDOW_must_be_odd_and_in_3_to_9 u_error ();
     end
+    if (LR_CHECK < -1) begin : g_bad_lr_check
+      stereo_top_error_LR_CHECK_must_be_minus_1_off_or_at_least_0 u_error ();
+    end
+    if (MEDIAN != 0 && MEDIAN != 3) begin : g_bad_median
+      stereo_top_error_MEDIAN_must_be_0_off_or_3 u_error ();
+    end
   endgenerate
 
   wire [CTRL_BITS-1:0]   slot_ctrl;
   wire [7:0]             slot_left, slot_right;
   wire [COLUMN_BITS-1:0] slot_column;
+  wire                   slot_pixel_valid;
   wire                   credit_return, output_overflow;
 
   frame_controller #(
@@ -118,7 +141,10 @@ module stereo_top #(
     .FIFO_DEPTH    (FIFO_DEPTH),
     .GROUP_BITS    (GROUP_BITS),
     .COLUMN_BITS   (COLUMN_BITS),
-    .CENSUS_RADIUS (CENSUS_RADIUS)
+    .CENSUS_RADIUS (CENSUS_RADIUS),
+    .DELAYED       (DELAYED),
+    .LR_LAG        (LR_ON != 0 ? DISPARITIES - 1 : 0),
+    .MEDIAN_ON     (MEDIAN_ON)
   ) u_controller (
     .clk_i            (clk),
     .rst_i            (reset),
@@ -138,6 +164,7 @@ module stereo_top #(
     .left_px_o        (slot_left),
     .right_px_o       (slot_right),
     .column_o         (slot_column),
+    .pixel_valid_o    (slot_pixel_valid),
     .credit_return_i  (credit_return),
     .output_overflow_i(output_overflow),
     .status_error_o   (status_error),
@@ -269,15 +296,107 @@ module stereo_top #(
     .disparity_o(winner_disparity)
   );
 
+  // The beat disparity_output takes: the winner, or after the check and/or the median.
+  wire [CTRL_BITS-1:0]      out_ctrl;
+  wire [DISPARITY_BITS-1:0] out_disparity;
+  wire                      out_pixel_valid;
+  generate
+    if (DELAYED == 0) begin : g_direct
+      assign out_ctrl        = winner_ctrl;
+      assign out_disparity   = winner_disparity;
+      assign out_pixel_valid = 1'b0;
+      wire unused_sideband = ^{slot_pixel_valid, slot_column};
+    end else begin : g_delayed
+      localparam integer TO_COSTS = 2 + CENSUS_LATENCY + 2 + 3;  // controller slot -> cost bus (sad_array)
+      localparam integer SIDE = COLUMN_BITS + 1;                 // {column, pixel_valid}
+      wire [SIDE-1:0] side_costs, side_winner;
+      slot_sideband #(.WIDTH(SIDE), .DEPTH(TO_COSTS - 2)) u_side_costs (
+        .clk_i(clk), .rst_i(reset), .in_i({slot_column, slot_pixel_valid}), .out_o(side_costs));
+      slot_sideband #(.WIDTH(SIDE), .DEPTH(WTA_LEVELS + 1)) u_side_winner (
+        .clk_i(clk), .rst_i(reset), .in_i(side_costs), .out_o(side_winner));
+
+      wire [CTRL_BITS-1:0]      checked_ctrl;
+      wire [DISPARITY_BITS-1:0] checked_disparity;
+      wire                      checked_valid;
+      wire [COLUMN_BITS-1:0]    checked_column;
+      if (LR_ON != 0) begin : g_lr
+        wire [31:0] lr_rejected;  // rejected pixels since reset (the SystemC model's LrCheck::rejected())
+        wire unused_lr_rejected = ^lr_rejected;
+        lr_check #(
+          .DISPARITIES   (DISPARITIES),
+          .PARALLEL_UNITS(PARALLEL_UNITS),
+          .GROUP_BITS    (GROUP_BITS),
+          .COST_BITS     (COST_BITS),
+          .DISPARITY_BITS(DISPARITY_BITS),
+          .MAX_DIFFERENCE(LR_CHECK),
+          .WTA_LATENCY   (WTA_LEVELS + 1)
+        ) u_lr_check (
+          .clk_i          (clk),
+          .rst_i          (reset),
+          .cost_ctrl_i    (costs_ctrl),
+          .cost_valid_i   (side_costs[0]),
+          .costs_i        (costs),
+          .win_ctrl_i     (winner_ctrl),
+          .win_valid_i    (side_winner[0]),
+          .win_disparity_i(winner_disparity),
+          .ctrl_o         (checked_ctrl),
+          .valid_o        (checked_valid),
+          .disparity_o    (checked_disparity),
+          .rejected_o     (lr_rejected)
+        );
+        if (MEDIAN_ON != 0) begin : g_column
+          wire [COLUMN_BITS-1:0] column_q;
+          slot_sideband #(.WIDTH(COLUMN_BITS), .DEPTH(1)) u_side_checked (
+            .clk_i(clk), .rst_i(reset), .in_i(side_winner[SIDE-1:1]), .out_o(column_q));
+          assign checked_column = column_q;
+        end else begin : g_no_column
+          assign checked_column = side_winner[SIDE-1:1];
+        end
+      end else begin : g_no_lr
+        assign checked_ctrl      = winner_ctrl;
+        assign checked_disparity = winner_disparity;
+        assign checked_valid     = side_winner[0];
+        assign checked_column    = side_winner[SIDE-1:1];
+      end
+
+      if (MEDIAN_ON != 0) begin : g_median
+        median_filter #(
+          .MAX_WIDTH     (MAX_WIDTH),
+          .COLUMN_BITS   (COLUMN_BITS),
+          .GROUP_BITS    (GROUP_BITS),
+          .SWEEPS        (SWEEPS),
+          .DISPARITY_BITS(DISPARITY_BITS)
+        ) u_median (
+          .clk_i      (clk),
+          .rst_i      (reset),
+          .ctrl_i     (checked_ctrl),
+          .valid_i    (checked_valid),
+          .column_i   (checked_column),
+          .disparity_i(checked_disparity),
+          .ctrl_o     (out_ctrl),
+          .valid_o    (out_pixel_valid),
+          .disparity_o(out_disparity)
+        );
+      end else begin : g_no_median
+        wire unused_column = ^checked_column;
+        assign out_ctrl        = checked_ctrl;
+        assign out_disparity   = checked_disparity;
+        assign out_pixel_valid = checked_valid;
+      end
+    end
+  endgenerate
+
   disparity_output #(
     .FIFO_DEPTH    (FIFO_DEPTH),
     .GROUP_BITS    (GROUP_BITS),
-    .DISPARITY_BITS(DISPARITY_BITS)
+    .DISPARITY_BITS(DISPARITY_BITS),
+    .PIXEL_VALID_GATES(DELAYED)
   ) u_output (
     .clk_i          (clk),
     .rst_i          (reset),
-    .ctrl_i         (winner_ctrl),
-    .disparity_i    (winner_disparity),
+    .ctrl_i         (out_ctrl),
+    .disparity_i    (out_disparity),
+    .pixel_valid_i  (out_pixel_valid),
     .disp_data_o    (disp_data),
     .disp_invalid_o (disp_invalid),
     .disp_valid_o   (disp_valid),

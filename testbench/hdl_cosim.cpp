@@ -106,6 +106,26 @@ class HdlCoSim::Tamper : public sc_core::sc_module {
   sc_core::sc_time period_;
 };
 
+// The same for disp_invalid: inverted from a given cycle.
+class HdlCoSim::InvalidTamper : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<bool> in{"in"};
+  sc_core::sc_out<bool> out{"out"};
+
+  InvalidTamper(sc_core::sc_module_name name, long long from_cycle, sc_core::sc_time period)
+      : sc_module(name), from_cycle_(from_cycle), period_(period) {
+    SC_HAS_PROCESS(InvalidTamper);
+    SC_METHOD(pass);
+    sensitive << in << clk.pos();
+  }
+
+ private:
+  void pass() { out.write(in.read() != (cycleOf(period_) >= static_cast<double>(from_cycle_) - 1e-9)); }
+  long long from_cycle_;
+  sc_core::sc_time period_;
+};
+
 HdlCoSim::HdlCoSim(const stereo::PipelineConfig& config, sc_core::sc_clock& clk, DutWires& in, DutWires& out,
                    DutWires* reference, const LockstepTamper& tamper, bool progress)
     : plugin_(hdl::Plugin::load(config, progress)), in_(in), out_(out) {
@@ -121,6 +141,15 @@ HdlCoSim::HdlCoSim(const stereo::PipelineConfig& config, sc_core::sc_clock& clk,
     tamper_->in(*raw_disp_data_);
     tamper_->out(out.disp_data);
     ports.disp_data = raw_disp_data_.get();
+  }
+  if (tamper.disp_invalid_from_cycle >= 0) {
+    raw_disp_invalid_ = std::make_unique<sc_core::sc_signal<bool>>("hdl_raw_disp_invalid");
+    invalid_tamper_ = std::make_unique<InvalidTamper>("hdl_invalid_tamper", tamper.disp_invalid_from_cycle,
+                                                      clk.period());
+    invalid_tamper_->clk(clk);
+    invalid_tamper_->in(*raw_disp_invalid_);
+    invalid_tamper_->out(out.disp_invalid);
+    ports.disp_invalid = raw_disp_invalid_.get();
   }
   instance_ = plugin_->create("hdl", ports);
   if (reference != nullptr) {

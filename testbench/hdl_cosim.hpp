@@ -24,9 +24,11 @@ const char* modelName(Model m);
 Model parseModel(const std::string& name);
 
 // Test-only (no command-line flag reaches it): from this cycle on, bit 0 of the HDL's disp_data is flipped on its
-// way out of the model, so a lockstep run must diverge there. -1 = off.
+// way out of the model, so a lockstep run must diverge there; likewise disp_invalid (with the left-right check, the
+// check's verdict) inverted from disp_invalid_from_cycle. -1 = off.
 struct LockstepTamper {
   long long disp_data_from_cycle = -1;
+  long long disp_invalid_from_cycle = -1;
 };
 
 struct Divergence {
@@ -62,11 +64,14 @@ class HdlCoSim {
  private:
   class Checker;
   class Tamper;
+  class InvalidTamper;
   std::shared_ptr<hdl::Plugin> plugin_;
   DutWires& in_;
   DutWires& out_;
   std::unique_ptr<sc_core::sc_signal<std::uint16_t>> raw_disp_data_;
   std::unique_ptr<Tamper> tamper_;
+  std::unique_ptr<sc_core::sc_signal<bool>> raw_disp_invalid_;
+  std::unique_ptr<InvalidTamper> invalid_tamper_;
   std::unique_ptr<hdl::Instance> instance_;
   std::unique_ptr<Checker> checker_;
 };

@@ -95,6 +95,8 @@ std::string configName(const stereo::PipelineConfig& c) {
   std::string name = "w" + std::to_string(c.sad.window) + "_d" + std::to_string(c.sad.disparities) + "_p" +
                      std::to_string(c.parallel_units) + "_mw" + std::to_string(c.max_width);
   if (c.sad.census()) name += "_census" + std::to_string(c.sad.census_window);
+  if (c.sad.lrCheck()) name += "_lr" + std::to_string(c.sad.lr_check);
+  if (c.sad.medianFilter()) name += "_median" + std::to_string(c.sad.median);
   return name;
 }
 
@@ -118,7 +120,9 @@ bool build(const stereo::PipelineConfig& c, const Toolchain& t, const fs::path& 
       << " -LDFLAGS -shared --top-module stereo_top -GWINDOW=" << c.sad.window
       << " -GDISPARITIES=" << c.sad.disparities << " -GPARALLEL_UNITS=" << c.parallel_units
       << " -GMAX_WIDTH=" << c.max_width << " -GCOST=" << (c.sad.census() ? 1 : 0)
-      << " -GCENSUS_WINDOW=" << (c.sad.census() ? c.sad.census_window : 5) << " -I" << quote(t.hdl_dir);
+      << " -GCENSUS_WINDOW=" << (c.sad.census() ? c.sad.census_window : 5)
+      << " -GLR_CHECK=" << (c.sad.lrCheck() ? c.sad.lr_check : -1)
+      << " -GMEDIAN=" << (c.sad.medianFilter() ? c.sad.median : 0) << " -I" << quote(t.hdl_dir);
   for (const fs::path& f : verilogSources(t.hdl_dir))
     if (f.extension() == ".v") cmd << " " << quote(f.string());
   cmd << " --exe " << quote((fs::path(t.plugin_dir) / "hdl_plugin.cpp").string())
@@ -166,10 +170,6 @@ void checkSupported(const stereo::PipelineConfig& config, const Toolchain& tools
     throw stereo::ConfigError(
         "--model hdl/lockstep: the OpenCV mode's blocks (prefilter, texture, uniqueness, sub-pixel) are not in the "
         "HDL yet; use --mode sad");
-  if (config.sad.lrCheck() || config.sad.medianFilter())
-    throw stereo::ConfigError(
-        "--model hdl/lockstep: the left-right check and median blocks are not in the HDL yet (--cost census is); "
-        "use --model systemc");
   if (tools.verilator.empty())
     throw stereo::ConfigError("--model hdl/lockstep needs verilator, which is not installed (tools/setup.sh "
                               "installs it)");

@@ -60,6 +60,8 @@ class VerilatedStereoTop final : public tb::hdl::Instance {
     w.element_bits = static_cast<int>(P::ELEMENT_BITS);
     w.lane_bits = static_cast<int>(P::LANE_BITS);
     w.census_radius = static_cast<int>(P::CENSUS_RADIUS);
+    w.lr_check = static_cast<int>(P::LR_CHECK);
+    w.median = static_cast<int>(P::MEDIAN);
     return w;
   }
 

@@ -10,7 +10,7 @@
 
 namespace tb::hdl {
 
-constexpr int kAbiVersion = 2;
+constexpr int kAbiVersion = 3;
 
 // The signals a DUT binds to, named as stereo_top's ports (the same types as rtl::StereoTop's ports).
 struct PortSignals {
@@ -47,6 +47,8 @@ struct Widths {
   // Census cost (issue 10): COST (0 SAD, 1 census), CENSUS_WINDOW, ELEMENT_BITS (bufferedPixelBits()),
   // LANE_BITS (pixelCostBits()), CENSUS_RADIUS (c / 2, 0 with SAD).
   int cost, census_window, element_bits, lane_bits, census_radius;
+  // Left-right check and median (issue 10): LR_CHECK (N, -1 off), MEDIAN (3, 0 off).
+  int lr_check, median;
 };
 
 class Instance {

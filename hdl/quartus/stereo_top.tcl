@@ -14,7 +14,7 @@ set_global_assignment -name TOP_LEVEL_ENTITY stereo_top
 set_global_assignment -name VERILOG_INPUT_VERSION SYSTEMVERILOG_2005
 set_global_assignment -name SEARCH_PATH $hdl_dir
 foreach f {m4k_ram census_transform line_buffer window_registers sad_unit sad_array wta_tree frame_controller disparity_output
-           stereo_top} {
+           lr_check median_filter slot_sideband stereo_top} {
   set_global_assignment -name VERILOG_FILE [file join $hdl_dir $f.v]
 }
 set_global_assignment -name SDC_FILE [file join [file dirname [info script]] stereo_top.sdc]
@@ -23,6 +23,10 @@ set_parameter -name WINDOW 9
 set_parameter -name DISPARITIES 64
 set_parameter -name PARALLEL_UNITS 64
 set_parameter -name MAX_WIDTH 640
+# COST 0/1, CENSUS_WINDOW 3..9, LR_CHECK -1 (off) or N, MEDIAN 0 (off) or 3: the defaults below are off.
+set_parameter -name COST 0
+set_parameter -name LR_CHECK -1
+set_parameter -name MEDIAN 0
 
 # Keep the line buffers in M4K blocks and the registers as written (the comparison with the estimate and with
 # Yosys assumes no RAM-based shift registers).

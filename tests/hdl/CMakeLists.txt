@@ -10,7 +10,7 @@ file(GLOB STEREO_HDL_SOURCES ${CMAKE_SOURCE_DIR}/hdl/*.v)
 # Lint of every module at its default parameters, and of the top at configurations that exercise each generate
 # branch: P < D, one unit, a non-power-of-two tree, one disparity, the largest window.
 foreach(module m4k_ram census_transform line_buffer window_registers sad_unit sad_array wta_tree frame_controller disparity_output
-               stereo_top)
+               lr_check median_filter slot_sideband stereo_top)
   add_test(NAME hdl_lint_${module}
            COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module ${module}
                    ${STEREO_HDL_SOURCES})
@@ -39,6 +39,34 @@ foreach(params "5;5;16;4;128" "3;3;8;8;64" "9;9;64;64;640")
                    -GMAX_WIDTH=${mw} ${STEREO_HDL_SOURCES})
   set_tests_properties(hdl_lint_stereo_top_census_c${c}_w${w}_d${d}_p${p}_mw${mw} PROPERTIES LABELS hdl TIMEOUT 120)
 endforeach()
+# Left-right check and median (LR_CHECK, MEDIAN): each alone, both with census and P < D, one disparity (the
+# check's shortest delay lines), and the largest configuration.
+foreach(params "1;0;5;16;16;128;0;5" "-1;3;5;16;4;128;0;5" "0;3;3;8;4;64;1;3" "2;3;3;1;1;64;0;5" "1;3;9;256;8;8192;0;5")
+  list(GET params 0 lr)
+  list(GET params 1 med)
+  list(GET params 2 w)
+  list(GET params 3 d)
+  list(GET params 4 p)
+  list(GET params 5 mw)
+  list(GET params 6 cost)
+  list(GET params 7 c)
+  add_test(NAME hdl_lint_stereo_top_lr${lr}_median${med}_cost${cost}_w${w}_d${d}_p${p}_mw${mw}
+           COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                   -GLR_CHECK=${lr} -GMEDIAN=${med} -GCOST=${cost} -GCENSUS_WINDOW=${c} -GWINDOW=${w}
+                   -GDISPARITIES=${d} -GPARALLEL_UNITS=${p} -GMAX_WIDTH=${mw} ${STEREO_HDL_SOURCES})
+  set_tests_properties(hdl_lint_stereo_top_lr${lr}_median${med}_cost${cost}_w${w}_d${d}_p${p}_mw${mw}
+                       PROPERTIES LABELS hdl TIMEOUT 120)
+endforeach()
+add_test(NAME hdl_lint_stereo_top_rejects_bad_median
+         COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                 -GMEDIAN=5 -GDISPARITIES=16 -GPARALLEL_UNITS=4 -GMAX_WIDTH=64 ${STEREO_HDL_SOURCES})
+set_tests_properties(hdl_lint_stereo_top_rejects_bad_median PROPERTIES LABELS hdl TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "MEDIAN_must_be_0_off_or_3")
+add_test(NAME hdl_lint_stereo_top_rejects_bad_lr_check
+         COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                 -GLR_CHECK=-2 -GDISPARITIES=16 -GPARALLEL_UNITS=4 -GMAX_WIDTH=64 ${STEREO_HDL_SOURCES})
+set_tests_properties(hdl_lint_stereo_top_rejects_bad_lr_check PROPERTIES LABELS hdl TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "LR_CHECK_must_be_minus_1_off_or_at_least_0")
 add_test(NAME hdl_lint_stereo_top_rejects_bad_census_window
          COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
                  -GCOST=1 -GCENSUS_WINDOW=4 -GDISPARITIES=16 -GPARALLEL_UNITS=4 -GMAX_WIDTH=64 ${STEREO_HDL_SOURCES})

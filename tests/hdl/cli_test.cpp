@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "../support/tool_run.hpp"
+#include "stereo/pfm.hpp"
 
 namespace {
 
@@ -76,6 +77,43 @@ TEST_F(HdlCli, LockstepReportAndVcd) {
   for (const char* port : {"disp_data", "disp_valid", "left_ready", "right_ready", "status_code", "left_data"})
     EXPECT_NE(hdl_scope.find(std::string(" ") + port + " "), std::string::npos) << port;
   EXPECT_NE(vcd.find("$scope module dut $end"), std::string::npos);
+}
+
+// --lr-check reaches the Verilog twin: on a pair with an occlusion (the right half moved farther than the left),
+// --model hdl reports the same accuracy.lr_rejected as --model systemc, and the check rejects something. Same
+// configuration as the lockstep suite's lr1_w5_d16_p16 case (no extra Verilator build).
+TEST_F(HdlCli, CheckRejectedFractionAsSystemc) {
+  cv::Mat1b left(23, 67);
+  cv::randu(left, 0, 255);
+  cv::Mat1b right(23, 67, std::uint8_t{0});
+  cv::Mat1f truth(23, 67, 3.0f);
+  for (int y = 0; y < 23; ++y)
+    for (int x = 0; x < 67; ++x) {
+      const int d = x < 30 ? 3 : 9;
+      if (x + d < 67) right(y, x) = left(y, x + d);
+    }
+  const std::string r_path = (dir_ / "r_occluded.png").string();
+  const std::string gt = (dir_ / "gt.pfm").string();
+  ASSERT_TRUE(cv::imwrite(r_path, right));
+  stereo::writePfm(gt, truth);
+  double rejected[2] = {-1.0, -1.0};
+  int i = 0;
+  for (const char* model : {"hdl", "systemc"}) {
+    const fs::path out = dir_ / (std::string("out_") + model);
+    const tooltest::ToolRun r = tooltest::runTool(
+        binary_, {"--left", left_, "--right", r_path, "--gt", gt, "--window", "5", "--disparities", "16",
+                  "--max-width", "128", "--frames", "1", "--lr-check", "1", "--model", model, "--out-dir",
+                  out.string(), "--quiet"},
+        dir_);
+    ASSERT_EQ(r.status, 0) << model << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(tooltest::readText(out / "report.json"));
+    EXPECT_EQ(j["config"]["model"], model);
+    EXPECT_EQ(j["config"]["lr_check"], 1);
+    EXPECT_EQ(j["verification"]["golden_mismatches"].get<long long>(), 0);
+    rejected[i++] = j["accuracy"]["lr_rejected"].get<double>();
+  }
+  EXPECT_EQ(rejected[0], rejected[1]);
+  EXPECT_GT(rejected[0], 0.0);
 }
 
 TEST_F(HdlCli, SystemcIsTheDefaultModel) {

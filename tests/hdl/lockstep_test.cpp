@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../tb/sim_support.hpp"
+#include "matching_report.hpp"
 
 namespace {
 
@@ -23,7 +24,21 @@ struct LockstepCase {
   long long reset_at = -1;
   SceneKind scene = SceneKind::kSynthetic;
   int census_window = 0;  // c with census cost (0: SAD)
+  int lr_check = stereo::SadConfig::kOff;  // N with the left-right check
+  bool median = false;                     // the 3 x 3 median
 };
+
+// The case's configuration: SAD or census cost, with the check and the median as the case says.
+stereo::PipelineConfig caseConfig(const LockstepCase& k) {
+  stereo::PipelineConfig c = simtest::pipeline(k.window, k.disparities, k.units, k.max_width);
+  if (k.census_window > 0) {
+    c.sad.cost = stereo::CostFunction::kCensus;
+    c.sad.census_window = k.census_window;
+  }
+  c.sad.lr_check = k.lr_check;
+  if (k.median) c.sad.median = stereo::SadConfig::kMedianSize;
+  return c;
+}
 
 // gtest prints a case by its name (not its bytes) in test lists.
 void PrintTo(const LockstepCase& c, std::ostream* os) { *os << c.name; }
@@ -51,6 +66,19 @@ void expectWidths(const tb::SimResult& r, const stereo::PipelineConfig& c) {
   EXPECT_EQ(w.element_bits, c.bufferedPixelBits());
   EXPECT_EQ(w.lane_bits, c.pixelCostBits());
   EXPECT_EQ(w.census_radius, c.sad.censusRadius());
+  EXPECT_EQ(w.lr_check, c.sad.lrCheck() ? c.sad.lr_check : -1);
+  EXPECT_EQ(w.median, c.sad.medianFilter() ? stereo::SadConfig::kMedianSize : 0);
+}
+
+// The three configurations with the left-right check and/or the median (each one Verilator build, shared by the
+// tests below): the check alone with P = D; the median alone with P < D; census with both and P < D.
+LockstepCase lrCase() { return LockstepCase{"lr1_w5_d16_p16_two_sizes", 5, 16, 16, 128, {{48, 32}, {53, 29}, {48, 32}},
+                                            0.0, 0.0, -1, SceneKind::kSynthetic, 0, 1, false}; }
+LockstepCase medianCase() { return LockstepCase{"median_w5_d16_p4_stalls", 5, 16, 4, 128, {{48, 32}, {48, 32}}, 0.0,
+                                                0.3, -1, SceneKind::kSynthetic, 0, stereo::SadConfig::kOff, true}; }
+LockstepCase censusLrMedianCase() {
+  return LockstepCase{"census_c3_w3_d8_p4_lr0_median_gaps_stalls_reset", 3, 8, 4, 64, {{48, 32}, {48, 32}, {41, 23}},
+                      0.2, 0.3, 4500, SceneKind::kSynthetic, 3, 0, true};
 }
 
 class Lockstep : public ::testing::TestWithParam<LockstepCase> {};
@@ -58,11 +86,7 @@ class Lockstep : public ::testing::TestWithParam<LockstepCase> {};
 TEST_P(Lockstep, NoDivergenceAndBitExact) {
   const LockstepCase& k = GetParam();
   tb::SimOptions options;
-  options.config = simtest::pipeline(k.window, k.disparities, k.units, k.max_width);
-  if (k.census_window > 0) {
-    options.config.sad.cost = stereo::CostFunction::kCensus;
-    options.config.sad.census_window = k.census_window;
-  }
+  options.config = caseConfig(k);
   options.model = tb::Model::kLockstep;
   options.input_gap_probability = k.gap;
   options.output_stall_probability = k.stall;
@@ -108,7 +132,11 @@ INSTANTIATE_TEST_SUITE_P(
         LockstepCase{"census_c5_w5_d16_p4_two_sizes", 5, 16, 4, 128, {{48, 24}, {53, 19}}, 0.0, 0.0, -1,
                      SceneKind::kSynthetic, 5},
         LockstepCase{"census_c3_w3_d8_p8_gaps_stalls_reset", 3, 8, 8, 64, {{48, 24}, {48, 24}, {41, 15}}, 0.3, 0.4,
-                     2600, SceneKind::kSynthetic, 3}),
+                     2600, SceneKind::kSynthetic, 3},
+        // Left-right check and median (lr_check, median_filter, the controller's delayed output): the check with
+        // P = D, frames of two sizes back to back (and the timing formulas); the median with P < D and output
+        // stalls; census with the check (N = 0) and the median, P < D, gaps, stalls and a reset in the second frame.
+        lrCase(), medianCase(), censusLrMedianCase()),
     [](const ::testing::TestParamInfo<LockstepCase>& info) { return std::string(info.param.name); });
 
 // The checker is only trusted once it has failed: the HDL's disp_data changed (bit 0 flipped, from cycle 300 on,
@@ -145,6 +173,50 @@ TEST(LockstepChecker, NamesTheFirstDivergenceWithCensus) {
   EXPECT_EQ(r.lockstep.first->port, "disp_data");
   EXPECT_EQ(r.lockstep.divergences, 1);
   EXPECT_FALSE(r.passed());
+}
+
+// The checker fails on the new blocks' output too: with census, the check and the median, the HDL's disp_invalid
+// (the check's and the region's verdict) inverted from cycle 2000 on (inside the first frame's outputs) must end
+// the run there, on that port.
+TEST(LockstepChecker, NamesTheFirstDivergenceWithTheCheckAndTheMedian) {
+  LockstepCase k = censusLrMedianCase();
+  tb::SimOptions options;
+  options.config = caseConfig(k);
+  options.model = tb::Model::kLockstep;
+  options.lockstep_tamper.disp_invalid_from_cycle = 2000;
+  std::vector<tb::Frame> frames{simtest::makeFrame(SceneKind::kSynthetic, 48, 32, 1, options.config.sad)};
+  const tb::SimResult r = tb::runSimulation(options, frames);
+  ASSERT_TRUE(r.lockstep.first.has_value());
+  EXPECT_EQ(r.lockstep.first->cycle, 2000);
+  EXPECT_EQ(r.lockstep.first->port, "disp_invalid");
+  EXPECT_EQ(r.lockstep.first->systemc ^ r.lockstep.first->hdl, 1);
+  EXPECT_EQ(r.lockstep.divergences, 1);
+  EXPECT_EQ(r.lockstep.compared_cycles, 2001);
+  EXPECT_FALSE(r.passed());
+}
+
+// --model hdl with the check: the Verilated model alone, bit-exact with the golden model through the scoreboard, and
+// the fraction of the region it rejected (report.json's accuracy.lr_rejected) that of the golden maps; the check
+// rejects pixels on these scenes (it is not idle). (One simulation per process: the SystemC run's equality is the
+// lockstep case above and HdlCli.CheckRejectedFractionAsSystemc.)
+TEST(HdlModel, CheckRejectsWhatTheGoldenModelRejects) {
+  const LockstepCase k = lrCase();
+  tb::SimOptions options;
+  options.config = caseConfig(k);
+  options.model = tb::Model::kHdl;
+  std::vector<tb::Frame> frames;
+  std::uint32_t seed = 1;
+  for (const auto& [w, h] : k.frame_sizes) frames.push_back(simtest::makeFrame(k.scene, w, h, seed++, options.config.sad));
+  const tb::SimResult r = tb::runSimulation(options, frames);
+  EXPECT_FALSE(r.lockstep.enabled);
+  simtest::expectVerified(r);
+  expectWidths(r, options.config);
+  ASSERT_EQ(r.outputs.size(), frames.size());
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const double hdl = tb::lrRejectedFraction(r.outputs[f], options.config.sad);
+    EXPECT_EQ(hdl, tb::lrRejectedFraction(frames[f].expected, options.config.sad)) << "frame " << f;
+    EXPECT_GT(hdl, 0.0) << "frame " << f;
+  }
 }
 
 // --model hdl: the Verilated model alone under the same sources, monitors, scoreboard and watchdog, with the
