@@ -54,16 +54,15 @@ module disparity_output #(
   wire [COUNT_BITS-1:0] count_pop = count_q - {{(COUNT_BITS-1){1'b0}}, popped};
   wire       push     = ctrl_i[CTRL_EMIT] && count_pop != FULL;
   wire       overflow = ctrl_i[CTRL_EMIT] && count_pop == FULL;
-  wire       rejected;
+  wire       invalid;
   generate
     if (PIXEL_VALID_GATES != 0) begin : g_gates
-      assign rejected = !pixel_valid_i;
+      assign invalid = ctrl_i[CTRL_OUT_INVALID] || !ctrl_i[CTRL_EMIT_FROM_WORK] || !pixel_valid_i;
     end else begin : g_no_gates
       wire unused_pixel_valid = pixel_valid_i;
-      assign rejected = 1'b0;
+      assign invalid = ctrl_i[CTRL_OUT_INVALID] || !ctrl_i[CTRL_EMIT_FROM_WORK];
     end
   endgenerate
-  wire       invalid  = ctrl_i[CTRL_OUT_INVALID] || !ctrl_i[CTRL_EMIT_FROM_WORK] || rejected;
   wire [ENTRY-1:0] pushed = {invalid ? {DISPARITY_BITS{1'b0}} : disparity_i, invalid, ctrl_i[CTRL_OUT_SOP],
                              ctrl_i[CTRL_OUT_EOP]};
   wire [COUNT_BITS-1:0] count_d = count_pop + {{(COUNT_BITS-1){1'b0}}, push};

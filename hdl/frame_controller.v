@@ -151,7 +151,7 @@ module frame_controller #(
   wire flushing = flush_q != {FLUSH_BITS{1'b0}};
   // A pair is taken (popped) when no pixel is being swept and both FIFOs hold a beat (with delayed output, and
   // no flush running).
-  wire take = !active_q && l_count_q != 2'd0 && r_count_q != 2'd0 && !(DELAYED != 0 && flushing);
+  wire take;  // (assigned below, per mode)
   wire size_ok = l_width >= MIN_WIDTH && l_width <= MAX_WIDTH16 && l_height >= MIN_HEIGHT &&
                  l_height <= MAX_HEIGHT16;
   wire err_missing_sop = take && !run_q && !(l_sop && r_sop);
@@ -171,9 +171,8 @@ module frame_controller #(
   // The output the admitted pixel completes (with delayed output: the output that leaves with it).
   wire adm_emit, adm_sop, adm_invalid;
   wire adm_pixel_valid = adm_y >= Y_VALID && adm_x >= X_VALID;  // its window lies in the valid region
-  wire flush_invalid;  // a flushed output's flag
-  wire flush_from_work;
-  wire [COLUMN_BITS-1:0] flush_column;
+  wire flag_invalid, flag_from_work;  // the slot's out_invalid and emit_from_work flags
+  wire [COLUMN_BITS-1:0] slot_x_d;    // the slot's column
   wire [FLUSH_BITS-1:0]  flush_load;  // the frame's flush count (loaded after its last pixel)
   wire pixel_valid_d;
 
@@ -208,9 +207,10 @@ module frame_controller #(
       assign adm_emit        = adm_y > Y_R || (adm_y == Y_R && adm_x >= X_R);
       assign adm_sop         = adm_y == Y_R && adm_x == X_R;
       assign adm_invalid     = !adm_pixel_valid;
-      assign flush_invalid   = 1'b1;
-      assign flush_from_work = 1'b0;
-      assign flush_column    = {COLUMN_BITS{1'b0}};
+      assign take            = !active_q && l_count_q != 2'd0 && r_count_q != 2'd0;
+      assign flag_invalid    = emit && (flushing || cur_invalid);
+      assign flag_from_work  = issue && work_emits;
+      assign slot_x_d        = issue ? cur_x : {COLUMN_BITS{1'b0}};
       assign flush_load      = frame_lag;
       assign pixel_valid_d   = 1'b0;
       wire unused_delayed = ^{frame_start, cur_pixel_valid};
@@ -240,9 +240,10 @@ module frame_controller #(
       assign adm_emit        = run_q && lead_q == {DLAG_BITS{1'b0}};
       assign adm_sop         = adm_emit && first_q;
       assign adm_invalid     = !out_valid;
-      assign flush_invalid   = !out_valid;
-      assign flush_from_work = 1'b1;
-      assign flush_column    = fcol_q;
+      assign take            = !active_q && l_count_q != 2'd0 && r_count_q != 2'd0 && !flushing;
+      assign flag_invalid    = emit && (flushing ? !out_valid : cur_invalid);
+      assign flag_from_work  = (issue && work_emits) || flush_emit;
+      assign slot_x_d        = issue ? cur_x : flush_emit ? fcol_q : {COLUMN_BITS{1'b0}};
       assign flush_load      = lag_q;
       assign pixel_valid_d   = issue && cur_pixel_valid;
       wire unused_frame_lag = ^frame_lag;
@@ -301,8 +302,8 @@ module frame_controller #(
   wire [GROUP_BITS-1:0] slot_group = issue ? cur_group[GROUP_BITS-1:0] : {GROUP_BITS{1'b0}};
   wire [6:0] slot_flags = {flushing ? flush_emit && flush_q == {{(FLUSH_BITS-1){1'b0}}, 1'b1} : 1'b0,  // eop
                            emit && !flushing && cur_sop,                                           // sop
-                           emit && (flushing ? flush_invalid : cur_invalid),                       // invalid
-                           (issue && work_emits) || (flush_emit && flush_from_work),              // from work
+                           flag_invalid,                                                           // invalid
+                           flag_from_work,                                                         // from work
                            emit,
                            issue && cur_group == {NEXT_BITS{1'b0}},                                // new column
                            issue};
@@ -374,7 +375,7 @@ module frame_controller #(
       slot_ctrl_q <= {slot_group, slot_flags};
       slot_l_q <= issue ? cur_l : 8'd0;
       slot_r_q <= issue ? cur_r : 8'd0;
-      slot_x_q <= issue ? cur_x : flush_emit ? flush_column : {COLUMN_BITS{1'b0}};
+      slot_x_q <= slot_x_d;
       slot_pv_q <= pixel_valid_d;
     end
   end

@@ -33,6 +33,8 @@ struct Options {
   int window = 9, disparities = 64, parallel_units = 64, max_width = 640;
   std::string cost = "sad";  // issue 10: the Verilog twin's COST parameter (sad or census) and its window
   int census_window = 5;
+  int lr_check = stereo::SadConfig::kOff;  // the left-right check's N (LR_CHECK; -1 off) and the median (MEDIAN)
+  int median = stereo::SadConfig::kOff;
   std::string device = rtl::Cyclone2::kDefaultDevice;
   std::string out_dir, yosys, hdl_dir = STEREO_HDL_DIR;
 };
@@ -58,6 +60,8 @@ int run(const Options& o, const std::string& command) {
     config.sad.cost = stereo::CostFunction::kCensus;
     config.sad.census_window = o.census_window;
   }
+  config.sad.lr_check = o.lr_check;
+  config.sad.median = o.median;
   config.validate();
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
   const std::string yosys = synth::findYosys(o.yosys);
@@ -79,6 +83,9 @@ int run(const Options& o, const std::string& command) {
                      {"MAX_WIDTH", o.max_width},
                      {"COST", o.cost == "census" ? 1 : 0},
                      {"CENSUS_WINDOW", o.census_window}};
+  // The check and the median only when on (Yosys' -chparam takes no negative value; off is the default).
+  if (config.sad.lrCheck()) flow.parameters.push_back({"LR_CHECK", o.lr_check});
+  if (config.sad.medianFilter()) flow.parameters.push_back({"MEDIAN", stereo::SadConfig::kMedianSize});
   flow.synth_dir = fs::absolute(fs::path(o.hdl_dir) / "synth").string();
   flow.netlist = "netlist.json";
   flow.stat = "yosys_stat.txt";
@@ -155,6 +162,13 @@ int sc_main(int argc, char* argv[]) {
       ->group(group::kMatching);
   app.add_option("--census-window", o.census_window, "census window c (odd, 3..9), with --cost census")
       ->capture_default_str()
+      ->group(group::kMatching);
+  app.add_option("--lr-check", o.lr_check, "left-right check: largest |dR - dL| kept, N >= 0 (hdl/'s LR_CHECK; "
+                                         "default off)")
+      ->check(CLI::NonNegativeNumber)
+      ->group(group::kMatching);
+  app.add_option("--median", o.median, "3: the 3x3 median after the check (hdl/'s MEDIAN; default off)")
+      ->check(CLI::IsMember({3}))
       ->group(group::kMatching);
   app.add_option("--parallel-units", o.parallel_units, "SAD units P (divides D)")->capture_default_str()
       ->group(group::kHardware);

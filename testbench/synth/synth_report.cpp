@@ -97,7 +97,9 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& moduleBlock
       {"window_registers", {"sad_array.window"}},
       {"sad_unit", {"sad_array.unit"}},
       {"wta_tree", {"wta"}},
-      {"disparity_output", {"output"}}};
+      {"disparity_output", {"output"}},
+      {"lr_check", {"lr_check"}},
+      {"median_filter", {"median"}}};
   return kMap;
 }
 
@@ -170,7 +172,11 @@ json buildReport(const ReportInput& in) {
                           {"mode", "sad"},
                           {"cost_bits", in.config.costBits()},
                           {"column_cost_bits", in.config.columnCostBits()},
-                          {"disparity_bits", in.config.disparityBits()}};
+                          {"disparity_bits", in.config.disparityBits()},
+                          {"cost", in.config.sad.costName()},
+                          {"census_window", in.config.sad.census_window},
+                          {"lr_check", in.config.sad.lr_check},
+                          {"median", in.config.sad.median}};
   report["device"] = json{{"name", in.device->name},
                           {"logic_elements", in.device->logic_elements},
                           {"m4k_blocks", in.device->m4k_blocks},

@@ -4,8 +4,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <set>
+
 #include "netlist_stats.hpp"
 #include "stereo/errors.hpp"
+#include "stereo_top.hpp"
+#include "synth_report.hpp"
 
 namespace {
 
@@ -113,6 +117,29 @@ TEST(Netlist, BaseNames) {
 TEST(Netlist, NotANetlistIsAnInputError) {
   EXPECT_THROW(Netlist(json::object(), "top"), stereo::InputError);
   EXPECT_THROW(Netlist(json{{"modules", json::object()}}, "top"), stereo::InputError);
+}
+
+// The HDL modules stereo_synth sets beside an estimate name blocks the SystemC model estimates: with census, the
+// left-right check and the median on, every block of the map exists (so lr_check and median_filter get theirs).
+TEST(SynthReport, ModuleMapNamesEstimatedBlocks) {
+  stereo::PipelineConfig config;
+  config.sad.window = 5;
+  config.sad.disparities = 16;
+  config.parallel_units = 4;
+  config.max_width = 128;
+  config.sad.cost = stereo::CostFunction::kCensus;
+  config.sad.census_window = 3;
+  config.sad.lr_check = 1;
+  config.sad.median = stereo::SadConfig::kMedianSize;
+  const rtl::StereoTop model("module_map", config);
+  std::set<std::string> blocks;
+  for (const rtl::BlockResources& b : model.estimate().blocks) blocks.insert(b.block);
+  std::set<std::string> modules;
+  for (const auto& [module, names] : synth::moduleBlocks()) {
+    modules.insert(module);
+    for (const std::string& name : names) EXPECT_EQ(blocks.count("module_map." + name), 1u) << module << " -> " << name;
+  }
+  for (const char* m : {"lr_check", "median_filter", "census_transform"}) EXPECT_EQ(modules.count(m), 1u) << m;
 }
 
 }  // namespace
