@@ -10,7 +10,8 @@
 // disparity, exists}. While position s is swept, run[d] is the best candidate seen so far for right position
 // s - d. A position's first slot shifts the register by one (run[d + 1] takes run[d], run[0] starts empty); in
 // the same edge each of the group's P costs C(s, g P + u) competes with run[g P + u] and replaces it when the entry
-// is empty or the cost is lower or equal (the candidate has the larger disparity, so it wins ties). Only work
+// is empty or the cost is lower or equal (the candidate has the larger disparity, so it wins ties): P comparators,
+// each fed its unit's entry of the slot's group through a D / P : 1 select. Only work
 // slots whose pixel lies in the valid region (cost_valid_i) compete. At a position's last slot run[D - 1]'s new
 // value is final (no later position reaches right position s - D + 1); it waits WTA_LATENCY cycles in an
 // alignment shift register so that it meets the winner of the same slot.
@@ -77,29 +78,49 @@ module lr_check #(
   // Cost side: the running winners.
   reg  [RUN*D-1:0] run_q;
   wire [RUN*D-1:0] run_d;
-  genvar d;
+  wire [RUN*D-1:0] shifted;  // the entries after this edge's shift
+  wire [P-1:0]     beats;    // unit u's cost beats (or fills) the entry of its disparity g P + u
+  genvar d, u;
   generate
+    for (d = 0; d < D; d = d + 1) begin : g_shift
+      if (d == 0) begin : g_first
+        assign shifted[0 +: RUN] = cost_start ? {RUN{1'b0}} : run_q[0 +: RUN];
+      end else begin : g_next
+        assign shifted[d*RUN +: RUN] = cost_start ? run_q[(d-1)*RUN +: RUN] : run_q[d*RUN +: RUN];
+      end
+    end
+    // P comparators: unit u's entry is chosen from its D / P entries by the slot's group (a G:1 select).
+    for (u = 0; u < P; u = u + 1) begin : g_unit
+      wire [CB-1:0] cost = costs_i[u*CB +: CB];
+      wire [RUN-1:0] entry;
+      if (LAST == 0) begin : g_one
+        assign entry = shifted[u*RUN +: RUN];
+      end else begin : g_select
+        reg [RUN-1:0] chosen;
+        integer q;
+        always @* begin
+          chosen = shifted[u*RUN +: RUN];
+          for (q = 1; q <= LAST; q = q + 1)
+            if ({{(32-GROUP_BITS){1'b0}}, cost_group} == q) chosen = shifted[(q*P + u)*RUN +: RUN];
+        end
+        assign entry = chosen;
+      end
+      assign beats[u] = !entry[RUN-1] || cost <= entry[CB-1:0];
+    end
+    // Each entry loads its unit's candidate when the slot's group is its own and the candidate beats it.
     for (d = 0; d < D; d = d + 1) begin : g_run
       localparam integer UNIT  = d % P;
       localparam integer GROUP = d / P;
       localparam [DB-1:0]         INDEX   = d;
       localparam [GROUP_BITS-1:0] GROUP_G = GROUP[GROUP_BITS-1:0];
-      // The entry after this edge's shift.
-      wire [RUN-1:0] shifted;
-      if (d == 0) begin : g_first
-        assign shifted = cost_start ? {RUN{1'b0}} : run_q[0 +: RUN];
-      end else begin : g_next
-        assign shifted = cost_start ? run_q[(d-1)*RUN +: RUN] : run_q[d*RUN +: RUN];
-      end
-      wire [CB-1:0] cost = costs_i[UNIT*CB +: CB];
       wire in_group;
       if (LAST == 0) begin : g_one
         assign in_group = 1'b1;
       end else begin : g_sel
         assign in_group = cost_group == GROUP_G;
       end
-      wire beats = !shifted[RUN-1] || cost <= shifted[CB-1:0];
-      assign run_d[d*RUN +: RUN] = cost_take && in_group && beats ? {1'b1, INDEX, cost} : shifted;
+      assign run_d[d*RUN +: RUN] = cost_take && in_group && beats[UNIT] ? {1'b1, INDEX, costs_i[UNIT*CB +: CB]}
+                                                                      : shifted[d*RUN +: RUN];
     end
   endgenerate
 
