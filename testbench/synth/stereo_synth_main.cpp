@@ -163,9 +163,9 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--census-window", o.census_window, "census window c (odd, 3..9), with --cost census")
       ->capture_default_str()
       ->group(group::kMatching);
-  app.add_option("--lr-check", o.lr_check, "left-right check: largest |dR - dL| kept, N >= 0 (hdl/'s LR_CHECK; "
+  app.add_option("--lr-check", o.lr_check, "left-right check: largest |dR - dL| kept, 0..255 (hdl/'s LR_CHECK; "
                                          "default off)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 255))
       ->group(group::kMatching);
   app.add_option("--median", o.median, "3: the 3x3 median after the check (hdl/'s MEDIAN; default off)")
       ->check(CLI::IsMember({3}))

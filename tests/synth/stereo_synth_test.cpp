@@ -34,6 +34,21 @@ TEST(StereoSynthCli, BadConfigurationExitsTwoWithOneLineAndNoFiles) {
   EXPECT_TRUE(noFilesIn(out));
 }
 
+// The left-right check and median options take only what hdl/'s LR_CHECK and MEDIAN elaborate.
+TEST(StereoSynthCli, BadCheckOrMedianExitsTwoNamingIt) {
+  synthtest::Scratch scratch;
+  const fs::path out = scratch.path() / "out";
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"--lr-check", "-3"}, {"--median", "5"}}) {
+    std::vector<std::string> args{"--out-dir", out.string()};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const tooltest::ToolRun r = tooltest::runTool(stereoSynth(), args, scratch.path());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(tooltest::countLines(r.err.substr(r.err.find("stereo_synth:"))), 1) << r.err;
+    EXPECT_NE(r.err.find(bad[0]), std::string::npos) << r.err;
+    EXPECT_TRUE(noFilesIn(out));
+  }
+}
+
 TEST(StereoSynthCli, UnknownDeviceExitsTwo) {
   synthtest::Scratch scratch;
   const tooltest::ToolRun r = tooltest::runTool(
