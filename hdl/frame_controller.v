@@ -21,8 +21,9 @@
 // columns), and the frame size limits are [D + w + 2 (c / 2), MAX_WIDTH] x [w + 2 (c / 2), 8192].
 // Delayed output (DELAYED = 1: the left-right check and/or the median after the tree): the outputs lag by
 // E = LR_LAG (D - 1 with the check) + MEDIAN_ON (W + 1) more pixels, so output pixel k - (R W + R + E) leaves
-// with input pixel k (a down-counter from the frame's lag, loaded at its first pixel: no multiplier beyond the
-// constant R W), its validity from its own position (output column and row counters); each work slot carries in
+// with input pixel k (R W + R + E = (R + MEDIAN_ON) W + R + LR_LAG + MEDIAN_ON with the last term below W: the
+// tags stay constant comparisons of x and y), its validity from its own position (output column and row
+// counters); each work slot carries in
 // pixel_valid_o the validity of the pixel its window completes (the non-delayed rule above); a frame's
 // R W + R + E last outputs are flushed on slots of their own (no pair is taken meanwhile: the next frame waits),
 // each marked "from work" with the column the position would have had (its own counter), so that lr_check and
@@ -216,18 +217,22 @@ module frame_controller #(
       wire unused_delayed = ^{frame_start, cur_pixel_valid};
     end else begin : g_delayed
       localparam integer FIRST_XO = DISPARITIES - 1 + R;
-      localparam [DLAG_BITS-1:0] LAG_RD  = R[DLAG_BITS-1:0];
+      // The lag R W + R + E = RA W + XA with XA < W (a frame is at least D + 2 R + 1 wide): the first output is due
+      // at row RA, column XA, so the tags are constant comparisons as without the delay.
+      localparam integer RA = R + MEDIAN_ON;
+      localparam integer XA = R + LR_LAG + MEDIAN_ON;
+      localparam [ROW_BITS-1:0]    Y_A = RA[ROW_BITS-1:0];
+      localparam [COLUMN_BITS-1:0] X_A = XA[COLUMN_BITS-1:0];
       localparam integer EXTRA_CONST = LR_LAG + MEDIAN_ON;  // D - 1, + 1 of the median's W + 1
       localparam [DLAG_BITS-1:0] LAG_E   = EXTRA_CONST[DLAG_BITS-1:0];
       localparam [16:0] R17 = R[16:0];
       localparam [16:0] FIRST_XO17 = FIRST_XO[16:0];
-      reg [DLAG_BITS-1:0]   lag_q, lead_q;
-      reg                   first_q;
       reg [COLUMN_BITS-1:0] xo_q, fcol_q;
       reg [ROW_BITS:0]      yo_q;
-      // The frame's lag R W + R + E from the width of its first pair (frame_w).
-      wire [DLAG_BITS-1:0] w_lag = {{(DLAG_BITS-WIDTH_BITS){1'b0}}, frame_w};
-      wire [DLAG_BITS-1:0] lag_now = w_lag * LAG_RD + LAG_RD + LAG_E + (MEDIAN_ON != 0 ? w_lag : {DLAG_BITS{1'b0}});
+      // The flush count R W + R + E: the undelayed lag plus E (one adder, and one more for the median's W).
+      wire [DLAG_BITS-1:0] w_lag = {{(DLAG_BITS-WIDTH_BITS){1'b0}}, width_q};
+      wire [DLAG_BITS-1:0] base_lag = {{(DLAG_BITS-LAG_BITS){1'b0}}, frame_lag};
+      wire [DLAG_BITS-1:0] lag = base_lag + LAG_E + (MEDIAN_ON != 0 ? w_lag : {DLAG_BITS{1'b0}});
       // The next output's own position against the valid region: rows [R, H - R), columns [D - 1 + R, W - R).
       wire [16:0] xo17 = {{(17-COLUMN_BITS){1'b0}}, xo_q};
       wire [16:0] yo17 = {{(16-ROW_BITS){1'b0}}, yo_q};
@@ -237,34 +242,25 @@ module frame_controller #(
       wire [COLUMN_BITS-1:0] xo_next = xo17 + 17'd1 == w17 ? {COLUMN_BITS{1'b0}} : xo_q + 1'b1;
       wire [COLUMN_BITS-1:0] fcol_next = {{(17-COLUMN_BITS){1'b0}}, fcol_q} + 17'd1 == w17 ? {COLUMN_BITS{1'b0}}
                                                                                           : fcol_q + 1'b1;
-      assign adm_emit        = run_q && lead_q == {DLAG_BITS{1'b0}};
-      assign adm_sop         = adm_emit && first_q;
+      assign adm_emit        = adm_y > Y_A || (adm_y == Y_A && adm_x >= X_A);
+      assign adm_sop         = adm_y == Y_A && adm_x == X_A;
       assign adm_invalid     = !out_valid;
       assign take            = !active_q && l_count_q != 2'd0 && r_count_q != 2'd0 && !flushing;
       assign flag_invalid    = emit && (flushing ? !out_valid : cur_invalid);
       assign flag_from_work  = (issue && work_emits) || flush_emit;
       assign slot_x_d        = issue ? cur_x : flush_emit ? fcol_q : {COLUMN_BITS{1'b0}};
-      assign flush_load      = lag_q;
+      assign flush_load      = lag;
       assign pixel_valid_d   = issue && cur_pixel_valid;
-      wire unused_frame_lag = ^frame_lag;
       always @(posedge clk_i) begin
         if (rst_i) begin
-          lag_q   <= {DLAG_BITS{1'b0}};
-          lead_q  <= {DLAG_BITS{1'b0}};
-          first_q <= 1'b0;
           xo_q    <= {COLUMN_BITS{1'b0}};
           yo_q    <= {(ROW_BITS+1){1'b0}};
           fcol_q  <= {COLUMN_BITS{1'b0}};
         end else begin
           if (frame_start) begin
-            lag_q   <= lag_now;
-            lead_q  <= lag_now - 1'b1;
-            first_q <= 1'b1;
             xo_q    <= {COLUMN_BITS{1'b0}};
             yo_q    <= {(ROW_BITS+1){1'b0}};
           end else begin
-            if (admit && lead_q != {DLAG_BITS{1'b0}}) lead_q <= lead_q - 1'b1;
-            if (admit && adm_emit) first_q <= 1'b0;
             if (emit) begin
               xo_q <= xo_next;
               if (xo_next == {COLUMN_BITS{1'b0}}) yo_q <= yo_q + 1'b1;
