@@ -26,3 +26,10 @@ add_subdirectory(data)
 
 enable_testing()
 add_subdirectory(tests)
+
+include(StereoUnity)
+stereo_unity_targets(stereo_cli stereo_checks stereo_eval stereo_tb_lib stereo_golden_lib stereo_synth_lib
+                     stereo_dse_lib test_eval_unit test_rtl_unit test_rtl_blocks test_rtl_latency test_data_unit
+                     test_resources_unit)
+# testbench.cpp and scoreboard.cpp each name their own kKeptMismatches.
+stereo_unity_skip(stereo_tb_lib ${CMAKE_SOURCE_DIR}/testbench/testbench.cpp)

@@ -2,11 +2,31 @@
 # which SystemC needs: a finished simulation cannot be restarted inside one process.
 include(GoogleTest)
 
+# STEREO_TEST_LABELS (a regular expression, empty = every label): a build tree that runs only some labels builds
+# only the test executables carrying one of them. tools/test.sh's sanitizer tree runs unit and sim, so it neither
+# compiles nor links the hdl, browser and middlebury executables. The others stay defined (EXCLUDE_FROM_ALL) so
+# that add_dependencies() and target properties on them still work; `cmake --build --target NAME` builds one.
+set(STEREO_TEST_LABELS "" CACHE STRING "Build only the test executables with a label matching this regex (empty: all)")
+
 # stereo_add_gtest(<name> SOURCES ... LIBS ... LABELS ... [TIMEOUT s])
 function(stereo_add_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
+  endif()
+  set(wanted TRUE)
+  if(STEREO_TEST_LABELS)
+    set(wanted FALSE)
+    foreach(label IN LISTS ARG_LABELS)
+      if(label MATCHES "^(${STEREO_TEST_LABELS})$")
+        set(wanted TRUE)
+      endif()
+    endforeach()
+  endif()
+  if(NOT wanted)
+    add_executable(${name} EXCLUDE_FROM_ALL ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock)
+    return()
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock)

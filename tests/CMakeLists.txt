@@ -1,5 +1,12 @@
 # Labels: unit (no simulation), sim (SystemC simulation), middlebury (reads ../shared/middlebury; skips
 # cleanly when absent), slow (long simulations).
+# The test code itself is compiled at -O1 in a Release tree: a third less compile time per test file than -O3
+# (measured in docs/verification.md, "Suite time"); the libraries under test (the models, the testbench, the
+# tools) keep the tree's -O3, and the tests' own loops need no more.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O1)
+endif()
+
 # sc_main for test executables that link SystemC (which owns main()).
 add_library(stereo_sc_gtest_main OBJECT support/sc_gtest_main.cpp)
 target_link_libraries(stereo_sc_gtest_main PUBLIC GTest::gtest stereo_systemc)
