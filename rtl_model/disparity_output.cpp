@@ -38,13 +38,13 @@ void DisparityOutput::trace(sc_core::sc_trace_file* tf) const {
 void DisparityOutput::drive() {
   // The port registers load only when their value changes (a write costs the simulation kernel even when equal).
   const bool valid = count_ > 0;
-  loadOnChange(disp_valid, valid);
+  loadOnChange(disp.valid, valid);
   if (!valid) return;
   const Pixel& p = fifo_[static_cast<std::size_t>(head_)];
-  disp_data.write(p.data);
-  loadOnChange(disp_invalid, p.invalid);
-  loadOnChange(disp_sop, p.sop);
-  loadOnChange(disp_eop, p.eop);
+  disp.data.write(p.data);
+  loadOnChange(disp.invalid, p.invalid);
+  loadOnChange(disp.sop, p.sop);
+  loadOnChange(disp.eop, p.eop);
 }
 
 void DisparityOutput::tick() {
@@ -58,7 +58,7 @@ void DisparityOutput::tick() {
   }
   const int depth = static_cast<int>(fifo_.size());
   // The beat on the port moved if the sink was ready at this edge.
-  const bool popped = disp_valid.read() && disp_ready.read();
+  const bool popped = disp.valid.read() && disp.ready.read();
   if (popped) {
     head_ = head_ + 1 == depth ? 0 : head_ + 1;
     --count_;

@@ -14,6 +14,7 @@
 
 #include <systemc>
 
+#include "avalon_st.hpp"
 #include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
@@ -28,12 +29,7 @@ class DisparityOutput : public ClockedBlock {
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
   sc_core::sc_in<WinnerBeat> winner{"winner"};
-  sc_core::sc_out<std::uint16_t> disp_data{"disp_data"};
-  sc_core::sc_out<bool> disp_invalid{"disp_invalid"};
-  sc_core::sc_out<bool> disp_valid{"disp_valid"};
-  sc_core::sc_in<bool> disp_ready{"disp_ready"};
-  sc_core::sc_out<bool> disp_sop{"disp_sop"};
-  sc_core::sc_out<bool> disp_eop{"disp_eop"};
+  DisparityOut disp{"disp_"};  // the Avalon-ST disparity port: disp_data, disp_invalid, disp_valid, ...
   sc_core::sc_out<bool> credit_return{"credit_return"};
   sc_core::sc_out<bool> overflow{"overflow"};  // sticky: a push found the FIFO full (never expected)
 

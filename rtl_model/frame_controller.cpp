@@ -184,8 +184,8 @@ void FrameController::tick() {
     clear();
     error_ = false;
     code_ = ProtocolError::kNone;
-    left_ready.write(false);
-    right_ready.write(false);
+    left.ready.write(false);
+    right.ready.write(false);
     slot.write(Slot{});
     status_error.write(false);
     status_code.write(0);
@@ -255,12 +255,12 @@ void FrameController::tick() {
   slot.write(s);
 
   // Inputs land in the FIFOs after this edge's decision (one register stage).
-  if (left_valid.read() && left_ready.read())
-    left_fifo_.push(Beat{left_data.read(), left_sop.read(), left_eop.read(), cfg_width.read(), cfg_height.read()});
-  if (right_valid.read() && right_ready.read())
-    right_fifo_.push(Beat{right_data.read(), right_sop.read(), right_eop.read(), 0, 0});
-  loadOnChange(left_ready, left_fifo_.count < kInputFifoDepth);
-  loadOnChange(right_ready, right_fifo_.count < kInputFifoDepth);
+  if (left.valid.read() && left.ready.read())
+    left_fifo_.push(Beat{left.data.read(), left.sop.read(), left.eop.read(), cfg_width.read(), cfg_height.read()});
+  if (right.valid.read() && right.ready.read())
+    right_fifo_.push(Beat{right.data.read(), right.sop.read(), right.eop.read(), 0, 0});
+  loadOnChange(left.ready, left_fifo_.count < kInputFifoDepth);
+  loadOnChange(right.ready, right_fifo_.count < kInputFifoDepth);
 
   trace_state_ = static_cast<int>(state_);
   if (status_error.read() != error_) {

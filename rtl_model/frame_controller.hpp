@@ -37,6 +37,7 @@
 
 #include <systemc>
 
+#include "avalon_st.hpp"
 #include "clocked_block.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
@@ -70,16 +71,8 @@ class FrameController : public ClockedBlock {
 
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<std::uint8_t> left_data{"left_data"};
-  sc_core::sc_in<bool> left_valid{"left_valid"};
-  sc_core::sc_out<bool> left_ready{"left_ready"};
-  sc_core::sc_in<bool> left_sop{"left_sop"};
-  sc_core::sc_in<bool> left_eop{"left_eop"};
-  sc_core::sc_in<std::uint8_t> right_data{"right_data"};
-  sc_core::sc_in<bool> right_valid{"right_valid"};
-  sc_core::sc_out<bool> right_ready{"right_ready"};
-  sc_core::sc_in<bool> right_sop{"right_sop"};
-  sc_core::sc_in<bool> right_eop{"right_eop"};
+  StreamIn<std::uint8_t> left{"left_"};  // left_data, left_valid, left_ready, left_sop, left_eop
+  StreamIn<std::uint8_t> right{"right_"};
   sc_core::sc_in<std::uint16_t> cfg_width{"cfg_width"};
   sc_core::sc_in<std::uint16_t> cfg_height{"cfg_height"};
   sc_core::sc_out<Slot> slot{"slot"};

@@ -67,12 +67,12 @@ void PrefilterXSobel::issueOutput(Step& s, bool cap) {
 void PrefilterXSobel::tick() {
   if (reset.read()) {
     clear();
-    in_ready.write(false);
-    out_valid.write(false);
+    in.ready.write(false);
+    out.valid.write(false);
     status_error.write(false);
     return;
   }
-  if (out_valid.read() && out_ready.read()) {
+  if (out.valid.read() && out.ready.read()) {
     head_ = (head_ + 1) % kFifoDepth;
     --count_;
   }
@@ -100,8 +100,8 @@ void PrefilterXSobel::tick() {
   // The flush's last output (the corner, virtual row H + 1) reads nothing: its slot leaves the window to the
   // arriving pixel, the first of the next frame's second row.
   const bool flush_reads = flushing && (out_index_ + out_.width + 1) / out_.width == out_.height;
-  if (in_valid.read() && in_ready.read()) {
-    const bool sop = in_sop.read();
+  if (in.valid.read() && in.ready.read()) {
+    const bool sop = in.sop.read();
     if (sop) {
       if (in_frame_) error_ = true;  // the frame before was cut short; this one starts afresh
       in_ = FrameSize{in_cfg_width.read(), in_cfg_height.read(), row_count_};
@@ -125,8 +125,8 @@ void PrefilterXSobel::tick() {
       error_ = true;  // a beat outside a frame: dropped
     } else {
       const bool last = in_x_ == in_.width - 1 && in_y_ == in_.height - 1;
-      if (in_eop.read() != last) error_ = true;  // endofpacket missing at the last pixel, or elsewhere
-      const std::uint8_t px = in_data.read();
+      if (in.eop.read() != last) error_ = true;  // endofpacket missing at the last pixel, or elsewhere
+      const std::uint8_t px = in.data.read();
       const int column = in_x_;
       lanes_[lane(row_count_)].write(column, &px);
       const long long k = static_cast<long long>(in_y_) * in_.width + in_x_;
@@ -155,7 +155,7 @@ void PrefilterXSobel::tick() {
   // beside the flush instead of after it (which would idle the consumer for a row). Alone it needs one place.
   const long long next_in = in_frame_ ? static_cast<long long>(in_y_) * in_.width + in_x_ : 0;
   const bool input_may_join = !in_frame_ || next_in < in_.width || (next_in == in_.width && flush_remaining_ == 1);
-  if (flushing && count_ < kFifoDepth && (in_ready.read() || !input_may_join)) {
+  if (flushing && count_ < kFifoDepth && (in.ready.read() || !input_may_join)) {
     // Virtual input k = index + W + 1 of rows H and H + 1: row H reflects to rows H-2, H-1, H-2.
     const long long kv = out_index_ + out_.width + 1;
     const int column = static_cast<int>(kv % out_.width);
@@ -180,15 +180,15 @@ void PrefilterXSobel::tick() {
   const bool flush_next = flush_remaining_ > 0;
   const bool ready = in_flight + 1 < kFifoDepth &&
                      (!flush_next || !in_frame_ || next_k < in_.width || (next_k == in_.width && flush_remaining_ == 1));
-  loadOnChange(in_ready, ready);
+  loadOnChange(in.ready, ready);
 
   const bool valid = count_ > 0;
-  loadOnChange(out_valid, valid);
+  loadOnChange(out.valid, valid);
   if (valid) {
     const OutPixel& o = fifo_[static_cast<std::size_t>(head_)];
-    out_data.write(o.value);
-    loadOnChange(out_sop, o.sop);
-    loadOnChange(out_eop, o.eop);
+    out.data.write(o.value);
+    loadOnChange(out.sop, o.sop);
+    loadOnChange(out.eop, o.eop);
     loadOnChange(out_cfg_width, o.width);
     loadOnChange(out_cfg_height, o.height);
   }

@@ -26,6 +26,7 @@
 
 #include <systemc>
 
+#include "avalon_st.hpp"
 #include "clocked_block.hpp"
 #include "m4k_ram.hpp"
 #include "resources.hpp"
@@ -40,18 +41,10 @@ class PrefilterXSobel : public ClockedBlock {
 
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<std::uint8_t> in_data{"in_data"};
-  sc_core::sc_in<bool> in_valid{"in_valid"};
-  sc_core::sc_out<bool> in_ready{"in_ready"};
-  sc_core::sc_in<bool> in_sop{"in_sop"};
-  sc_core::sc_in<bool> in_eop{"in_eop"};
+  StreamIn<std::uint8_t> in{"in_"};  // in_data, in_valid, in_ready, in_sop, in_eop
   sc_core::sc_in<std::uint16_t> in_cfg_width{"in_cfg_width"};
   sc_core::sc_in<std::uint16_t> in_cfg_height{"in_cfg_height"};
-  sc_core::sc_out<std::uint8_t> out_data{"out_data"};
-  sc_core::sc_out<bool> out_valid{"out_valid"};
-  sc_core::sc_in<bool> out_ready{"out_ready"};
-  sc_core::sc_out<bool> out_sop{"out_sop"};
-  sc_core::sc_out<bool> out_eop{"out_eop"};
+  StreamOut<std::uint8_t> out{"out_"};
   sc_core::sc_out<std::uint16_t> out_cfg_width{"out_cfg_width"};
   sc_core::sc_out<std::uint16_t> out_cfg_height{"out_cfg_height"};
   sc_core::sc_out<bool> status_error{"status_error"};

@@ -13,11 +13,7 @@ const stereo::PipelineConfig& StereoTop::validated(const stereo::PipelineConfig&
 }
 
 StereoTop::PixelStream::PixelStream(const std::string& prefix)
-    : data((prefix + "_data").c_str()),
-      valid((prefix + "_valid").c_str()),
-      ready((prefix + "_ready").c_str()),
-      sop((prefix + "_sop").c_str()),
-      eop((prefix + "_eop").c_str()),
+    : pixels(prefix + "_"),
       cfg_width((prefix + "_cfg_width").c_str()),
       cfg_height((prefix + "_cfg_height").c_str()),
       error((prefix + "_error").c_str()) {}
@@ -58,39 +54,21 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
   controller.reset(reset);
   if (opencv) {
     // Each input passes its prefilter; the controller sees prefiltered pixels and the left prefilter's frame size.
-    const auto bind = [this](PrefilterXSobel& pf, PixelStream& out, sc_core::sc_in<std::uint8_t>& data,
-                             sc_core::sc_in<bool>& valid, sc_core::sc_out<bool>& ready, sc_core::sc_in<bool>& sop,
-                             sc_core::sc_in<bool>& eop) {
+    const auto bind = [this](PrefilterXSobel& pf, PixelStream& out, StreamIn<std::uint8_t>& in) {
       pf.clk(clk);
       pf.reset(reset);
-      pf.in_data(data);
-      pf.in_valid(valid);
-      pf.in_ready(ready);
-      pf.in_sop(sop);
-      pf.in_eop(eop);
+      pf.in.bind(in);
       pf.in_cfg_width(cfg_width);
       pf.in_cfg_height(cfg_height);
-      pf.out_data(out.data);
-      pf.out_valid(out.valid);
-      pf.out_ready(out.ready);
-      pf.out_sop(out.sop);
-      pf.out_eop(out.eop);
+      pf.out.bind(out.pixels);
       pf.out_cfg_width(out.cfg_width);
       pf.out_cfg_height(out.cfg_height);
       pf.status_error(out.error);
     };
-    bind(opencv->left_prefilter, opencv->left, left_data, left_valid, left_ready, left_sop, left_eop);
-    bind(opencv->right_prefilter, opencv->right, right_data, right_valid, right_ready, right_sop, right_eop);
-    controller.left_data(opencv->left.data);
-    controller.left_valid(opencv->left.valid);
-    controller.left_ready(opencv->left.ready);
-    controller.left_sop(opencv->left.sop);
-    controller.left_eop(opencv->left.eop);
-    controller.right_data(opencv->right.data);
-    controller.right_valid(opencv->right.valid);
-    controller.right_ready(opencv->right.ready);
-    controller.right_sop(opencv->right.sop);
-    controller.right_eop(opencv->right.eop);
+    bind(opencv->left_prefilter, opencv->left, left);
+    bind(opencv->right_prefilter, opencv->right, right);
+    controller.left.bind(opencv->left.pixels);
+    controller.right.bind(opencv->right.pixels);
     controller.cfg_width(opencv->left.cfg_width);
     controller.cfg_height(opencv->left.cfg_height);
     controller.upstream_error(upstream_error_);
@@ -100,16 +78,8 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
     sensitive << opencv->left.error << opencv->right.error;
     dont_initialize();
   } else {
-    controller.left_data(left_data);
-    controller.left_valid(left_valid);
-    controller.left_ready(left_ready);
-    controller.left_sop(left_sop);
-    controller.left_eop(left_eop);
-    controller.right_data(right_data);
-    controller.right_valid(right_valid);
-    controller.right_ready(right_ready);
-    controller.right_sop(right_sop);
-    controller.right_eop(right_eop);
+    controller.left.bind(left);
+    controller.right.bind(right);
     controller.cfg_width(cfg_width);
     controller.cfg_height(cfg_height);
     controller.upstream_error(no_error_);
@@ -207,12 +177,7 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
     output.winner(opencv->coded);
   else
     output.winner(*last);
-  output.disp_data(disp_data);
-  output.disp_invalid(disp_invalid);
-  output.disp_valid(disp_valid);
-  output.disp_ready(disp_ready);
-  output.disp_sop(disp_sop);
-  output.disp_eop(disp_eop);
+  output.disp.bind(disp);
   output.credit_return(credit_return_);
   output.overflow(output_overflow_);
 
@@ -341,24 +306,11 @@ void StereoTop::trace(sc_core::sc_trace_file* tf) const {
   const std::string p = name();
   sc_core::sc_trace(tf, clk, p + ".clk");
   sc_core::sc_trace(tf, reset, p + ".reset");
-  sc_core::sc_trace(tf, left_data, p + ".left_data");
-  sc_core::sc_trace(tf, left_valid, p + ".left_valid");
-  sc_core::sc_trace(tf, left_ready, p + ".left_ready");
-  sc_core::sc_trace(tf, left_sop, p + ".left_sop");
-  sc_core::sc_trace(tf, left_eop, p + ".left_eop");
-  sc_core::sc_trace(tf, right_data, p + ".right_data");
-  sc_core::sc_trace(tf, right_valid, p + ".right_valid");
-  sc_core::sc_trace(tf, right_ready, p + ".right_ready");
-  sc_core::sc_trace(tf, right_sop, p + ".right_sop");
-  sc_core::sc_trace(tf, right_eop, p + ".right_eop");
+  left.trace(tf, p + ".left_");
+  right.trace(tf, p + ".right_");
   sc_core::sc_trace(tf, cfg_width, p + ".cfg_width");
   sc_core::sc_trace(tf, cfg_height, p + ".cfg_height");
-  sc_core::sc_trace(tf, disp_data, p + ".disp_data");
-  sc_core::sc_trace(tf, disp_invalid, p + ".disp_invalid");
-  sc_core::sc_trace(tf, disp_valid, p + ".disp_valid");
-  sc_core::sc_trace(tf, disp_ready, p + ".disp_ready");
-  sc_core::sc_trace(tf, disp_sop, p + ".disp_sop");
-  sc_core::sc_trace(tf, disp_eop, p + ".disp_eop");
+  disp.trace(tf, p + ".disp_");
   sc_core::sc_trace(tf, status_error, p + ".status_error");
   sc_core::sc_trace(tf, status_code, p + ".status_code");
   sc_trace(tf, slot_.read(), p + ".slot");

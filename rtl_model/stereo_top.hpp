@@ -37,6 +37,7 @@
 #include "texture_accumulator.hpp"
 #include "uniqueness_checker.hpp"
 
+#include "avalon_st.hpp"
 #include "disparity_output.hpp"
 #include "frame_controller.hpp"
 #include "line_buffer.hpp"
@@ -62,24 +63,11 @@ class StereoTop : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<std::uint8_t> left_data{"left_data"};
-  sc_core::sc_in<bool> left_valid{"left_valid"};
-  sc_core::sc_out<bool> left_ready{"left_ready"};
-  sc_core::sc_in<bool> left_sop{"left_sop"};
-  sc_core::sc_in<bool> left_eop{"left_eop"};
-  sc_core::sc_in<std::uint8_t> right_data{"right_data"};
-  sc_core::sc_in<bool> right_valid{"right_valid"};
-  sc_core::sc_out<bool> right_ready{"right_ready"};
-  sc_core::sc_in<bool> right_sop{"right_sop"};
-  sc_core::sc_in<bool> right_eop{"right_eop"};
+  StreamIn<std::uint8_t> left{"left_"};    // left_data, left_valid, left_ready, left_sop, left_eop
+  StreamIn<std::uint8_t> right{"right_"};
   sc_core::sc_in<std::uint16_t> cfg_width{"cfg_width"};
   sc_core::sc_in<std::uint16_t> cfg_height{"cfg_height"};
-  sc_core::sc_out<std::uint16_t> disp_data{"disp_data"};
-  sc_core::sc_out<bool> disp_invalid{"disp_invalid"};
-  sc_core::sc_out<bool> disp_valid{"disp_valid"};
-  sc_core::sc_in<bool> disp_ready{"disp_ready"};
-  sc_core::sc_out<bool> disp_sop{"disp_sop"};
-  sc_core::sc_out<bool> disp_eop{"disp_eop"};
+  DisparityOut disp{"disp_"};               // disp_data, disp_invalid, disp_valid, disp_ready, disp_sop, disp_eop
   sc_core::sc_out<bool> status_error{"status_error"};
   sc_core::sc_out<std::uint8_t> status_code{"status_code"};
 
@@ -111,8 +99,7 @@ class StereoTop : public sc_core::sc_module {
   // The pixel stream between a prefilter and the FrameController.
   struct PixelStream {
     explicit PixelStream(const std::string& prefix);
-    sc_core::sc_signal<std::uint8_t> data;
-    sc_core::sc_signal<bool> valid, ready, sop, eop;
+    StreamWires<std::uint8_t> pixels;  // prefix_data, prefix_valid, ...
     sc_core::sc_signal<std::uint16_t> cfg_width, cfg_height;
     sc_core::sc_signal<bool> error;
   };

@@ -62,13 +62,13 @@ class HdlCoSim::Checker : public sc_core::sc_module {
     if (result.first) return;
     const long long cycle = static_cast<long long>(cycleOf(period_));
     int differing = 0;
-    check("left_ready", systemc_.left_ready, hdl_.left_ready, cycle, differing);
-    check("right_ready", systemc_.right_ready, hdl_.right_ready, cycle, differing);
-    check("disp_valid", systemc_.disp_valid, hdl_.disp_valid, cycle, differing);
-    check("disp_data", systemc_.disp_data, hdl_.disp_data, cycle, differing);
-    check("disp_invalid", systemc_.disp_invalid, hdl_.disp_invalid, cycle, differing);
-    check("disp_sop", systemc_.disp_sop, hdl_.disp_sop, cycle, differing);
-    check("disp_eop", systemc_.disp_eop, hdl_.disp_eop, cycle, differing);
+    check("left_ready", systemc_.left.ready, hdl_.left.ready, cycle, differing);
+    check("right_ready", systemc_.right.ready, hdl_.right.ready, cycle, differing);
+    check("disp_valid", systemc_.disp.valid, hdl_.disp.valid, cycle, differing);
+    check("disp_data", systemc_.disp.data, hdl_.disp.data, cycle, differing);
+    check("disp_invalid", systemc_.disp.invalid, hdl_.disp.invalid, cycle, differing);
+    check("disp_sop", systemc_.disp.sop, hdl_.disp.sop, cycle, differing);
+    check("disp_eop", systemc_.disp.eop, hdl_.disp.eop, cycle, differing);
     check("status_error", systemc_.status_error, hdl_.status_error, cycle, differing);
     check("status_code", systemc_.status_code, hdl_.status_code, cycle, differing);
     ++result.compared_cycles;
@@ -109,17 +109,34 @@ class HdlCoSim::Tamper : public sc_core::sc_module {
 HdlCoSim::HdlCoSim(const stereo::PipelineConfig& config, sc_core::sc_clock& clk, DutWires& in, DutWires& out,
                    DutWires* reference, const LockstepTamper& tamper, bool progress)
     : plugin_(hdl::Plugin::load(config, progress)), in_(in), out_(out) {
-  hdl::PortSignals ports{&clk,           &in.reset,       &in.left_data,    &in.left_valid,  &out.left_ready,
-                         &in.left_sop,   &in.left_eop,    &in.right_data,   &in.right_valid, &out.right_ready,
-                         &in.right_sop,  &in.right_eop,   &in.cfg_width,    &in.cfg_height,  &out.disp_data,
-                         &out.disp_invalid, &out.disp_valid, &in.disp_ready, &out.disp_sop,  &out.disp_eop,
-                         &out.status_error, &out.status_code};
+  hdl::PortSignals ports{&clk,
+                         &in.reset,
+                         &in.left.data,
+                         &in.left.valid,
+                         &out.left.ready,
+                         &in.left.sop,
+                         &in.left.eop,
+                         &in.right.data,
+                         &in.right.valid,
+                         &out.right.ready,
+                         &in.right.sop,
+                         &in.right.eop,
+                         &in.cfg_width,
+                         &in.cfg_height,
+                         &out.disp.data,
+                         &out.disp.invalid,
+                         &out.disp.valid,
+                         &in.disp.ready,
+                         &out.disp.sop,
+                         &out.disp.eop,
+                         &out.status_error,
+                         &out.status_code};
   if (tamper.disp_data_from_cycle >= 0) {
     raw_disp_data_ = std::make_unique<sc_core::sc_signal<std::uint16_t>>("hdl_raw_disp_data");
     tamper_ = std::make_unique<Tamper>("hdl_tamper", tamper.disp_data_from_cycle, clk.period());
     tamper_->clk(clk);
     tamper_->in(*raw_disp_data_);
-    tamper_->out(out.disp_data);
+    tamper_->out(out.disp.data);
     ports.disp_data = raw_disp_data_.get();
   }
   instance_ = plugin_->create("hdl", ports);
@@ -133,24 +150,24 @@ HdlCoSim::~HdlCoSim() = default;
 
 void HdlCoSim::trace(sc_core::sc_trace_file* tf) const {
   sc_core::sc_trace(tf, in_.reset, "hdl.reset");
-  sc_core::sc_trace(tf, in_.left_data, "hdl.left_data");
-  sc_core::sc_trace(tf, in_.left_valid, "hdl.left_valid");
-  sc_core::sc_trace(tf, in_.left_sop, "hdl.left_sop");
-  sc_core::sc_trace(tf, in_.left_eop, "hdl.left_eop");
-  sc_core::sc_trace(tf, in_.right_data, "hdl.right_data");
-  sc_core::sc_trace(tf, in_.right_valid, "hdl.right_valid");
-  sc_core::sc_trace(tf, in_.right_sop, "hdl.right_sop");
-  sc_core::sc_trace(tf, in_.right_eop, "hdl.right_eop");
+  sc_core::sc_trace(tf, in_.left.data, "hdl.left_data");
+  sc_core::sc_trace(tf, in_.left.valid, "hdl.left_valid");
+  sc_core::sc_trace(tf, in_.left.sop, "hdl.left_sop");
+  sc_core::sc_trace(tf, in_.left.eop, "hdl.left_eop");
+  sc_core::sc_trace(tf, in_.right.data, "hdl.right_data");
+  sc_core::sc_trace(tf, in_.right.valid, "hdl.right_valid");
+  sc_core::sc_trace(tf, in_.right.sop, "hdl.right_sop");
+  sc_core::sc_trace(tf, in_.right.eop, "hdl.right_eop");
   sc_core::sc_trace(tf, in_.cfg_width, "hdl.cfg_width");
   sc_core::sc_trace(tf, in_.cfg_height, "hdl.cfg_height");
-  sc_core::sc_trace(tf, in_.disp_ready, "hdl.disp_ready");
-  sc_core::sc_trace(tf, out_.left_ready, "hdl.left_ready");
-  sc_core::sc_trace(tf, out_.right_ready, "hdl.right_ready");
-  sc_core::sc_trace(tf, out_.disp_data, "hdl.disp_data");
-  sc_core::sc_trace(tf, out_.disp_invalid, "hdl.disp_invalid");
-  sc_core::sc_trace(tf, out_.disp_valid, "hdl.disp_valid");
-  sc_core::sc_trace(tf, out_.disp_sop, "hdl.disp_sop");
-  sc_core::sc_trace(tf, out_.disp_eop, "hdl.disp_eop");
+  sc_core::sc_trace(tf, in_.disp.ready, "hdl.disp_ready");
+  sc_core::sc_trace(tf, out_.left.ready, "hdl.left_ready");
+  sc_core::sc_trace(tf, out_.right.ready, "hdl.right_ready");
+  sc_core::sc_trace(tf, out_.disp.data, "hdl.disp_data");
+  sc_core::sc_trace(tf, out_.disp.invalid, "hdl.disp_invalid");
+  sc_core::sc_trace(tf, out_.disp.valid, "hdl.disp_valid");
+  sc_core::sc_trace(tf, out_.disp.sop, "hdl.disp_sop");
+  sc_core::sc_trace(tf, out_.disp.eop, "hdl.disp_eop");
   sc_core::sc_trace(tf, out_.status_error, "hdl.status_error");
   sc_core::sc_trace(tf, out_.status_code, "hdl.status_code");
 }

@@ -14,24 +14,24 @@ const SourceFrame& PixelSource::current() {
 void PixelSource::present() {
   const SourceFrame& f = current();
   const long long last = static_cast<long long>(f.width) * f.height - 1;
-  data.write(f.pixels[index_]);
+  out.data.write(f.pixels[index_]);
   // The framing and size signals change rarely: write them only then (a write costs the kernel even when equal).
-  if (sop.read() != (index_ == 0)) sop.write(index_ == 0);
-  if (eop.read() != (index_ == last)) eop.write(index_ == last);
+  if (out.sop.read() != (index_ == 0)) out.sop.write(index_ == 0);
+  if (out.eop.read() != (index_ == last)) out.eop.write(index_ == last);
   if (index_ == 0) {
     cfg_width.write(static_cast<std::uint16_t>(f.width));
     cfg_height.write(static_cast<std::uint16_t>(f.height));
   }
-  if (!valid.read()) valid.write(true);
+  if (!out.valid.read()) out.valid.write(true);
 }
 
 void PixelSource::tick() {
   if (reset.read()) {
-    if (valid.read()) valid.write(false);
+    if (out.valid.read()) out.valid.write(false);
     return;
   }
-  const bool holding = valid.read();
-  if (holding && !ready.read()) return;  // rule 2: hold the beat until it moves
+  const bool holding = out.valid.read();
+  if (holding && !out.ready.read()) return;  // rule 2: hold the beat until it moves
   if (holding) {
     const SourceFrame& f = current();
     if (++index_ == static_cast<long long>(f.width) * f.height) {
@@ -43,9 +43,9 @@ void PixelSource::tick() {
   const bool gap = gap_probability_ > 0.0 &&
                    std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < gap_probability_;
   if (finished() || gap) {
-    valid.write(false);
-    sop.write(false);
-    eop.write(false);
+    out.valid.write(false);
+    out.sop.write(false);
+    out.eop.write(false);
     return;
   }
   present();

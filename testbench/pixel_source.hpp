@@ -11,6 +11,7 @@
 
 #include <systemc>
 
+#include "avalon_st.hpp"
 #include "clocked_block.hpp"
 
 namespace tb {
@@ -33,11 +34,7 @@ class PixelSource : public rtl::ClockedBlock {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_out<std::uint8_t> data{"data"};
-  sc_core::sc_out<bool> valid{"valid"};
-  sc_core::sc_in<bool> ready{"ready"};
-  sc_core::sc_out<bool> sop{"sop"};
-  sc_core::sc_out<bool> eop{"eop"};
+  rtl::StreamOut<std::uint8_t> out{""};  // data, valid, ready, sop, eop
   sc_core::sc_out<std::uint16_t> cfg_width{"cfg_width"};
   sc_core::sc_out<std::uint16_t> cfg_height{"cfg_height"};
 

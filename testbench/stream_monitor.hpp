@@ -16,6 +16,7 @@
 
 #include <systemc>
 
+#include "avalon_st.hpp"
 #include "clocked_block.hpp"
 
 namespace tb {
@@ -34,12 +35,8 @@ class StreamMonitor : public rtl::ClockedBlock {
 
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<Data> data{"data"};
-  sc_core::sc_in<bool> flag{"flag"};
-  sc_core::sc_in<bool> valid{"valid"};
-  sc_core::sc_in<bool> ready{"ready"};
-  sc_core::sc_in<bool> sop{"sop"};
-  sc_core::sc_in<bool> eop{"eop"};
+  rtl::StreamWatch<Data> stream{""};  // data, valid, ready, sop, eop
+  sc_core::sc_in<bool> flag{"flag"};  // the payload's flag beside data (disp_invalid; a constant 0 for pixels)
 
   StreamMonitor(sc_core::sc_module_name name, std::vector<long long> frame_beats, sc_core::sc_time period,
                 BeatCallback on_beat, std::vector<Violation>& violations)
@@ -64,12 +61,12 @@ class StreamMonitor : public rtl::ClockedBlock {
       pending_ = false;
       return;
     }
-    const bool v = valid.read();
-    const bool r = ready.read();
-    const Data d = data.read();
+    const bool v = stream.valid.read();
+    const bool r = stream.ready.read();
+    const Data d = stream.data.read();
     const bool f = flag.read();
-    const bool s = sop.read();
-    const bool e = eop.read();
+    const bool s = stream.sop.read();
+    const bool e = stream.eop.read();
     if (pending_ && !(v && d == held_data_ && f == held_flag_ && s == held_sop_ && e == held_eop_))
       violate(cycle, "valid dropped or data/sop/eop changed before the beat moved");
     pending_ = v && !r;

@@ -65,31 +65,22 @@ class TestbenchProcess : public sc_core::sc_module {
 };
 
 // A source drives one pixel interface (and, on the left, the frame size).
-void connect(PixelSource& source, Clock& clk, Bool& reset, Wire<std::uint8_t>& data, Bool& valid, Bool& ready,
-             Bool& sop, Bool& eop, Wire<std::uint16_t>& cfg_width, Wire<std::uint16_t>& cfg_height) {
+void connect(PixelSource& source, Clock& clk, Bool& reset, rtl::StreamWires<std::uint8_t>& pixels,
+             Wire<std::uint16_t>& cfg_width, Wire<std::uint16_t>& cfg_height) {
   source.clk(clk);
   source.reset(reset);
-  source.data(data);
-  source.valid(valid);
-  source.ready(ready);
-  source.sop(sop);
-  source.eop(eop);
+  source.out.bind(pixels);
   source.cfg_width(cfg_width);
   source.cfg_height(cfg_height);
 }
 
-// A monitor watches one interface: its payload (data and flag) and its handshake and framing.
-template <typename Data>
-void watch(StreamMonitor<Data>& monitor, Clock& clk, Bool& reset, Wire<Data>& data, Bool& flag, Bool& valid,
-           Bool& ready, Bool& sop, Bool& eop) {
+// A monitor watches one interface: its handshake, framing and payload (data and flag).
+template <typename Data, typename Stream>
+void watch(StreamMonitor<Data>& monitor, Clock& clk, Bool& reset, Stream& stream, Bool& flag) {
   monitor.clk(clk);
   monitor.reset(reset);
-  monitor.data(data);
+  monitor.stream.bind(stream);
   monitor.flag(flag);
-  monitor.valid(valid);
-  monitor.ready(ready);
-  monitor.sop(sop);
-  monitor.eop(eop);
 }
 
 // The configuration and every frame must be ones the pipeline can take.
@@ -364,69 +355,43 @@ void Bench::bindDut() {
     // resource estimate) on a clock that never ticks. --model lockstep: both run on the same inputs.
     if (injector_) throw std::logic_error("SimOptions::output_fault applies to the SystemC model alone");
     const bool lockstep = options_.model == Model::kLockstep;
-    if (lockstep) tb::bindDut(dut_, clk_, w_, w_);
-    else tb::bindDut(dut_, parked_clk_, w_, shadow_);
+    if (lockstep) tb::bindDut(dut_, clk_, w_);
+    else tb::bindDut(dut_, parked_clk_, shadow_);
     hdl_ = std::make_unique<HdlCoSim>(options_.config, *traced_clock_, w_, lockstep ? shadow_ : w_, lockstep ? &w_ : nullptr,
                                       options_.lockstep_tamper, true);
     return;
   }
   if (!injector_) {
-    tb::bindDut(dut_, clk_, w_, w_);
+    tb::bindDut(dut_, clk_, w_);
     return;
   }
-  // A FaultInjector between the DUT's disparity port and the testbench's; every other port as tb::bindDut.
-  dut_.clk(clk_);
-  dut_.reset(w_.reset);
-  dut_.left_data(w_.left_data);
-  dut_.left_valid(w_.left_valid);
-  dut_.left_ready(w_.left_ready);
-  dut_.left_sop(w_.left_sop);
-  dut_.left_eop(w_.left_eop);
-  dut_.right_data(w_.right_data);
-  dut_.right_valid(w_.right_valid);
-  dut_.right_ready(w_.right_ready);
-  dut_.right_sop(w_.right_sop);
-  dut_.right_eop(w_.right_eop);
-  dut_.cfg_width(w_.cfg_width);
-  dut_.cfg_height(w_.cfg_height);
-  dut_.status_error(w_.status_error);
-  dut_.status_code(w_.status_code);
-  dut_.disp_data(w_.dut_disp_data);
-  dut_.disp_invalid(w_.dut_disp_invalid);
-  dut_.disp_valid(w_.dut_disp_valid);
-  dut_.disp_ready(w_.dut_disp_ready);
-  dut_.disp_sop(w_.dut_disp_sop);
-  dut_.disp_eop(w_.dut_disp_eop);
-  FaultInjector& f = *injector_;
+  // A FaultInjector between the DUT's disparity port and the testbench's.
+  tb::bindDut(dut_, clk_, w_, w_.dut_disp);
+  FaultInjector& f = *injector_;  // its own port names (verif12 rewrites it; bundles at merge)
   f.clk(clk_);
-  f.dut_data(w_.dut_disp_data);
-  f.dut_invalid(w_.dut_disp_invalid);
-  f.dut_valid(w_.dut_disp_valid);
-  f.dut_ready(w_.dut_disp_ready);
-  f.dut_sop(w_.dut_disp_sop);
-  f.dut_eop(w_.dut_disp_eop);
-  f.data(w_.disp_data);
-  f.invalid(w_.disp_invalid);
-  f.valid(w_.disp_valid);
-  f.ready(w_.disp_ready);
-  f.sop(w_.disp_sop);
-  f.eop(w_.disp_eop);
+  f.dut_data(w_.dut_disp.data);
+  f.dut_invalid(w_.dut_disp.invalid);
+  f.dut_valid(w_.dut_disp.valid);
+  f.dut_ready(w_.dut_disp.ready);
+  f.dut_sop(w_.dut_disp.sop);
+  f.dut_eop(w_.dut_disp.eop);
+  f.data(w_.disp.data);
+  f.invalid(w_.disp.invalid);
+  f.valid(w_.disp.valid);
+  f.ready(w_.disp.ready);
+  f.sop(w_.disp.sop);
+  f.eop(w_.disp.eop);
 }
 
 void Bench::bindTestbench() {
-  connect(left_source_, clk_, w_.reset, w_.left_data, w_.left_valid, w_.left_ready, w_.left_sop, w_.left_eop,
-          w_.cfg_width, w_.cfg_height);
-  connect(right_source_, clk_, w_.reset, w_.right_data, w_.right_valid, w_.right_ready, w_.right_sop, w_.right_eop,
-          w_.right_cfg_width, w_.right_cfg_height);
+  connect(left_source_, clk_, w_.reset, w_.left, w_.cfg_width, w_.cfg_height);
+  connect(right_source_, clk_, w_.reset, w_.right, w_.right_cfg_width, w_.right_cfg_height);
   sink_.clk(clk_);
-  sink_.ready(w_.disp_ready);
+  sink_.ready(w_.disp.ready);
   tb_process_.clk(clk_);
-  watch(left_monitor_, clk_, w_.reset, w_.left_data, w_.no_flag, w_.left_valid, w_.left_ready, w_.left_sop,
-        w_.left_eop);
-  watch(right_monitor_, clk_, w_.reset, w_.right_data, w_.no_flag, w_.right_valid, w_.right_ready, w_.right_sop,
-        w_.right_eop);
-  watch(disp_monitor_, clk_, w_.reset, w_.disp_data, w_.disp_invalid, w_.disp_valid, w_.disp_ready, w_.disp_sop,
-        w_.disp_eop);
+  watch(left_monitor_, clk_, w_.reset, w_.left, w_.no_flag);
+  watch(right_monitor_, clk_, w_.reset, w_.right, w_.no_flag);
+  watch(disp_monitor_, clk_, w_.reset, w_.disp, w_.disp.invalid);
 }
 
 void Bench::checkTraceSelection() {

@@ -272,21 +272,19 @@ TEST(BlockLatency, DisparityOutputAndItsCredits) {
   }
   for (int e = 9; e < 13; ++e) ready[static_cast<std::size_t>(e)] = false;  // written at edges 9..12
   sc_core::sc_clock clk("clk", period());
-  sc_core::sc_signal<bool> reset("reset"), rdy("rdy"), valid("valid"), invalid("invalid"), sop("sop"), eop("eop"),
-      credit("credit"), overflow("overflow");
+  sc_core::sc_signal<bool> reset("reset"), credit("credit"), overflow("overflow");
   sc_core::sc_signal<rtl::WinnerBeat> w("w");
-  sc_core::sc_signal<std::uint16_t> data("data");
+  rtl::DisparityWires disp("disp_");
   harness::Driver<rtl::WinnerBeat> dw("dw", script);
   harness::Driver<bool> dr("dr", ready);
   rtl::DisparityOutput output("output", 4);
   harness::Recorder<bool> rv("rv"), rr("rr"), rc("rc"), rs("rs"), re("re");
   harness::Recorder<std::uint16_t> rd("rd");
-  dw.clk(clk), dw.out(w), dr.clk(clk), dr.out(rdy);
-  output.clk(clk), output.reset(reset), output.winner(w), output.disp_data(data), output.disp_invalid(invalid),
-      output.disp_valid(valid), output.disp_ready(rdy), output.disp_sop(sop), output.disp_eop(eop),
-      output.credit_return(credit), output.overflow(overflow);
-  rv.clk(clk), rv.in(valid), rr.clk(clk), rr.in(rdy), rc.clk(clk), rc.in(credit), rs.clk(clk), rs.in(sop);
-  re.clk(clk), re.in(eop), rd.clk(clk), rd.in(data);
+  dw.clk(clk), dw.out(w), dr.clk(clk), dr.out(disp.ready);
+  output.clk(clk), output.reset(reset), output.winner(w), output.disp.bind(disp), output.credit_return(credit),
+      output.overflow(overflow);
+  rv.clk(clk), rv.in(disp.valid), rr.clk(clk), rr.in(disp.ready), rc.clk(clk), rc.in(credit), rs.clk(clk);
+  rs.in(disp.sop), re.clk(clk), re.in(disp.eop), rd.clk(clk), rd.in(disp.data);
   sc_core::sc_start(period() * 24.0);
 
   // Accepted beats: edges with valid and ready, in order.
@@ -321,23 +319,21 @@ TEST(BlockLatency, DisparityOutputOverflowIsSticky) {
     script[static_cast<std::size_t>(i)].slot.emit = true;
   }
   sc_core::sc_clock clk("clk", period());
-  sc_core::sc_signal<bool> reset("reset"), rdy("rdy"), valid("valid"), invalid("invalid"), sop("sop"), eop("eop"),
-      credit("credit"), overflow("overflow");
+  sc_core::sc_signal<bool> reset("reset"), credit("credit"), overflow("overflow");
   sc_core::sc_signal<rtl::WinnerBeat> w("w");
-  sc_core::sc_signal<std::uint16_t> data("data");
+  rtl::DisparityWires disp("disp_");
   harness::Driver<rtl::WinnerBeat> dw("dw", script);
   rtl::DisparityOutput output("output", 2);
   harness::Recorder<bool> ro("ro");
   dw.clk(clk), dw.out(w);
-  output.clk(clk), output.reset(reset), output.winner(w), output.disp_data(data), output.disp_invalid(invalid),
-      output.disp_valid(valid), output.disp_ready(rdy), output.disp_sop(sop), output.disp_eop(eop),
-      output.credit_return(credit), output.overflow(overflow);
+  output.clk(clk), output.reset(reset), output.winner(w), output.disp.bind(disp), output.credit_return(credit),
+      output.overflow(overflow);
   ro.clk(clk), ro.in(overflow);
   sc_core::sc_start(period() * 10.0);
   // Pushes at edges 1, 2, 3; the third overflows, seen from edge 4 on and held.
   EXPECT_FALSE(ro.recorded[3]);
   for (std::size_t e = 4; e < ro.recorded.size(); ++e) EXPECT_TRUE(ro.recorded[e]) << "edge " << e;
-  EXPECT_TRUE(valid.read());
+  EXPECT_TRUE(disp.valid.read());
 }
 
 // Presents the same raster frame on both inputs, one beat per cycle, holding a beat until both readies take it;
@@ -345,9 +341,7 @@ TEST(BlockLatency, DisparityOutputOverflowIsSticky) {
 class FrameSource : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_out<std::uint8_t> data{"data"};
-  sc_core::sc_out<bool> valid{"valid"}, sop{"sop"}, eop{"eop"};
-  sc_core::sc_in<bool> left_ready{"left_ready"}, right_ready{"right_ready"};
+  rtl::StreamOut<std::uint8_t> left{"left_"}, right{"right_"};
   sc_core::sc_out<std::uint16_t> width{"width"}, height{"height"};
   std::vector<long long> moved;  // edge of beat k
   FrameSource(sc_core::sc_module_name n, int w, int h, std::vector<std::uint8_t> px)
@@ -360,18 +354,22 @@ class FrameSource : public sc_core::sc_module {
 
  private:
   void tick() {
-    if (valid.read() && left_ready.read() && right_ready.read()) {
+    const bool valid = left.valid.read();
+    const bool taken = left.ready.read() && right.ready.read();
+    if (valid && taken) {
       moved.push_back(edge_);
       ++next_;
     }
     ++edge_;
     const long long n = static_cast<long long>(w_) * h_;
-    if (valid.read() && !(left_ready.read() && right_ready.read())) return;
+    if (valid && !taken) return;
     const bool any = next_ < n;
-    valid.write(any);
-    data.write(any ? px_[static_cast<std::size_t>(next_)] : 0);
-    sop.write(any && next_ == 0);
-    eop.write(any && next_ == n - 1);
+    for (rtl::StreamOut<std::uint8_t>* s : {&left, &right}) {
+      s->valid.write(any);
+      s->data.write(any ? px_[static_cast<std::size_t>(next_)] : 0);
+      s->sop.write(any && next_ == 0);
+      s->eop.write(any && next_ == n - 1);
+    }
     width.write(static_cast<std::uint16_t>(w_));
     height.write(static_cast<std::uint16_t>(h_));
   }
@@ -390,20 +388,19 @@ TEST(BlockLatency, FrameControllerSlotsTagsAndFlush) {
   std::vector<std::uint8_t> px;
   for (int k = 0; k < w * h; ++k) px.push_back(static_cast<std::uint8_t>(3 * k + 1));
   sc_core::sc_clock clk("clk", period());
-  sc_core::sc_signal<bool> reset("reset"), valid("valid"), sop("sop"), eop("eop"), lready("lready"),
-      rready("rready"), credit("credit"), overflow("overflow"), upstream("upstream"), error("error");
-  sc_core::sc_signal<std::uint8_t> data("data"), code("code");
+  sc_core::sc_signal<bool> reset("reset"), credit("credit"), overflow("overflow"), upstream("upstream"),
+      error("error");
+  rtl::StreamWires<std::uint8_t> left("left_"), right("right_");
+  sc_core::sc_signal<std::uint8_t> code("code");
   sc_core::sc_signal<std::uint16_t> fw("fw"), fh("fh");
   sc_core::sc_signal<rtl::Slot> slot("slot");
   FrameSource source("source", w, h, px);
   rtl::FrameController fc("fc", config, 64);
   harness::Recorder<rtl::Slot> rec("rec");
-  source.clk(clk), source.data(data), source.valid(valid), source.sop(sop), source.eop(eop),
-      source.left_ready(lready), source.right_ready(rready), source.width(fw), source.height(fh);
-  fc.clk(clk), fc.reset(reset), fc.left_data(data), fc.left_valid(valid), fc.left_ready(lready), fc.left_sop(sop),
-      fc.left_eop(eop), fc.right_data(data), fc.right_valid(valid), fc.right_ready(rready), fc.right_sop(sop),
-      fc.right_eop(eop), fc.cfg_width(fw), fc.cfg_height(fh), fc.slot(slot), fc.credit_return(credit),
-      fc.output_overflow(overflow), fc.upstream_error(upstream), fc.status_error(error), fc.status_code(code);
+  source.clk(clk), source.left.bind(left), source.right.bind(right), source.width(fw), source.height(fh);
+  fc.clk(clk), fc.reset(reset), fc.left.bind(left), fc.right.bind(right), fc.cfg_width(fw), fc.cfg_height(fh),
+      fc.slot(slot), fc.credit_return(credit), fc.output_overflow(overflow), fc.upstream_error(upstream),
+      fc.status_error(error), fc.status_code(code);
   rec.clk(clk), rec.in(slot);
   sc_core::sc_start(period() * static_cast<double>(w * h + 40));
 
@@ -450,23 +447,21 @@ TEST(BlockLatency, PrefilterXSobel) {
   std::vector<std::uint8_t> px;
   for (int k = 0; k < w * h; ++k) px.push_back(static_cast<std::uint8_t>(2 * (k % w) + 5 * (k / w)));
   sc_core::sc_clock clk("clk", period());
-  sc_core::sc_signal<bool> reset("reset"), valid("valid"), sop("sop"), eop("eop"), in_ready("in_ready"),
-      out_valid("out_valid"), out_ready("out_ready"), out_sop("out_sop"), out_eop("out_eop"), error("error");
-  sc_core::sc_signal<std::uint8_t> data("data"), out_data("out_data");
+  sc_core::sc_signal<bool> reset("reset"), error("error");
+  rtl::StreamWires<std::uint8_t> in("in_"), unused("unused_"), out("out_");
   sc_core::sc_signal<std::uint16_t> fw("fw"), fh("fh"), ow("ow"), oh("oh");
   FrameSource source("source", w, h, px);
   rtl::PrefilterXSobel pre("pre", config);
   harness::Recorder<bool> rv("rv");
   harness::Recorder<std::uint8_t> rd("rd");
   harness::Recorder<bool> rs("rs"), re("re");
-  source.clk(clk), source.data(data), source.valid(valid), source.sop(sop), source.eop(eop),
-      source.left_ready(in_ready), source.right_ready(in_ready), source.width(fw), source.height(fh);
-  pre.clk(clk), pre.reset(reset), pre.in_data(data), pre.in_valid(valid), pre.in_ready(in_ready), pre.in_sop(sop),
-      pre.in_eop(eop), pre.in_cfg_width(fw), pre.in_cfg_height(fh), pre.out_data(out_data), pre.out_valid(out_valid),
-      pre.out_ready(out_ready), pre.out_sop(out_sop), pre.out_eop(out_eop), pre.out_cfg_width(ow),
-      pre.out_cfg_height(oh), pre.status_error(error);
-  rv.clk(clk), rv.in(out_valid), rd.clk(clk), rd.in(out_data), rs.clk(clk), rs.in(out_sop), re.clk(clk), re.in(out_eop);
-  out_ready.write(true);
+  // The source's right stream goes nowhere: its ready held high.
+  source.clk(clk), source.left.bind(in), source.right.bind(unused), source.width(fw), source.height(fh);
+  pre.clk(clk), pre.reset(reset), pre.in.bind(in), pre.in_cfg_width(fw), pre.in_cfg_height(fh), pre.out.bind(out),
+      pre.out_cfg_width(ow), pre.out_cfg_height(oh), pre.status_error(error);
+  rv.clk(clk), rv.in(out.valid), rd.clk(clk), rd.in(out.data), rs.clk(clk), rs.in(out.sop), re.clk(clk), re.in(out.eop);
+  unused.ready.write(true);
+  out.ready.write(true);
   sc_core::sc_start(period() * static_cast<double>(w * h + 40));
 
   ASSERT_EQ(source.moved.size(), static_cast<std::size_t>(w * h));

@@ -20,9 +20,7 @@ struct Beat {
 class ScriptedPair : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_out<std::uint8_t> data{"data"};
-  sc_core::sc_out<bool> valid{"valid"}, sop{"sop"}, eop{"eop"}, right_eop{"right_eop"};
-  sc_core::sc_in<bool> left_ready{"left_ready"}, right_ready{"right_ready"};
+  rtl::StreamOut<std::uint8_t> left{"left_"}, right{"right_"};
   sc_core::sc_out<std::uint16_t> width{"width"}, height{"height"};
   ScriptedPair(sc_core::sc_module_name n, std::vector<Beat> script) : sc_module(n), script_(std::move(script)) {
     SC_HAS_PROCESS(ScriptedPair);
@@ -33,14 +31,17 @@ class ScriptedPair : public sc_core::sc_module {
 
  private:
   void tick() {
-    if (valid.read() && !(left_ready.read() && right_ready.read())) return;
-    if (valid.read()) ++next_;
+    const bool valid = left.valid.read();
+    if (valid && !(left.ready.read() && right.ready.read())) return;
+    if (valid) ++next_;
     const Beat b = next_ < script_.size() ? script_[next_] : Beat{};
-    data.write(b.px);
-    valid.write(b.valid);
-    sop.write(b.sop);
-    eop.write(b.eop);
-    right_eop.write(b.eop != b.right_eop_flipped);
+    for (rtl::StreamOut<std::uint8_t>* s : {&left, &right}) {
+      s->data.write(b.px);
+      s->valid.write(b.valid);
+      s->sop.write(b.sop);
+    }
+    left.eop.write(b.eop);
+    right.eop.write(b.eop != b.right_eop_flipped);
     width.write(b.width);
     height.write(b.height);
   }
@@ -68,47 +69,28 @@ int statusAfter(const std::vector<Beat>& script, bool* error, bool opencv = fals
   config.max_width = 64;
   if (opencv) config.mode = stereo::Mode::kOpenCvBm;
   sc_core::sc_clock clk("clk", harness::period());
-  sc_core::sc_signal<bool> reset("reset"), valid("valid"), sop("sop"), eop("eop"), left_ready("left_ready"),
-      right_ready("right_ready"), disp_invalid("disp_invalid"), disp_valid("disp_valid"), disp_sop("disp_sop"),
-      disp_eop("disp_eop"), status_error("status_error"), right_eop("right_eop");
-  sc_core::sc_signal<bool> disp_ready("disp_ready");
-  sc_core::sc_signal<std::uint8_t> data("data"), status_code("status_code");
-  sc_core::sc_signal<std::uint16_t> width("width"), height("height"), disp_data("disp_data");
+  sc_core::sc_signal<bool> reset("reset"), status_error("status_error");
+  rtl::StreamWires<std::uint8_t> left("left_"), right("right_");
+  rtl::DisparityWires disp("disp_");
+  sc_core::sc_signal<std::uint8_t> status_code("status_code");
+  sc_core::sc_signal<std::uint16_t> width("width"), height("height");
   ScriptedPair source("source", script);
   rtl::StereoTop dut("dut", config);
   source.clk(clk);
-  source.data(data);
-  source.valid(valid);
-  source.sop(sop);
-  source.eop(eop);
-  source.right_eop(right_eop);
-  source.left_ready(left_ready);
-  source.right_ready(right_ready);
+  source.left.bind(left);
+  source.right.bind(right);
   source.width(width);
   source.height(height);
   dut.clk(clk);
   dut.reset(reset);
-  dut.left_data(data);
-  dut.left_valid(valid);
-  dut.left_ready(left_ready);
-  dut.left_sop(sop);
-  dut.left_eop(eop);
-  dut.right_data(data);
-  dut.right_valid(valid);
-  dut.right_ready(right_ready);
-  dut.right_sop(sop);
-  dut.right_eop(right_eop);
+  dut.left.bind(left);
+  dut.right.bind(right);
   dut.cfg_width(width);
   dut.cfg_height(height);
-  dut.disp_data(disp_data);
-  dut.disp_invalid(disp_invalid);
-  dut.disp_valid(disp_valid);
-  dut.disp_ready(disp_ready);
-  dut.disp_sop(disp_sop);
-  dut.disp_eop(disp_eop);
+  dut.disp.bind(disp);
   dut.status_error(status_error);
   dut.status_code(status_code);
-  disp_ready.write(true);
+  disp.ready.write(true);
   sc_core::sc_start(harness::period() * static_cast<double>(script.size() * 2 + 100));
   *error = status_error.read();
   return status_code.read();
