@@ -3,7 +3,7 @@
 namespace rtl {
 
 DisparityOutput::DisparityOutput(sc_core::sc_module_name name, int fifo_depth, bool pixel_valid_gates)
-    : ClockedBlock(name, clk), fifo_(static_cast<std::size_t>(fifo_depth)), pixel_valid_gates_(pixel_valid_gates) {}
+    : ClockedBlock(name, clk), fifo_(fifo_depth), pixel_valid_gates_(pixel_valid_gates) {}
 
 Resources DisparityOutput::estimate(int disparity_bits) const {
   using stereo::PipelineConfig;
@@ -32,15 +32,15 @@ Resources DisparityOutput::estimate(int disparity_bits) const {
 }
 
 void DisparityOutput::trace(sc_core::sc_trace_file* tf) const {
-  sc_core::sc_trace(tf, count_, std::string(name()) + ".fifo_count");
+  sc_core::sc_trace(tf, fifo_.count(), std::string(name()) + ".fifo_count");
 }
 
 void DisparityOutput::drive() {
   // The port registers load only when their value changes (a write costs the simulation kernel even when equal).
-  const bool valid = count_ > 0;
+  const bool valid = !fifo_.empty();
   loadOnChange(disp.valid, valid);
   if (!valid) return;
-  const Pixel& p = fifo_[static_cast<std::size_t>(head_)];
+  const Pixel& p = fifo_.front();
   disp.data.write(p.data);
   loadOnChange(disp.invalid, p.invalid);
   loadOnChange(disp.sop, p.sop);
@@ -49,32 +49,28 @@ void DisparityOutput::drive() {
 
 void DisparityOutput::tick() {
   if (reset.read()) {
-    head_ = count_ = 0;
+    fifo_.clear();
     overflow_ = false;
     credit_return.write(false);
     overflow.write(false);
     drive();
     return;
   }
-  const int depth = static_cast<int>(fifo_.size());
   // The beat on the port moved if the sink was ready at this edge.
   const bool popped = disp.valid.read() && disp.ready.read();
-  if (popped) {
-    head_ = head_ + 1 == depth ? 0 : head_ + 1;
-    --count_;
-  }
+  if (popped) fifo_.pop();
   loadOnChange(credit_return, popped);
   const WinnerBeat& w = winner.read();
   if (w.slot.emit) {
-    if (count_ == depth) {
+    if (fifo_.full()) {
       overflow_ = true;
     } else {
-      Pixel& p = fifo_[static_cast<std::size_t>((head_ + count_) % depth)];
+      Pixel p;
       p.invalid = w.slot.out_invalid || !w.slot.emit_from_work || (pixel_valid_gates_ && !w.slot.pixel_valid);
       p.data = p.invalid ? 0 : w.disparity;
       p.sop = w.slot.out_sop;
       p.eop = w.slot.out_eop;
-      ++count_;
+      fifo_.push(p);
     }
   }
   loadOnChange(overflow, overflow_);

@@ -16,6 +16,7 @@
 
 #include "avalon_st.hpp"
 #include "clocked_block.hpp"
+#include "register_fifo.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -38,8 +39,8 @@ class DisparityOutput : public ClockedBlock {
   DisparityOutput(sc_core::sc_module_name name, int fifo_depth, bool pixel_valid_gates = false);
   void tick() override;  // one rising edge of clk (see ClockedBlock)
 
-  int fifoDepth() const { return static_cast<int>(fifo_.size()); }
-  int occupancy() const { return count_; }
+  int fifoDepth() const { return fifo_.depth(); }
+  int occupancy() const { return fifo_.count(); }
   // Estimated cost on a Cyclone II for disparities of disparity_bits (the port carries them in 16 bits; the
   // upper bits are tied to 0 and cost nothing). Formula in disparity_output.cpp.
   Resources estimate(int disparity_bits) const;
@@ -54,9 +55,7 @@ class DisparityOutput : public ClockedBlock {
   };
   void drive();
 
-  std::vector<Pixel> fifo_;
-  int head_ = 0;
-  int count_ = 0;
+  RegisterFifo<Pixel> fifo_;
   bool overflow_ = false;  // a credit bug: reported by the top as a protocol error
   bool pixel_valid_gates_ = false;
 };

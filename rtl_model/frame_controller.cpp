@@ -75,8 +75,8 @@ Resources FrameController::estimate() const {
   r += mux(2, slot_bits, true);
   // Run state, sticky error and its code.
   r += registerBits(1 + 1 + 3);
-  // Issue, emit, error priority and handshake decisions: an allowance of 24 LUTs (a guess, not derived).
-  r += glue(24);
+  // Issue, emit, error priority and handshake decisions: an allowance (a guess, not derived).
+  r += glue(kControlAllowanceLuts);
   if (delayed_) {
     // Delayed output: the emitted pixel's own column and row counters (it trails the input by the lag) with their
     // region comparisons, the flush's stream column, and the lag's extra term (D - 1, + W + 1: one more adder).
@@ -87,8 +87,8 @@ Resources FrameController::estimate() const {
 }
 
 void FrameController::clear() {
-  left_fifo_ = Fifo{};
-  right_fifo_ = Fifo{};
+  left_fifo_.clear();
+  right_fifo_.clear();
   state_ = ControllerState::kIdle;
   width_ = height_ = x_ = y_ = 0;
   pixel_active_ = false;
@@ -199,7 +199,7 @@ void FrameController::tick() {
   bool have_work = pixel_active_ && next_group_ < sweeps_;
   // With delayed output the flush runs alone: the next frame waits.
   const bool flush_alone = delayed_ && flush_remaining_ > 0;
-  if (!have_work && !flush_alone && left_fifo_.count > 0 && right_fifo_.count > 0) have_work = admitPair();
+  if (!have_work && !flush_alone && !left_fifo_.empty() && !right_fifo_.empty()) have_work = admitPair();
   const bool last_group = have_work && next_group_ == sweeps_ - 1;
   const bool work_emits = last_group && pixel_tag_.emit;
   const bool credit = in_flight_ < output_fifo_depth_;
@@ -259,8 +259,8 @@ void FrameController::tick() {
     left_fifo_.push(Beat{left.data.read(), left.sop.read(), left.eop.read(), cfg_width.read(), cfg_height.read()});
   if (right.valid.read() && right.ready.read())
     right_fifo_.push(Beat{right.data.read(), right.sop.read(), right.eop.read(), 0, 0});
-  loadOnChange(left.ready, left_fifo_.count < kInputFifoDepth);
-  loadOnChange(right.ready, right_fifo_.count < kInputFifoDepth);
+  loadOnChange(left.ready, !left_fifo_.full());
+  loadOnChange(right.ready, !right_fifo_.full());
 
   trace_state_ = static_cast<int>(state_);
   if (status_error.read() != error_) {

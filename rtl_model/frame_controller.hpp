@@ -39,6 +39,7 @@
 
 #include "avalon_st.hpp"
 #include "clocked_block.hpp"
+#include "register_fifo.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -97,20 +98,6 @@ class FrameController : public ClockedBlock {
     std::uint16_t width = 0;
     std::uint16_t height = 0;
   };
-  struct Fifo {
-    std::array<Beat, kInputFifoDepth> entry{};
-    int head = 0;
-    int count = 0;
-    void push(const Beat& b) {
-      entry[static_cast<std::size_t>((head + count) % kInputFifoDepth)] = b;
-      ++count;
-    }
-    const Beat& front() const { return entry[static_cast<std::size_t>(head)]; }
-    void pop() {
-      head = (head + 1) % kInputFifoDepth;
-      --count;
-    }
-  };
   // The output pixel (if any) a slot carries.
   struct Tag {
     bool emit = false;
@@ -132,7 +119,7 @@ class FrameController : public ClockedBlock {
   const bool delayed_;  // left-right check or median on
   long long extraLag() const;  // E
   const int output_fifo_depth_;
-  Fifo left_fifo_, right_fifo_;
+  RegisterFifo<Beat, kInputFifoDepth> left_fifo_, right_fifo_;
   ControllerState state_ = ControllerState::kIdle;
   // Frame being received.
   int width_ = 0, height_ = 0;

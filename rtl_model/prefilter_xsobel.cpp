@@ -25,7 +25,7 @@ MemoryFootprint PrefilterXSobel::footprint() const {
 void PrefilterXSobel::trace(sc_core::sc_trace_file* tf) const {
   const std::string p = name();
   sc_core::sc_trace(tf, flush_remaining_, p + ".flush_remaining");
-  sc_core::sc_trace(tf, count_, p + ".fifo_count");
+  sc_core::sc_trace(tf, fifo_.count(), p + ".fifo_count");
 }
 
 void PrefilterXSobel::clear() {
@@ -36,7 +36,7 @@ void PrefilterXSobel::clear() {
   out_index_ = 0;
   flush_remaining_ = 0;
   stage1_ = Step{};
-  head_ = count_ = 0;
+  fifo_.clear();
   error_ = false;
 }
 
@@ -72,11 +72,21 @@ void PrefilterXSobel::tick() {
     status_error.write(false);
     return;
   }
-  if (out.valid.read() && out.ready.read()) {
-    head_ = (head_ + 1) % kFifoDepth;
-    --count_;
-  }
+  if (out.valid.read() && out.ready.read()) fifo_.pop();  // the consumer took the head
+  completeWindow();
+  // Stage 1: this edge's slot — an arriving pixel, one output, or both.
+  Step s;
+  const bool flushing = flush_remaining_ > 0;
+  // The flush's last output (the corner, virtual row H + 1) reads nothing: its slot leaves the window to the
+  // arriving pixel, the first of the next frame's second row.
+  const bool flush_reads = flushing && (out_index_ + out_.width + 1) / out_.width == out_.height;
+  if (in.valid.read() && in.ready.read()) acceptInput(s, flush_reads);
+  if (flushing) flushOutput(s);
+  stage1_ = s;
+  drivePorts();
+}
 
+void PrefilterXSobel::completeWindow() {
   // Stage 2: the words read at the previous edge complete the window column; the Sobel register feeds the FIFO.
   if (stage1_.shift) {
     auto word = [&](int l) { return l < 0 ? static_cast<int>(stage1_.px) : static_cast<int>(lanes_[l].q()[0]); };
@@ -90,102 +100,100 @@ void PrefilterXSobel::tick() {
   if (stage1_.output) {
     OutPixel o = stage1_.out;
     o.value = stage1_.out_cap ? static_cast<std::uint8_t>(cap_) : sobel();
-    fifo_[static_cast<std::size_t>((head_ + count_) % kFifoDepth)] = o;
-    ++count_;
+    fifo_.push(o);
   }
+}
 
-  // Stage 1: this edge's slot — an arriving pixel, one output, or both.
-  Step s;
-  const bool flushing = flush_remaining_ > 0;
-  // The flush's last output (the corner, virtual row H + 1) reads nothing: its slot leaves the window to the
-  // arriving pixel, the first of the next frame's second row.
-  const bool flush_reads = flushing && (out_index_ + out_.width + 1) / out_.width == out_.height;
-  if (in.valid.read() && in.ready.read()) {
-    const bool sop = in.sop.read();
-    if (sop) {
-      if (in_frame_) error_ = true;  // the frame before was cut short; this one starts afresh
-      in_ = FrameSize{in_cfg_width.read(), in_cfg_height.read(), row_count_};
-      in_x_ = in_y_ = 0;
-      // A size the line buffers or the definition cannot take: the frame is dropped (and flagged).
-      in_frame_ = in_.width >= config_.sad.minWidth() && in_.width <= config_.max_width &&
-                  in_.height >= config_.sad.minHeight() && in_.height <= stereo::Limits::kMaxHeight;
-      if (!in_frame_) error_ = true;
-    }
-    if (sop && in_frame_) {
-      if (!out_frame_) {
-        out_frame_ = true;
-        out_ = in_;
-        out_index_ = 0;
-      } else {
-        pending_frame_ = true;
-        pending_ = in_;
-      }
-    }
-    if (!in_frame_) {
-      error_ = true;  // a beat outside a frame: dropped
-    } else {
-      const bool last = in_x_ == in_.width - 1 && in_y_ == in_.height - 1;
-      if (in.eop.read() != last) error_ = true;  // endofpacket missing at the last pixel, or elsewhere
-      const std::uint8_t px = in.data.read();
-      const int column = in_x_;
-      lanes_[lane(row_count_)].write(column, &px);
-      const long long k = static_cast<long long>(in_y_) * in_.width + in_x_;
-      if (!flush_reads) {
-        // The column x of rows y-2, y-1 (reflect-101 at the top: row -1 is the arriving row 1) and y.
-        s.shift = true;
-        s.px = px;
-        s.lane_top = in_y_ >= 2 ? lane(row_count_ + kLanes - 2) : -1;
-        s.lane_mid = in_y_ >= 1 ? lane(row_count_ + kLanes - 1) : -1;
-        for (int l : {s.lane_top, s.lane_mid})
-          if (l >= 0) lanes_[l].read(column);
-        if (k >= in_.width + 1) issueOutput(s, false);
-      }
-      if (++in_x_ == in_.width) {
-        in_x_ = 0;
-        ++in_y_;
-        ++row_count_;
-      }
-      if (in_y_ == in_.height) {  // the frame's last pixel: W + 1 outputs remain, the last row read back
-        in_frame_ = false;
-        flush_remaining_ = in_.width + 1;
-      }
-    }
+void PrefilterXSobel::startFrame() {
+  if (in_frame_) error_ = true;  // the frame before was cut short; this one starts afresh
+  in_ = FrameSize{in_cfg_width.read(), in_cfg_height.read(), row_count_};
+  in_x_ = in_y_ = 0;
+  // A size the line buffers or the definition cannot take: the frame is dropped (and flagged).
+  in_frame_ = in_.width >= config_.sad.minWidth() && in_.width <= config_.max_width &&
+              in_.height >= config_.sad.minHeight() && in_.height <= stereo::Limits::kMaxHeight;
+  if (!in_frame_) {
+    error_ = true;
+    return;
   }
+  if (!out_frame_) {
+    out_frame_ = true;
+    out_ = in_;
+    out_index_ = 0;
+  } else {
+    pending_frame_ = true;
+    pending_ = in_;
+  }
+}
+
+void PrefilterXSobel::acceptInput(Step& s, bool flush_reads) {
+  if (in.sop.read()) startFrame();
+  if (!in_frame_) {
+    error_ = true;  // a beat outside a frame: dropped
+    return;
+  }
+  const bool last = in_x_ == in_.width - 1 && in_y_ == in_.height - 1;
+  if (in.eop.read() != last) error_ = true;  // endofpacket missing at the last pixel, or elsewhere
+  const std::uint8_t px = in.data.read();
+  const int column = in_x_;
+  lanes_[lane(row_count_)].write(column, &px);
+  const long long k = static_cast<long long>(in_y_) * in_.width + in_x_;
+  if (!flush_reads) {
+    // The column x of rows y-2, y-1 (reflect-101 at the top: row -1 is the arriving row 1) and y.
+    s.shift = true;
+    s.px = px;
+    s.lane_top = in_y_ >= 2 ? lane(row_count_ + kLanes - 2) : -1;
+    s.lane_mid = in_y_ >= 1 ? lane(row_count_ + kLanes - 1) : -1;
+    for (int l : {s.lane_top, s.lane_mid})
+      if (l >= 0) lanes_[l].read(column);
+    if (k >= in_.width + 1) issueOutput(s, false);
+  }
+  if (++in_x_ == in_.width) {
+    in_x_ = 0;
+    ++in_y_;
+    ++row_count_;
+  }
+  if (in_y_ == in_.height) {  // the frame's last pixel: W + 1 outputs remain, the last row read back
+    in_frame_ = false;
+    flush_remaining_ = in_.width + 1;
+  }
+}
+
+void PrefilterXSobel::flushOutput(Step& s) {
   // A flush output waits with the input while the FIFO has no room for both: the next frame's first row enters
   // beside the flush instead of after it (which would idle the consumer for a row). Alone it needs one place.
   const long long next_in = in_frame_ ? static_cast<long long>(in_y_) * in_.width + in_x_ : 0;
   const bool input_may_join = !in_frame_ || next_in < in_.width || (next_in == in_.width && flush_remaining_ == 1);
-  if (flushing && count_ < kFifoDepth && (in.ready.read() || !input_may_join)) {
-    // Virtual input k = index + W + 1 of rows H and H + 1: row H reflects to rows H-2, H-1, H-2.
-    const long long kv = out_index_ + out_.width + 1;
-    const int column = static_cast<int>(kv % out_.width);
-    if (kv / out_.width == out_.height) {
-      s.shift = true;
-      s.reflect = true;
-      s.lane_top = lane(out_.base + out_.height - 2);
-      s.lane_mid = lane(out_.base + out_.height - 1);
-      lanes_[s.lane_top].read(column);
-      lanes_[s.lane_mid].read(column);
-    }
-    issueOutput(s, false);
-    --flush_remaining_;
+  if (!(!fifo_.full() && (in.ready.read() || !input_may_join))) return;
+  // Virtual input k = index + W + 1 of rows H and H + 1: row H reflects to rows H-2, H-1, H-2.
+  const long long kv = out_index_ + out_.width + 1;
+  const int column = static_cast<int>(kv % out_.width);
+  if (kv / out_.width == out_.height) {
+    s.shift = true;
+    s.reflect = true;
+    s.lane_top = lane(out_.base + out_.height - 2);
+    s.lane_mid = lane(out_.base + out_.height - 1);
+    lanes_[s.lane_top].read(column);
+    lanes_[s.lane_mid].read(column);
   }
-  stage1_ = s;
+  issueOutput(s, false);
+  --flush_remaining_;
+}
 
+void PrefilterXSobel::drivePorts() {
   // Ready for the next edge: room for its output behind the one in stage 1, and while a flush runs only pixels of
   // the next frame's first row (they produce no output and their lane holds no row the flush reads), plus the
   // first pixel of its second row beside the flush's last output.
-  const int in_flight = count_ + (stage1_.output ? 1 : 0);
+  const int in_flight = fifo_.count() + (stage1_.output ? 1 : 0);
   const long long next_k = in_frame_ ? static_cast<long long>(in_y_) * in_.width + in_x_ : 0;
   const bool flush_next = flush_remaining_ > 0;
   const bool ready = in_flight + 1 < kFifoDepth &&
                      (!flush_next || !in_frame_ || next_k < in_.width || (next_k == in_.width && flush_remaining_ == 1));
   loadOnChange(in.ready, ready);
 
-  const bool valid = count_ > 0;
+  const bool valid = !fifo_.empty();
   loadOnChange(out.valid, valid);
   if (valid) {
-    const OutPixel& o = fifo_[static_cast<std::size_t>(head_)];
+    const OutPixel& o = fifo_.front();
     out.data.write(o.value);
     loadOnChange(out.sop, o.sop);
     loadOnChange(out.eop, o.eop);
@@ -215,7 +223,7 @@ Resources PrefilterXSobel::estimate() const {
   // Input column and row, output index, flush count, row count mod 3; frame sizes in and out.
   r += cost::counter(column_bits) * 2 + cost::counter(2 * size_bits) + cost::counter(size_bits) + cost::counter(2);
   r += cost::registerBits(4LL * size_bits);
-  r += cost::glue(24);  // slot decisions, ready, border and reflection selects: an allowance, not derived
+  r += cost::glue(cost::kControlAllowanceLuts);  // slot decisions, ready, border and reflection selects
   return r;
 }
 

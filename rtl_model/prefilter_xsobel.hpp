@@ -29,6 +29,7 @@
 #include "avalon_st.hpp"
 #include "clocked_block.hpp"
 #include "m4k_ram.hpp"
+#include "register_fifo.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 
@@ -82,6 +83,14 @@ class PrefilterXSobel : public ClockedBlock {
   std::uint8_t sobel() const;
   // The output of index out_index_ of the output frame, as a step (advances the output bookkeeping).
   void issueOutput(Step& s, bool cap);
+  // tick()'s steps, in order (the beat the consumer took leaves the FIFO first): stage 2 (the words read at the last edge
+  // complete the window; the Sobel result enters the FIFO); stage 1 (the arriving pixel, its startofpacket
+  // starting a frame; a flush output); the ports for the next edge.
+  void completeWindow();
+  void startFrame();
+  void acceptInput(Step& s, bool flush_reads);
+  void flushOutput(Step& s);
+  void drivePorts();
 
   const stereo::PipelineConfig config_;
   const int cap_;
@@ -102,8 +111,7 @@ class PrefilterXSobel : public ClockedBlock {
   Step stage1_;
   std::array<std::array<int, 3>, 3> window_{};
   // Output FIFO.
-  std::array<OutPixel, kFifoDepth> fifo_{};
-  int head_ = 0, count_ = 0;
+  RegisterFifo<OutPixel, kFifoDepth> fifo_;
   bool error_ = false;
 };
 

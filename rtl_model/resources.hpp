@@ -58,6 +58,9 @@ namespace cost {
 Resources registerBits(long long n);
 // Free-standing LUTs for decoding and control: `luts` LEs, no register (a stated allowance where noted).
 Resources glue(long long luts);
+// The LUTs allowed for a block's control decisions (issue, handshake, selects) where they are not counted gate by
+// gate: a guess, not derived (FrameController, PrefilterXSobel).
+constexpr long long kControlAllowanceLuts = 24;
 // An adder or subtractor with an n-bit result on the carry chain: n LEs (the LE's arithmetic mode computes
 // one sum bit and the carry), with the result registered in the same LEs when `registered`.
 Resources adder(int n, bool registered);

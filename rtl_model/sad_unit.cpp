@@ -5,8 +5,9 @@ namespace rtl {
 SadUnit::SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int index)
     : SadUnit(name, config, index, MatchingCost::of(config)) {}
 
-SadUnit::SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int index, MatchingCost cost)
-    : sc_module(name), index_(index), config_(config), cost_(cost) {}
+// index (u) places the unit in SadArray's register arrays (attachRegisters); the unit itself does not need it.
+SadUnit::SadUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int /*index*/, MatchingCost cost)
+    : sc_module(name), config_(config), cost_(cost) {}
 
 long long SadUnit::registerBits(const stereo::PipelineConfig& config) const {
   // The column-cost register and, per group, the window sum (costBits) and the w column costs it has summed

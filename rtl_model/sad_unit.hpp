@@ -42,14 +42,12 @@ class SadUnit : public sc_core::sc_module {
     window_sum_group0_ = window_sum_group0;
   }
 
-  int index() const { return index_; }
   long long registerBits(const stereo::PipelineConfig& config) const;
   // Estimated cost on a Cyclone II (resources.hpp); formula in sad_unit.cpp.
   Resources estimate() const;
   void trace(sc_core::sc_trace_file* tf) const;
 
  private:
-  int index_;
   const std::uint32_t* column_cost_ = nullptr;
   const std::uint32_t* window_sum_group0_ = nullptr;
   stereo::PipelineConfig config_;       // for estimate()

@@ -50,6 +50,17 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
       sad_array("sad_array", config_),
       wta("wta", config_),
       output("output", Timing::outputFifoDepth(config_), config_.sad.lrCheck() || config_.sad.medianFilter()) {
+  bindController();
+  bindLineBuffers();
+  bindCostsAndWinner();
+  if (opencv) bindOpenCvStages();
+  bindOutput(bindMatchingStages());
+  delayed_ = lr || median;
+  census_on_ = census != nullptr;
+  clockFromOneProcess();
+}
+
+void StereoTop::bindController() {
   controller.clk(clk);
   controller.reset(reset);
   if (opencv) {
@@ -89,7 +100,9 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
   controller.output_overflow(output_overflow_);
   controller.status_error(status_error);
   controller.status_code(status_code);
+}
 
+void StereoTop::bindLineBuffers() {
   for (LineBuffer* lb : {&left_lines, &right_lines}) {
     lb->clk(clk);
     lb->reset(reset);
@@ -97,23 +110,25 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
   }
   left_lines.column_out(left_column_);
   right_lines.column_out(right_column_);
-  if (census) {
-    CensusBlocks& c = *census;
-    for (CensusTransform* t : {&c.left_census, &c.right_census}) {
-      t->clk(clk);
-      t->reset(reset);
-      t->slot_in(slot_);
-    }
-    c.left_census.census(c.left_vectors);
-    c.right_census.census(c.right_vectors);
-    left_lines.census_in(c.left_vectors);
-    right_lines.census_in(c.right_vectors);
-    left_lines.census_out(c.left_columns);
-    right_lines.census_out(c.right_columns);
-    sad_array.left_census(c.left_columns);
-    sad_array.right_census(c.right_columns);
+  if (!census) return;
+  // Census cost: the transforms between the slot bus and the line buffers, which then carry census columns.
+  CensusBlocks& c = *census;
+  for (CensusTransform* t : {&c.left_census, &c.right_census}) {
+    t->clk(clk);
+    t->reset(reset);
+    t->slot_in(slot_);
   }
+  c.left_census.census(c.left_vectors);
+  c.right_census.census(c.right_vectors);
+  left_lines.census_in(c.left_vectors);
+  right_lines.census_in(c.right_vectors);
+  left_lines.census_out(c.left_columns);
+  right_lines.census_out(c.right_columns);
+  sad_array.left_census(c.left_columns);
+  sad_array.right_census(c.right_columns);
+}
 
+void StereoTop::bindCostsAndWinner() {
   sad_array.clk(clk);
   sad_array.reset(reset);
   sad_array.left_column(left_column_);
@@ -127,32 +142,34 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
   wta.reset(reset);
   wta.costs(costs_);
   wta.winner(winner_);
+}
 
-  if (opencv) {
-    OpenCvBlocks& o = *opencv;
-    o.texture.clk(clk);
-    o.texture.reset(reset);
-    o.texture.left_column(left_column_);
-    o.texture.texture(o.texture_bus);
-    o.store.clk(clk);
-    o.store.reset(reset);
-    o.store.costs(costs_);
-    o.store.texture(o.texture_bus);
-    o.store.pixel_costs(o.pixel_costs);
-    o.checker.clk(clk);
-    o.checker.reset(reset);
-    o.checker.winner(winner_);
-    o.checker.pixel_costs(o.pixel_costs);
-    o.checker.checked(o.checked);
-    o.subpixel.clk(clk);
-    o.subpixel.reset(reset);
-    o.subpixel.checked(o.checked);
-    o.subpixel.winner(o.coded);
-    PixelCostsBeat idle;
-    idle.cost.assign(static_cast<std::size_t>(config_.sad.disparities), 0);
-    o.pixel_costs.write(idle);
-  }
+void StereoTop::bindOpenCvStages() {
+  OpenCvBlocks& o = *opencv;
+  o.texture.clk(clk);
+  o.texture.reset(reset);
+  o.texture.left_column(left_column_);
+  o.texture.texture(o.texture_bus);
+  o.store.clk(clk);
+  o.store.reset(reset);
+  o.store.costs(costs_);
+  o.store.texture(o.texture_bus);
+  o.store.pixel_costs(o.pixel_costs);
+  o.checker.clk(clk);
+  o.checker.reset(reset);
+  o.checker.winner(winner_);
+  o.checker.pixel_costs(o.pixel_costs);
+  o.checker.checked(o.checked);
+  o.subpixel.clk(clk);
+  o.subpixel.reset(reset);
+  o.subpixel.checked(o.checked);
+  o.subpixel.winner(o.coded);
+  PixelCostsBeat idle;
+  idle.cost.assign(static_cast<std::size_t>(config_.sad.disparities), 0);
+  o.pixel_costs.write(idle);
+}
 
+sc_core::sc_signal_inout_if<WinnerBeat>& StereoTop::bindMatchingStages() {
   // The left-right check and the median after the tree, each on the bus before it.
   sc_core::sc_signal_inout_if<WinnerBeat>* last = &winner_;
   if (lr) {
@@ -170,19 +187,22 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
     median->filter.out(median->filtered);
     last = &median->filtered;
   }
+  return *last;
+}
 
+void StereoTop::bindOutput(sc_core::sc_signal_inout_if<WinnerBeat>& winner) {
   output.clk(clk);
   output.reset(reset);
   if (opencv)
     output.winner(opencv->coded);
   else
-    output.winner(*last);
+    output.winner(winner);
   output.disp.bind(disp);
   output.credit_return(credit_return_);
   output.overflow(output_overflow_);
+}
 
-  delayed_ = lr || median;
-  census_on_ = census != nullptr;
+void StereoTop::clockFromOneProcess() {
   // One clocked process for the whole design: the blocks' edges in reverse pipeline order (ClockedBlock).
   for (ClockedBlock* block : clockedBlocks()) block->clockedByParent();
   SC_HAS_PROCESS(StereoTop);

@@ -84,6 +84,18 @@ class StereoTop : public sc_core::sc_module {
 
  private:
   static const stereo::PipelineConfig& validated(const stereo::PipelineConfig& config);
+  // Elaboration, in the order the constructor takes it: the FrameController on the inputs (through the prefilters in
+  // the OpenCV mode); the line buffers on the slot bus (with the census transforms); the SadArray and WtaTree on the
+  // column and cost buses; the OpenCV mode's texture, store, uniqueness and sub-pixel blocks; the left-right check
+  // and the median after the tree (returns the bus the last of them drives: the winner bus without them); the
+  // DisparityOutput on that bus and the disparity port; the one clocked process.
+  void bindController();
+  void bindLineBuffers();
+  void bindCostsAndWinner();
+  void bindOpenCvStages();
+  sc_core::sc_signal_inout_if<WinnerBeat>& bindMatchingStages();
+  void bindOutput(sc_core::sc_signal_inout_if<WinnerBeat>& winner);
+  void clockFromOneProcess();
   // The design's clocked blocks, which this module clocks from its one process, tick().
   std::vector<ClockedBlock*> clockedBlocks();
   void tick();

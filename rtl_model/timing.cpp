@@ -34,7 +34,7 @@ int Timing::latencyCycles(const stereo::PipelineConfig& config) {
   return pipelineLatency(config) + queued * (config.sweeps() - 1);
 }
 
-int Timing::outputFifoDepth(const stereo::PipelineConfig& config) { return pipelineLatency(config) + 4; }
+int Timing::outputFifoDepth(const stereo::PipelineConfig& config) { return pipelineLatency(config) + kOutputFifoMargin; }
 
 long long Timing::windowLag(const stereo::PipelineConfig& config, int width) {
   // The prefilter's 3 x 3 window adds a row and a column in the OpenCV mode.

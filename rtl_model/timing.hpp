@@ -23,8 +23,11 @@ struct Timing {
   static int pipelineLatency(const stereo::PipelineConfig& config);
   // pipelineLatency + (input FIFO depth + 1 [+ prefilter FIFO depth - 1]) (D / P - 1).
   static int latencyCycles(const stereo::PipelineConfig& config);
-  // Output FIFO depth: enough credits for a full pipeline at one pixel per cycle, plus margin.
+  // Output FIFO depth: enough credits for a full pipeline at one pixel per cycle (pipelineLatency), plus
+  // kOutputFifoMargin entries.
   static int outputFifoDepth(const stereo::PipelineConfig& config);
+  // The output FIFO's entries beyond the pipeline latency: a margin chosen with the design, not derived.
+  static constexpr int kOutputFifoMargin = 4;
   // Per pixel: D / P slots; per frame: W x H pixels; with the left-right check or the median (whose flush runs on
   // slots of its own) + windowLag.
   static long long steadyStateCyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
