@@ -16,18 +16,18 @@ void PixelSource::present() {
   const long long last = static_cast<long long>(f.width) * f.height - 1;
   out.data.write(f.pixels[index_]);
   // The framing and size signals change rarely: write them only then (a write costs the kernel even when equal).
-  if (out.sop.read() != (index_ == 0)) out.sop.write(index_ == 0);
-  if (out.eop.read() != (index_ == last)) out.eop.write(index_ == last);
+  rtl::loadOnChange(out.sop, index_ == 0);
+  rtl::loadOnChange(out.eop, index_ == last);
   if (index_ == 0) {
     cfg_width.write(static_cast<std::uint16_t>(f.width));
     cfg_height.write(static_cast<std::uint16_t>(f.height));
   }
-  if (!out.valid.read()) out.valid.write(true);
+  rtl::loadOnChange(out.valid, true);
 }
 
 void PixelSource::tick() {
   if (reset.read()) {
-    if (out.valid.read()) out.valid.write(false);
+    rtl::loadOnChange(out.valid, false);
     return;
   }
   const bool holding = out.valid.read();

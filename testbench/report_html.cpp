@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "stereo/html_page.hpp"
+#include "stereo/metrics_json.hpp"
 
 namespace tb {
 
@@ -27,20 +28,6 @@ std::string text(const json& j, const char* key, const std::string& otherwise = 
   if (v.is_number_integer()) return std::to_string(v.get<long long>());
   if (v.is_number()) return format("%.4g", v.get<double>());
   return v.dump();
-}
-
-stereo::Metrics metrics(const json& j) {
-  stereo::Metrics m;
-  m.region_pixels = j.value("region_pixels", 0LL);
-  m.evaluated_pixels = j.value("evaluated_pixels", 0LL);
-  m.coverage = j.value("coverage", 0.0);
-  m.bad05 = j.value("bad05", 0.0);
-  m.bad1 = j.value("bad1", 0.0);
-  m.bad2 = j.value("bad2", 0.0);
-  m.bad4 = j.value("bad4", 0.0);
-  m.avg_err = j.value("avg_err", 0.0);
-  m.rms = j.value("rms", 0.0);
-  return m;
 }
 
 // Issue 10's matching stages when the report has them: ", cost census (c 5), lr-check 1, median 3".
@@ -120,9 +107,10 @@ std::string reportHtml(const HtmlInputs& in) {
   page.heading("Accuracy against the ground truth");
   if (r.contains("accuracy")) {
     const json& a = r["accuracy"];
-    std::vector<std::pair<std::string, stereo::Metrics>> rows = {{"model (" + text(config, "model") + ")", metrics(a)}};
-    if (a.contains("golden")) rows.push_back({"golden model", metrics(a["golden"])});
-    if (a.contains("opencv_bm")) rows.push_back({"cv::StereoBM", metrics(a["opencv_bm"])});
+    std::vector<std::pair<std::string, stereo::Metrics>> rows = {
+        {"model (" + text(config, "model") + ")", stereo::metricsFromJson(a)}};
+    if (a.contains("golden")) rows.push_back({"golden model", stereo::metricsFromJson(a["golden"])});
+    if (a.contains("opencv_bm")) rows.push_back({"cv::StereoBM", stereo::metricsFromJson(a["opencv_bm"])});
     page.accuracy(rows);
     if (a.contains("opencv_bm")) page.paragraph("cv::StereoBM: " + text(a["opencv_bm"], "params"));
   } else {

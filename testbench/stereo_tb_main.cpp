@@ -434,7 +434,11 @@ int run(const Options& o) {
   run.options.reset_at_cycle = o.reset_at_cycle;
   run.options.model = model;
   run.options.progress = progress.enabled() ? &progress : nullptr;
-  if (!o.quiet) std::fprintf(stderr, "stereo_tb: seed %llu\n", static_cast<unsigned long long>(o.seed));
+  // The seed matters only when the testbench makes random choices (input gaps, output stalls); report.json's
+  // config.seed keeps it in any case.
+  const bool random_choices = o.input_gap_prob > 0.0 || o.output_stall_prob > 0.0;
+  if (!o.quiet && random_choices)
+    std::fprintf(stderr, "stereo_tb: seed %llu\n", static_cast<unsigned long long>(o.seed));
 
   // Each frame as its outputs are checked: the delivered map (the hardware's, with the speckle filter after it
   // when asked for), cv::StereoBM on the same pair (the OpenCV mode must equal it at every pixel), accuracy against

@@ -110,9 +110,9 @@ void winnerTakeAll(const cv::Mat1i& cost, int d, Winner& winner) {
 }
 
 MatchResult match(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::SadConfig& config) {
-  if (left.empty() || right.empty()) throw stereo::InputError("computeSad: an input image is empty");
+  if (left.empty() || right.empty()) throw stereo::InputError("golden::match: an input image is empty");
   if (left.size() != right.size())
-    throw stereo::InputError("computeSad: left image is " + std::to_string(left.cols) + "x" +
+    throw stereo::InputError("golden::match: left image is " + std::to_string(left.cols) + "x" +
                              std::to_string(left.rows) + " but right image is " + std::to_string(right.cols) +
                              "x" + std::to_string(right.rows));
   config.validateFrame(left.cols, left.rows);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/scratch_dir.hpp"
 #include "../support/tool_run.hpp"
 #include "stereo/scenes.hpp"
 
@@ -19,19 +20,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("stereo_tb_matching_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 TEST(MatchingTbMiddlebury, TeddyCensusCheckMedianBitExactWithTheNewReportKeys) {
   const std::optional<stereo::Scene> scene = stereo::findSharedScene("teddy");
   if (!scene) GTEST_SKIP() << "no ../shared/middlebury (or no scene teddy)";
   const fs::path binary = tooltest::toolPath("stereo_tb");
   ASSERT_TRUE(fs::exists(binary)) << "stereo_tb not found through STEREO_BIN_DIR";
-  const fs::path dir = scratch("teddy");
+  const tooltest::ScratchDir dir("stereo_tb_matching_", "teddy");
   const tooltest::ToolRun r = tooltest::runTool(
       binary,
       {"--left", scene->left, "--right", scene->right, "--gt", scene->gt, "--gt-scale", std::to_string(scene->gt_scale),
@@ -57,7 +51,6 @@ TEST(MatchingTbMiddlebury, TeddyCensusCheckMedianBitExactWithTheNewReportKeys) {
   for (const auto& b : j["hardware"]["resources"]["blocks"]) blocks.push_back(b["block"].get<std::string>());
   for (const char* b : {"dut.left_census", "dut.right_census", "dut.lr_check", "dut.median"})
     EXPECT_NE(std::find(blocks.begin(), blocks.end(), b), blocks.end()) << b;
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -9,23 +9,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/scratch_dir.hpp"
 #include "../support/tool_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("stereo_tb_matching_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 TEST(MatchingTbCli, HdlAndLockstepRefuseTheStagesWithOneLine) {
   const fs::path binary = tooltest::toolPath("stereo_tb");
   ASSERT_TRUE(fs::exists(binary));
-  const fs::path dir = scratch("hdl");
+  const tooltest::ScratchDir dir("stereo_tb_matching_", "hdl");
   for (const char* model : {"hdl", "lockstep"})
     for (const std::vector<std::string>& stage :
          {std::vector<std::string>{"--lr-check", "0"}, {"--median", "3"}, {"--cost", "census", "--lr-check", "1"},
@@ -38,7 +32,6 @@ TEST(MatchingTbCli, HdlAndLockstepRefuseTheStagesWithOneLine) {
       EXPECT_NE(r.err.find("not in the HDL"), std::string::npos) << r.err;
       EXPECT_FALSE(fs::exists(dir / "out" / "report.json"));
     }
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/scratch_dir.hpp"
 #include "../support/tool_run.hpp"
 
 namespace {
@@ -20,14 +21,6 @@ const std::vector<std::string> kTools = {"stereo_tb", "stereo_golden", "stereo_d
 
 class CliStyle : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    dir_ = fs::temp_directory_path() / ("cli_style_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // The tool as a user starts it: without the variable the test launcher sets to silence SystemC.
   tooltest::ToolRun run(const std::string& tool, const std::vector<std::string>& args) const {
     const fs::path binary = tooltest::toolPath(tool);
@@ -42,7 +35,7 @@ class CliStyle : public ::testing::Test {
     EXPECT_EQ(r.err.find("Copyright"), std::string::npos) << what << ":\n" << r.err;
   }
 
-  fs::path dir_;
+  const tooltest::ScratchDir dir_{"cli_style_"};  // the running test's own folder
 };
 
 TEST_F(CliStyle, HelpIsGroupedInTheSharedOrderWithoutBanner) {
@@ -98,7 +91,7 @@ TEST_F(CliStyle, ScaleAndGroundTruthMistakesGetOneShortLine) {
   expectRejected("stereo_golden", {"--left", "l.png", "--right", "r.png", "--gt", "gt.png", "--gt-scale", "0"},
                  "--gt-scale: must be a positive number, got '0'");
   expectRejected("stereo_tb", {"--gt-scale", "3"}, "--gt-scale needs --gt");
-  expectRejected("stereo_tb", {"--left", "l.png", "--right", "r.png", "--gt", dir_.string()}, "is a folder");
+  expectRejected("stereo_tb", {"--left", "l.png", "--right", "r.png", "--gt", dir_.path().string()}, "is a folder");
 }
 
 // --parallel-units means "all disparities in parallel" unless given, in stereo_tb and stereo_bench alike: the

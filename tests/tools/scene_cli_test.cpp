@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "stereo/pfm.hpp"
+#include "../support/scratch_dir.hpp"
 #include "../support/tool_run.hpp"
 
 namespace {
@@ -22,14 +23,6 @@ namespace fs = std::filesystem;
 
 class SceneCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    dir_ = fs::temp_directory_path() / ("scene_cli_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   tooltest::ToolRun run(const std::string& tool, const std::vector<std::string>& args) const {
     const fs::path binary = tooltest::toolPath(tool);
     EXPECT_TRUE(fs::exists(binary)) << tool << " not found through STEREO_BIN_DIR";
@@ -76,7 +69,7 @@ class SceneCli : public ::testing::Test {
     return false;
   }
 
-  fs::path dir_;
+  const tooltest::ScratchDir dir_{"scene_cli_"};  // the running test's own folder
 };
 
 TEST_F(SceneCli, StereoGoldenReadsEveryLayoutWithSceneAlone) {

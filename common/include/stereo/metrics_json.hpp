@@ -2,19 +2,37 @@
 // --json). Header-only: the tools that include it link nlohmann_json themselves (stereo_eval does not).
 #pragma once
 
+#include <utility>
+
 #include <nlohmann/json.hpp>
 
 #include "stereo/metrics.hpp"
 
 namespace stereo {
 
+// Each field of stereo::Metrics under its report key, the one list both directions read.
+struct MetricsFields {
+  static constexpr std::pair<const char*, long long Metrics::*> kCounts[] = {
+      {"region_pixels", &Metrics::region_pixels}, {"evaluated_pixels", &Metrics::evaluated_pixels}};
+  static constexpr std::pair<const char*, double Metrics::*> kScores[] = {
+      {"coverage", &Metrics::coverage}, {"bad05", &Metrics::bad05}, {"bad1", &Metrics::bad1},
+      {"bad2", &Metrics::bad2},         {"bad3", &Metrics::bad3},   {"bad4", &Metrics::bad4},
+      {"d1", &Metrics::d1},             {"avg_err", &Metrics::avg_err}, {"rms", &Metrics::rms}};
+};
+
 inline nlohmann::json toJson(const Metrics& m) {
-  return {{"region_pixels", m.region_pixels}, {"evaluated_pixels", m.evaluated_pixels},
-          {"coverage", m.coverage},           {"bad05", m.bad05},
-          {"bad1", m.bad1},                   {"bad2", m.bad2},
-          {"bad3", m.bad3},                   {"bad4", m.bad4},
-          {"d1", m.d1},                       {"avg_err", m.avg_err},
-          {"rms", m.rms}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, field] : MetricsFields::kCounts) j[key] = m.*field;
+  for (const auto& [key, field] : MetricsFields::kScores) j[key] = m.*field;
+  return j;
+}
+
+// The inverse of toJson; a key the object lacks leaves its field 0 (a report written before the key existed).
+inline Metrics metricsFromJson(const nlohmann::json& j) {
+  Metrics m;
+  for (const auto& [key, field] : MetricsFields::kCounts) m.*field = j.value(key, 0LL);
+  for (const auto& [key, field] : MetricsFields::kScores) m.*field = j.value(key, 0.0);
+  return m;
 }
 
 // {"all": ..., "mask": ...} (the mask's scores when there are any).
