@@ -14,7 +14,9 @@
 
 #include <systemc>
 
+#include "avalon_st.hpp"
 #include "clocked_block.hpp"
+#include "register_fifo.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -28,12 +30,7 @@ class DisparityOutput : public ClockedBlock {
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
   sc_core::sc_in<WinnerBeat> winner{"winner"};
-  sc_core::sc_out<std::uint16_t> disp_data{"disp_data"};
-  sc_core::sc_out<bool> disp_invalid{"disp_invalid"};
-  sc_core::sc_out<bool> disp_valid{"disp_valid"};
-  sc_core::sc_in<bool> disp_ready{"disp_ready"};
-  sc_core::sc_out<bool> disp_sop{"disp_sop"};
-  sc_core::sc_out<bool> disp_eop{"disp_eop"};
+  DisparityOut disp{"disp_"};  // the Avalon-ST disparity port: disp_data, disp_invalid, disp_valid, ...
   sc_core::sc_out<bool> credit_return{"credit_return"};
   sc_core::sc_out<bool> overflow{"overflow"};  // sticky: a push found the FIFO full (never expected)
 
@@ -42,8 +39,8 @@ class DisparityOutput : public ClockedBlock {
   DisparityOutput(sc_core::sc_module_name name, int fifo_depth, bool pixel_valid_gates = false);
   void tick() override;  // one rising edge of clk (see ClockedBlock)
 
-  int fifoDepth() const { return static_cast<int>(fifo_.size()); }
-  int occupancy() const { return count_; }
+  int fifoDepth() const { return fifo_.depth(); }
+  int occupancy() const { return fifo_.count(); }
   // Estimated cost on a Cyclone II for disparities of disparity_bits (the port carries them in 16 bits; the
   // upper bits are tied to 0 and cost nothing). Formula in disparity_output.cpp.
   Resources estimate(int disparity_bits) const;
@@ -58,9 +55,7 @@ class DisparityOutput : public ClockedBlock {
   };
   void drive();
 
-  std::vector<Pixel> fifo_;
-  int head_ = 0;
-  int count_ = 0;
+  RegisterFifo<Pixel> fifo_;
   bool overflow_ = false;  // a credit bug: reported by the top as a protocol error
   bool pixel_valid_gates_ = false;
 };

@@ -37,7 +37,9 @@
 
 #include <systemc>
 
+#include "avalon_st.hpp"
 #include "clocked_block.hpp"
+#include "register_fifo.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -70,16 +72,8 @@ class FrameController : public ClockedBlock {
 
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<std::uint8_t> left_data{"left_data"};
-  sc_core::sc_in<bool> left_valid{"left_valid"};
-  sc_core::sc_out<bool> left_ready{"left_ready"};
-  sc_core::sc_in<bool> left_sop{"left_sop"};
-  sc_core::sc_in<bool> left_eop{"left_eop"};
-  sc_core::sc_in<std::uint8_t> right_data{"right_data"};
-  sc_core::sc_in<bool> right_valid{"right_valid"};
-  sc_core::sc_out<bool> right_ready{"right_ready"};
-  sc_core::sc_in<bool> right_sop{"right_sop"};
-  sc_core::sc_in<bool> right_eop{"right_eop"};
+  StreamIn<std::uint8_t> left{"left_"};  // left_data, left_valid, left_ready, left_sop, left_eop
+  StreamIn<std::uint8_t> right{"right_"};
   sc_core::sc_in<std::uint16_t> cfg_width{"cfg_width"};
   sc_core::sc_in<std::uint16_t> cfg_height{"cfg_height"};
   sc_core::sc_out<Slot> slot{"slot"};
@@ -104,20 +98,6 @@ class FrameController : public ClockedBlock {
     std::uint16_t width = 0;
     std::uint16_t height = 0;
   };
-  struct Fifo {
-    std::array<Beat, kInputFifoDepth> entry{};
-    int head = 0;
-    int count = 0;
-    void push(const Beat& b) {
-      entry[static_cast<std::size_t>((head + count) % kInputFifoDepth)] = b;
-      ++count;
-    }
-    const Beat& front() const { return entry[static_cast<std::size_t>(head)]; }
-    void pop() {
-      head = (head + 1) % kInputFifoDepth;
-      --count;
-    }
-  };
   // The output pixel (if any) a slot carries.
   struct Tag {
     bool emit = false;
@@ -139,7 +119,7 @@ class FrameController : public ClockedBlock {
   const bool delayed_;  // left-right check or median on
   long long extraLag() const;  // E
   const int output_fifo_depth_;
-  Fifo left_fifo_, right_fifo_;
+  RegisterFifo<Beat, kInputFifoDepth> left_fifo_, right_fifo_;
   ControllerState state_ = ControllerState::kIdle;
   // Frame being received.
   int width_ = 0, height_ = 0;

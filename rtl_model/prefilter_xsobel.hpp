@@ -26,8 +26,10 @@
 
 #include <systemc>
 
+#include "avalon_st.hpp"
 #include "clocked_block.hpp"
 #include "m4k_ram.hpp"
+#include "register_fifo.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 
@@ -40,18 +42,10 @@ class PrefilterXSobel : public ClockedBlock {
 
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<std::uint8_t> in_data{"in_data"};
-  sc_core::sc_in<bool> in_valid{"in_valid"};
-  sc_core::sc_out<bool> in_ready{"in_ready"};
-  sc_core::sc_in<bool> in_sop{"in_sop"};
-  sc_core::sc_in<bool> in_eop{"in_eop"};
+  StreamIn<std::uint8_t> in{"in_"};  // in_data, in_valid, in_ready, in_sop, in_eop
   sc_core::sc_in<std::uint16_t> in_cfg_width{"in_cfg_width"};
   sc_core::sc_in<std::uint16_t> in_cfg_height{"in_cfg_height"};
-  sc_core::sc_out<std::uint8_t> out_data{"out_data"};
-  sc_core::sc_out<bool> out_valid{"out_valid"};
-  sc_core::sc_in<bool> out_ready{"out_ready"};
-  sc_core::sc_out<bool> out_sop{"out_sop"};
-  sc_core::sc_out<bool> out_eop{"out_eop"};
+  StreamOut<std::uint8_t> out{"out_"};
   sc_core::sc_out<std::uint16_t> out_cfg_width{"out_cfg_width"};
   sc_core::sc_out<std::uint16_t> out_cfg_height{"out_cfg_height"};
   sc_core::sc_out<bool> status_error{"status_error"};
@@ -89,6 +83,14 @@ class PrefilterXSobel : public ClockedBlock {
   std::uint8_t sobel() const;
   // The output of index out_index_ of the output frame, as a step (advances the output bookkeeping).
   void issueOutput(Step& s, bool cap);
+  // tick()'s steps, in order (the beat the consumer took leaves the FIFO first): stage 2 (the words read at the last edge
+  // complete the window; the Sobel result enters the FIFO); stage 1 (the arriving pixel, its startofpacket
+  // starting a frame; a flush output); the ports for the next edge.
+  void completeWindow();
+  void startFrame();
+  void acceptInput(Step& s, bool flush_reads);
+  void flushOutput(Step& s);
+  void drivePorts();
 
   const stereo::PipelineConfig config_;
   const int cap_;
@@ -109,8 +111,7 @@ class PrefilterXSobel : public ClockedBlock {
   Step stage1_;
   std::array<std::array<int, 3>, 3> window_{};
   // Output FIFO.
-  std::array<OutPixel, kFifoDepth> fifo_{};
-  int head_ = 0, count_ = 0;
+  RegisterFifo<OutPixel, kFifoDepth> fifo_;
   bool error_ = false;
 };
 

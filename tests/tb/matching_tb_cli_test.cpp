@@ -11,23 +11,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/scratch_dir.hpp"
 #include "../support/tool_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("stereo_tb_matching_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 TEST(MatchingTbCli, HdlAndLockstepTakeTheStages) {
   const fs::path binary = tooltest::toolPath("stereo_tb");
   ASSERT_TRUE(fs::exists(binary));
-  const fs::path dir = scratch("hdl");
+  const tooltest::ScratchDir dir("stereo_tb_matching_", "hdl");
   ::setenv("STEREO_VERILATOR", (dir / "no-such-verilator").c_str(), 1);
   for (const char* model : {"hdl", "lockstep"})
     for (const std::vector<std::string>& stage :
@@ -43,7 +37,6 @@ TEST(MatchingTbCli, HdlAndLockstepTakeTheStages) {
       EXPECT_FALSE(fs::exists(dir / "out" / "report.json"));
     }
   ::unsetenv("STEREO_VERILATOR");
-  fs::remove_all(dir);
 }
 
 }  // namespace
