@@ -73,9 +73,28 @@ void columnCostsOver(const std::uint8_t* left, const WindowRegisters& window, in
   static_assert(Lanes % kNarrowLanes == 0, "lanes come in groups of 16");
   std::uint8_t l[Lanes];  // a local copy: the compiler keeps it in registers across the loop
   std::copy(left, left + Lanes, l);
-  // Consecutive disparities' right columns lie kColumnLanes bytes apart, falling (WindowRegisters::rightColumn).
+  // Consecutive disparities' right columns lie window.stride() bytes apart, falling (WindowRegisters::rightColumn).
+  const std::ptrdiff_t stride = window.stride();
   const std::uint8_t* right = window.rightColumn(first_disparity);
-  for (int u = 0; u < units; ++u, right -= kColumnLanes) {
+  int u = 0;
+#if defined(__SSE2__)
+  if (Lanes == kNarrowLanes) {
+    // Four units at a time: four psadbw, their two halves added pairwise, the four sums stored at once.
+    const __m128i lv = _mm_loadu_si128(reinterpret_cast<const __m128i*>(l));
+    const auto sad = [&lv](const std::uint8_t* r) {
+      return _mm_sad_epu8(lv, _mm_loadu_si128(reinterpret_cast<const __m128i*>(r)));
+    };
+    for (; u + 4 <= units; u += 4, right -= 4 * stride) {
+      const __m128i s0 = sad(right), s1 = sad(right - stride), s2 = sad(right - 2 * stride),
+                    s3 = sad(right - 3 * stride);
+      const __m128i s01 = _mm_add_epi64(_mm_unpacklo_epi64(s0, s1), _mm_unpackhi_epi64(s0, s1));
+      const __m128i s23 = _mm_add_epi64(_mm_unpacklo_epi64(s2, s3), _mm_unpackhi_epi64(s2, s3));
+      const __m128 sums = _mm_shuffle_ps(_mm_castsi128_ps(s01), _mm_castsi128_ps(s23), _MM_SHUFFLE(2, 0, 2, 0));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + u), _mm_castps_si128(sums));
+    }
+  }
+#endif
+  for (; u < units; ++u, right -= stride) {
     std::uint32_t sum = 0;
     for (int k = 0; k < Lanes; k += kNarrowLanes) sum += sad16(l + k, right + k);
     out[u] = sum;
@@ -100,20 +119,35 @@ void SadArray::computeColumnCosts(int first_disparity) {
     columnCostsOver<kColumnLanes>(window.leftColumn(), window, first_disparity, parallel_units_, column_cost_.data());
 }
 
+namespace {
+
+// The window-sum stage of p units: S = S + C(x) - C(x - w) (wrapping at the cost width), C(x) replaces C(x - w)
+// in the history ring, and S goes to the output register. The four arrays never overlap. Built twice (AVX2 and
+// baseline x86-64, chosen when the program loads) where the compiler supports it: the loop is the array's
+// per-unit work.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void accumulateUnits(std::uint32_t* __restrict sum, std::uint32_t* __restrict oldest,
+                     const std::uint32_t* __restrict column, std::uint32_t* __restrict cost, std::size_t p,
+                     std::uint32_t mask) {
+  for (std::size_t u = 0; u < p; ++u) {
+    const std::uint32_t s = (sum[u] + column[u] - oldest[u]) & mask;
+    sum[u] = s;
+    oldest[u] = column[u];
+    cost[u] = s;
+  }
+}
+
+}  // namespace
+
 void SadArray::accumulate(int group) {
   // Every unit of the group: S = S + C(x) - C(x - w), and C(x) replaces C(x - w) in the history ring.
   const std::size_t p = static_cast<std::size_t>(parallel_units_);
   int& address = history_address_[static_cast<std::size_t>(group)];
   std::uint32_t* sum = &state_[static_cast<std::size_t>(group) * (config_.sad.window + 1) * p];
   std::uint32_t* oldest = sum + (1 + static_cast<std::size_t>(address)) * p;
-  const std::uint32_t* column = column_cost_.data();
-  std::uint32_t* cost = out_.cost.data();
-  for (std::size_t u = 0; u < p; ++u) {
-    const std::uint32_t s = (sum[u] + column[u] - oldest[u]) & cost_mask_;
-    sum[u] = s;
-    oldest[u] = column[u];
-    cost[u] = s;
-  }
+  accumulateUnits(sum, oldest, column_cost_.data(), out_.cost.data(), p, cost_mask_);
   address = address + 1 == config_.sad.window ? 0 : address + 1;
 }
 

@@ -14,8 +14,9 @@ WindowRegisters::WindowRegisters(sc_core::sc_module_name name, const stereo::Pip
       window_(config.sad.window),
       depth_(config.sad.disparities),
       element_bits_(cost.elementBits()),
+      stride_(window_ <= kNarrowLanes ? kNarrowLanes : kColumnLanes),
       left_(cost.census ? 0 : kColumnLanes, 0),
-      right_(cost.census ? 0 : static_cast<std::size_t>(kColumnLanes) * 2 * depth_, 0),
+      right_(cost.census ? 0 : static_cast<std::size_t>(stride_) * 2 * depth_, 0),
       left_census_(cost.census ? static_cast<std::size_t>(window_) : 0),
       right_census_(cost.census ? static_cast<std::size_t>(window_) * 2 * depth_ : 0) {}
 
@@ -28,10 +29,11 @@ void WindowRegisters::shiftCensus(const CensusVector* left_column, const CensusV
 }
 
 void WindowRegisters::shift(const std::uint8_t* left_column, const std::uint8_t* right_column) {
+  // The lanes beyond stride_ lie beyond the window: 0 on the bus, and never read.
   std::copy(left_column, left_column + kColumnLanes, left_.begin());
   head_ = head_ + 1 == depth_ ? 0 : head_ + 1;
   for (const int slot : {head_, head_ + depth_})
-    std::copy(right_column, right_column + kColumnLanes, right_.begin() + static_cast<std::ptrdiff_t>(slot) * kColumnLanes);
+    std::copy(right_column, right_column + stride_, right_.begin() + static_cast<std::ptrdiff_t>(slot) * stride_);
 }
 
 void WindowRegisters::clear() {

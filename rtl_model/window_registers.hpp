@@ -3,7 +3,8 @@
 // Loaded by SadArray's clocked process when a slot brings a new column; no process of its own.
 // Cost: 8 w (D + 1) register bits; the right-column shift register is a ring here (same contents, O(1) shift),
 // stored twice over so that consecutive disparities read consecutive slots.
-// Columns are stored kColumnLanes wide with the lanes beyond the window at 0, as the column bus carries them.
+// Columns are stored stride() bytes apart: the lanes that can hold the window (kNarrowLanes for w <= 16, else
+// kColumnLanes), the lanes beyond the window at 0, as the column bus carries them.
 // Census cost (MatchingCost::census): the columns are w census vectors instead (shiftCensus, leftCensus,
 // rightCensus; stored w wide), (c^2 - 1) w (D + 1) register bits; the pixel arrays stay empty.
 #pragma once
@@ -33,9 +34,11 @@ class WindowRegisters : public sc_core::sc_module {
   // The right column d positions back (d = 0: the column that arrived with the current left column), 0 <= d < D.
   // The ring is stored twice over (slot s and s + D hold the same column), so columns d, d + 1, ... lie at falling
   // addresses without a wrap.
+  // Consecutive disparities' columns lie stride() bytes apart (falling addresses).
   const std::uint8_t* rightColumn(int d) const {
-    return &right_[static_cast<std::size_t>(head_ + depth_ - d) * kColumnLanes];
+    return &right_[static_cast<std::size_t>(head_ + depth_ - d) * static_cast<std::size_t>(stride_)];
   }
+  int stride() const { return stride_; }
   // Census cost: the same shift register of vector columns (w vectors each, oldest row first).
   void shiftCensus(const CensusVector* left_column, const CensusVector* right_column);
   const CensusVector* leftCensus() const { return left_census_.data(); }
@@ -51,6 +54,7 @@ class WindowRegisters : public sc_core::sc_module {
   int window_;
   int depth_;
   int element_bits_;
+  int stride_;  // bytes per stored pixel column: kNarrowLanes or kColumnLanes
   int head_ = 0;
   std::vector<std::uint8_t> left_;
   std::vector<std::uint8_t> right_;
