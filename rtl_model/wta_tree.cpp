@@ -12,6 +12,19 @@ Candidate wtaReduce(const Candidate* c, int n) {
   return wtaNode(wtaReduce(c, half), wtaReduce(c + half, n - half));
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+std::uint64_t wtaMinKey(const std::uint32_t* cost, int n, int first) {
+  std::int32_t best = std::numeric_limits<std::int32_t>::max();
+  for (int u = 0; u < n; ++u) {
+    const auto key = static_cast<std::int32_t>((cost[u] << 8) | static_cast<std::uint32_t>(255 - u));
+    best = key < best ? key : best;
+  }
+  const auto b = static_cast<std::uint32_t>(best);
+  return wtaKey(b >> 8, first + 255 - static_cast<int>(b & 0xFF));
+}
+
 WtaTree::WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
     : ClockedBlock(name, clk),
       parallel_units_(config.parallel_units),

@@ -69,15 +69,9 @@ inline int wtaReduceKeys(const std::uint64_t* in, int n, std::uint64_t* out) {
 // The whole tree's choice over n costs of disparities first, first + 1, ...: the lowest cost, the largest
 // disparity among equals (what wtaReduce returns), as a key. One pass of 32-bit minimums (which vectorise) over
 // (cost << 8) | (255 - u): needs n <= 256 and costs below 2^23 (the largest window's costs have 18 bits).
-inline std::uint64_t wtaMinKey(const std::uint32_t* cost, int n, int first) {
-  std::int32_t best = std::numeric_limits<std::int32_t>::max();
-  for (int u = 0; u < n; ++u) {
-    const auto key = static_cast<std::int32_t>((cost[u] << 8) | static_cast<std::uint32_t>(255 - u));
-    best = key < best ? key : best;
-  }
-  const auto b = static_cast<std::uint32_t>(best);
-  return wtaKey(b >> 8, first + 255 - static_cast<int>(b & 0xFF));
-}
+// Defined in wta_tree.cpp, built for AVX2 (8 minimums per instruction) and for baseline x86-64 (SSE2 has no
+// 32-bit minimum), chosen when the program loads.
+std::uint64_t wtaMinKey(const std::uint32_t* cost, int n, int first);
 
 class WtaTree : public ClockedBlock {
  public:
