@@ -40,28 +40,31 @@ M4kRam::M4kRam(int depth, int word_bytes)
       read_word_(q_.size(), 0),
       write_word_(q_.size(), 0) {}
 
-void M4kRam::check(int address, const char* port) const {
-  if (address >= 0 && address < depth_) return;
+void M4kRam::outOfRange(int address, const char* port) const {
   const std::string text = std::string(port) + " address " + std::to_string(address) + " outside [0, " +
                            std::to_string(depth_) + ")";
   SC_REPORT_ERROR("rtl::M4kRam", text.c_str());
 }
 
-void M4kRam::settle(const sc_core::sc_time& now) const {
+void M4kRam::copyWord(std::uint8_t* to, const std::uint8_t* from) const {
+  int i = 0;
+  for (; i + 8 <= word_bytes_; i += 8) std::memcpy(to + i, from + i, 8);
+  for (; i < word_bytes_; ++i) to[i] = from[i];
+}
+
+void M4kRam::settlePending(const sc_core::sc_time& now) const {
   if (read_pending_ && read_time_ < now) {
     q_.swap(read_word_);
     read_pending_ = false;
   }
   if (write_pending_ && write_time_ < now) {
-    if (word_bytes_ > 0)
-      std::memcpy(&mem_[static_cast<std::size_t>(write_address_) * word_bytes_], write_word_.data(), word_bytes_);
+    copyWord(mem_.data() + static_cast<std::size_t>(write_address_) * word_bytes_, write_word_.data());
     write_pending_ = false;
   }
 }
 
 void M4kRam::read(int address) {
-  check(address, "read");
-  if (address < 0 || address >= depth_) return;
+  if (!check(address, "read")) return;
   const sc_core::sc_time& now = sc_core::sc_time_stamp();
   settle(now);
   if (read_pending_) SC_REPORT_ERROR("rtl::M4kRam", "two reads at one clock edge (one read port)");
@@ -69,25 +72,18 @@ void M4kRam::read(int address) {
   read_time_ = now;
   read_pending_ = true;
   // The memory as it was before this edge: a write of this edge is still in write_word_ (old-data read).
-  if (word_bytes_ > 0)
-    std::memcpy(read_word_.data(), &mem_[static_cast<std::size_t>(address) * word_bytes_], word_bytes_);
+  copyWord(read_word_.data(), mem_.data() + static_cast<std::size_t>(address) * word_bytes_);
 }
 
 void M4kRam::write(int address, const std::uint8_t* word) {
-  check(address, "write");
-  if (address < 0 || address >= depth_) return;
+  if (!check(address, "write")) return;
   const sc_core::sc_time& now = sc_core::sc_time_stamp();
   settle(now);
   if (write_pending_) SC_REPORT_ERROR("rtl::M4kRam", "two writes at one clock edge (one write port)");
   write_address_ = address;
   write_time_ = now;
   write_pending_ = true;
-  if (word_bytes_ > 0) std::memcpy(write_word_.data(), word, word_bytes_);
-}
-
-const std::uint8_t* M4kRam::q() const {
-  settle(sc_core::sc_time_stamp());
-  return q_.data();
+  copyWord(write_word_.data(), word);
 }
 
 }  // namespace rtl

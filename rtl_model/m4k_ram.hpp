@@ -51,15 +51,30 @@ class M4kRam {
   // Write port at this clock edge.
   void write(int address, const std::uint8_t* word);
   // The registered output: the word of the latest read issued at an earlier edge (zeros before any).
-  const std::uint8_t* q() const;
+  const std::uint8_t* q() const {
+    settle(sc_core::sc_time_stamp());
+    return q_.data();
+  }
   int lastReadAddress() const { return read_address_; }
   int depth() const { return depth_; }
   int wordBytes() const { return word_bytes_; }
 
  private:
-  void check(int address, const char* port) const;
+  // True for an address in [0, depth); else reports the SystemC error (which throws) and returns false.
+  bool check(int address, const char* port) const {
+    if (address >= 0 && address < depth_) return true;
+    outOfRange(address, port);
+    return false;
+  }
+  [[gnu::noinline]] void outOfRange(int address, const char* port) const;
   // Completes the read and the write of earlier edges: the read's word becomes q, the write reaches the memory.
-  void settle(const sc_core::sc_time& now) const;
+  // (The test for anything pending is inline: the simulation calls this for every access.)
+  void settle(const sc_core::sc_time& now) const {
+    if (read_pending_ || write_pending_) settlePending(now);
+  }
+  void settlePending(const sc_core::sc_time& now) const;
+  // Copies one word (word_bytes_ bytes) without a library call for the few bytes a word has.
+  void copyWord(std::uint8_t* to, const std::uint8_t* from) const;
 
   int depth_;
   int word_bytes_;
