@@ -2,13 +2,6 @@
 
 namespace rtl {
 
-bool Slot::operator==(const Slot& o) const {
-  return work == o.work && new_column == o.new_column && left_px == o.left_px && right_px == o.right_px &&
-         column == o.column && group == o.group && emit == o.emit && emit_from_work == o.emit_from_work &&
-         out_invalid == o.out_invalid && out_sop == o.out_sop && out_eop == o.out_eop &&
-         pixel_valid == o.pixel_valid;
-}
-
 std::ostream& operator<<(std::ostream& os, const Slot& s) {
   return os << "{work=" << s.work << " new=" << s.new_column << " x=" << s.column << " g=" << s.group
             << " emit=" << s.emit << " inv=" << s.out_invalid << "}";

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -48,8 +49,12 @@ struct Slot {
   // pixel they output.
   bool pixel_valid = false;
 
-  bool operator==(const Slot& o) const;
+  // Every field, compared as the slot's bytes (the fields leave no padding: see the static_assert below); the
+  // kernel compares each bus's old and new beat at every write.
+  bool operator==(const Slot& o) const { return std::memcmp(this, &o, sizeof(Slot)) == 0; }
 };
+static_assert(sizeof(Slot) == 8 * sizeof(bool) + 2 * sizeof(std::uint8_t) + 2 * sizeof(std::uint16_t),
+              "Slot::operator== compares bytes: the fields must leave no padding");
 
 // A slot that carries one pixel of the stream downstream of the WtaTree (LrCheck, MedianFilter): the last group
 // of an input pixel, or a flush slot (which carries no work; with delayed output the controller issues the flush
