@@ -16,6 +16,7 @@
 # Exit status: 0 when every simulation passed, 1 when one did not (its row says how many passed), 2 on bad usage.
 set -euo pipefail
 
+original_args=("$@")
 runs=5
 profile=0
 while getopts "n:ph" opt; do
@@ -186,7 +187,8 @@ breakdown() {
       if (name ~ /^sc_core::/ && name ~ /sc_signal|sc_port|sc_in|sc_out|check_write|prim_channel|update\(/)
         part = "SystemC signals and ports (read, write, update)"
       else if (name ~ /^sc_core::/) part = "SystemC scheduler, events and clock"
-      else if (name ~ /^rtl::(SadArray|SadUnit|WindowRegisters)::/) part = "SAD array (window registers + P SAD units)"
+      else if (name ~ /^rtl::(SadArray|SadUnit|WindowRegisters)::/ || name ~ /^rtl::\(anonymous namespace\)::accumulateUnits/)
+        part = "SAD array (window registers + P SAD units)"
       else if (name ~ /^rtl::(WtaTree|wta)/) part = "WTA tree"
       else if (name ~ /^rtl::/) part = "other DUT blocks (controller, line buffers, output)"
       else if (name ~ /^tb::/ || name ~ /tb::runSimulation/) part = "testbench (sources, sink, monitors, scoreboard)"
@@ -238,6 +240,10 @@ profile_table() {
 }
 
 cpu_model=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo 2>/dev/null || true)
+commit=$(git -C "$STEREO_ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
+if [[ -n $(git -C "$STEREO_ROOT" status --porcelain --untracked-files=no 2>/dev/null) ]]; then commit+=" (with uncommitted changes)"; fi
+echo "Command: tools/benchmark.sh ${original_args[*]}"
+echo "Commit: $commit; $(date -u '+%Y-%m-%d %H:%M UTC')"
 echo "Machine: $(nproc) cores, ${cpu_model:-unknown CPU}; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 all_passed=1
 if ((profile)); then profile_table; else benchmark_table; fi
