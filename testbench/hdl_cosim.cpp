@@ -165,7 +165,7 @@ HdlCoSim::HdlCoSim(const stereo::PipelineConfig& config, sc_core::sc_clock& clk,
                                                       clk.period());
     invalid_tamper_->clk(clk);
     invalid_tamper_->in(*raw_disp_invalid_);
-    invalid_tamper_->out(out.disp_invalid);
+    invalid_tamper_->out(out.disp.invalid);
     ports.disp_invalid = raw_disp_invalid_.get();
   }
   instance_ = plugin_->create("hdl", ports);
