@@ -105,6 +105,10 @@ while IFS=$'\t' read -r id file pattern replacement tests ci bug; do
   count=$(python3 - "$target" "$pattern" "$replacement" <<'PY'
 import sys
 path, pattern, replacement = sys.argv[1:4]
+# "\n" and "\t" in the list stand for a newline and a tab (a pattern may span lines); "\\" for a backslash.
+def unescape(s):
+    return s.replace("\\\\", "\0").replace("\\n", "\n").replace("\\t", "\t").replace("\0", "\\")
+pattern, replacement = unescape(pattern), unescape(replacement)
 try:
     text = open(path).read()
 except OSError:
