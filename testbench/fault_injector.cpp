@@ -2,27 +2,30 @@
 
 namespace tb {
 
-using Kind = OutputFault::Kind;
+using Kind = StreamFault::Kind;
 
-FaultInjector::FaultInjector(sc_core::sc_module_name name, OutputFault fault, sc_core::sc_time period)
+template <typename Data>
+FaultInjector<Data>::FaultInjector(sc_core::sc_module_name name, StreamFault fault, sc_core::sc_time period)
     : sc_module(name), fault_(fault), period_(period) {
   SC_HAS_PROCESS(FaultInjector);
   SC_METHOD(tick);
   sensitive << clk.pos();
   dont_initialize();
   SC_METHOD(drive);
-  sensitive << dut_data << dut_invalid << dut_valid << dut_sop << dut_eop << ready << armed_ << duplicating_
-            << changing_ << stalled_;
+  sensitive << up_data << up_flag << up_valid << up_sop << up_eop << ready << armed_ << duplicating_ << changing_
+            << stalled_;
 }
 
-FaultInjector::Beat FaultInjector::dutBeat() const {
-  return Beat{dut_data.read(), dut_invalid.read(), dut_sop.read(), dut_eop.read()};
+template <typename Data>
+typename FaultInjector<Data>::Beat FaultInjector<Data>::upBeat() const {
+  return Beat{up_data.read(), up_flag.read(), up_sop.read(), up_eop.read()};
 }
 
-bool FaultInjector::qualifies(const Beat& b) const {
+template <typename Data>
+bool FaultInjector<Data>::qualifies(const Beat& b) const {
   switch (fault_.kind) {
-    case Kind::kCorruptValue: return !b.invalid;
-    case Kind::kDirtyInvalidBeat: return b.invalid;
+    case Kind::kCorruptValue: return !b.flag;
+    case Kind::kDirtyInvalidBeat: return b.flag;
     case Kind::kSetSop: return !b.sop;
     case Kind::kClearSop: return b.sop;
     case Kind::kSetEop: return !b.eop;
@@ -31,16 +34,18 @@ bool FaultInjector::qualifies(const Beat& b) const {
   }
 }
 
-void FaultInjector::tick() {
+template <typename Data>
+void FaultInjector<Data>::tick() {
   const long long cycle = static_cast<long long>(sc_core::sc_time_stamp() / period_);
   const bool done = fault_cycle_ >= 0;
+  const bool while_stalled = fault_.kind == Kind::kChangeWhileStalled || fault_.kind == Kind::kWithdrawWhileStalled;
   if (changing_.read()) changing_.write(false);
   if (duplicating_.read()) {
     if (ready.read()) duplicating_.write(false);  // the copy moved
-  } else if (armed_.read() && dut_valid.read()) {
-    const Beat b = dutBeat();
-    if (fault_.kind == Kind::kChangeWhileStalled) {
-      if (!ready.read()) {  // the beat waits: change it during the next cycle
+  } else if (armed_.read() && up_valid.read()) {
+    const Beat b = upBeat();
+    if (while_stalled) {
+      if (!ready.read()) {  // the beat waits: alter it during the next cycle
         changing_.write(true);
         fault_cycle_ = cycle + 1;
       }
@@ -62,9 +67,10 @@ void FaultInjector::tick() {
   armed_.write(!done && fault_cycle_ < 0 && cycle + 1 >= fault_.at_cycle);
 }
 
-void FaultInjector::drive() {
-  Beat b = dutBeat();
-  bool v = dut_valid.read();
+template <typename Data>
+void FaultInjector<Data>::drive() {
+  Beat b = upBeat();
+  bool v = up_valid.read();
   bool r = ready.read();
   if (stalled_.read()) {
     v = false;
@@ -74,11 +80,16 @@ void FaultInjector::drive() {
     v = true;
     r = false;
   } else if (changing_.read()) {
-    b.data ^= 1;
+    if (fault_.kind == Kind::kWithdrawWhileStalled) {
+      v = false;
+      r = false;  // the beat has not moved upstream either: it stays offered
+    } else {
+      b.data = static_cast<Data>(b.data ^ 1);
+    }
   } else if (armed_.read() && v && r && qualifies(b)) {  // the target beat moves at the next edge
     switch (fault_.kind) {
-      case Kind::kCorruptValue: b.data ^= 1; break;
-      case Kind::kFlipValidity: b.invalid = !b.invalid; break;
+      case Kind::kCorruptValue: b.data = static_cast<Data>(b.data ^ 1); break;
+      case Kind::kFlipValidity: b.flag = !b.flag; break;
       case Kind::kDirtyInvalidBeat: b.data = 1; break;
       case Kind::kDropBeat: v = false; break;
       case Kind::kSetSop: b.sop = true; break;
@@ -89,11 +100,14 @@ void FaultInjector::drive() {
     }
   }
   data.write(b.data);
-  invalid.write(b.invalid);
+  flag.write(b.flag);
   sop.write(b.sop);
   eop.write(b.eop);
   valid.write(v);
-  dut_ready.write(r);
+  up_ready.write(r);
 }
+
+template class FaultInjector<std::uint8_t>;
+template class FaultInjector<std::uint16_t>;
 
 }  // namespace tb

@@ -1,12 +1,19 @@
-// FaultInjector (test-only): sits on the disparity stream between the DUT and the sink and output monitor, and breaks
-// the stream once, on purpose, so the tests can see each checker fire: the scoreboard (a wrong value or validity, a
-// dropped or duplicated beat), the output monitor (startofpacket or endofpacket misplaced, data changed while the
-// beat waits) and the watchdog (the stream stalls for good). Elaborated only when SimOptions::output_fault is set,
-// which stereo_tb never does; without it the DUT's ports are bound to the sink's wires directly.
+// FaultInjector (test-only): sits on one Avalon-ST stream between the block that writes it (upstream) and the block
+// that reads it (downstream) and breaks the stream once, on purpose, so the tests can see each checker fire.
+//  - On the disparity stream (SimOptions::output_fault), between the DUT and the sink and output monitor: the
+//    scoreboard (a wrong value or validity, a dropped or duplicated beat), the output monitor (startofpacket or
+//    endofpacket misplaced, data changed or valid withdrawn while the beat waits) and the watchdog (the stream
+//    stalls for good).
+//  - On a pixel input (SimOptions::input_fault, left or right), between the PixelSource and the DUT, with the
+//    input monitor watching the DUT's side: the monitor (framing, hold rule), the DUT's own input checks
+//    (status_error and its code) and the watchdog.
+// Elaborated only when one of those is set, which stereo_tb never does; without it the testbench binds the DUT's
+// ports to the sources' and the sink's wires directly.
 //
 // The fault hits the first beat that moves at an edge at or after `at_cycle` and qualifies for it (a valid pixel
 // for kCorruptValue, a beat without startofpacket for kSetSop, ...); faultCycle() is that edge (for
-// kChangeWhileStalled the edge at which the monitor sees the change, for kStallForever the first stalled edge).
+// kChangeWhileStalled and kWithdrawWhileStalled the edge at which the monitor sees the beat change, for
+// kStallForever the first stalled edge).
 #pragma once
 
 #include <cstdint>
@@ -15,60 +22,84 @@
 
 namespace tb {
 
-struct OutputFault {
+struct StreamFault {
   enum class Kind {
     kNone,
-    kCorruptValue,        // disp_data of a valid pixel off by one bit
-    kFlipValidity,        // disp_invalid inverted
-    kDirtyInvalidBeat,    // disp_data not 0 on a beat flagged invalid
-    kDropBeat,            // the DUT sees the beat move, the sink never does
-    kDuplicateBeat,       // the sink receives the beat twice (the DUT is held for a cycle)
-    kSetSop,              // startofpacket on a beat that is not a frame's first
-    kClearSop,            // no startofpacket on a frame's first beat
-    kSetEop,              // endofpacket on a beat that is not a frame's last
-    kClearEop,            // no endofpacket on a frame's last beat
-    kChangeWhileStalled,  // disp_data changes while valid is high and ready low
-    kStallForever,        // from at_cycle on nothing moves: valid low to the sink, ready low to the DUT
+    kCorruptValue,          // data of a valid beat off by one bit
+    kFlipValidity,          // the flag (disp_invalid) inverted: the disparity stream only
+    kDirtyInvalidBeat,      // data not 0 on a beat flagged invalid: the disparity stream only
+    kDropBeat,              // upstream sees the beat move, downstream never does
+    kDuplicateBeat,         // downstream receives the beat twice (upstream is held for a cycle)
+    kSetSop,                // startofpacket on a beat that is not a frame's first
+    kClearSop,              // no startofpacket on a frame's first beat
+    kSetEop,                // endofpacket on a beat that is not a frame's last
+    kClearEop,              // no endofpacket on a frame's last beat
+    kChangeWhileStalled,    // data changes while valid is high and ready low
+    kWithdrawWhileStalled,  // valid drops for a cycle while the beat waits (valid high, ready low)
+    kStallForever,          // from at_cycle on nothing moves: valid low downstream, ready low upstream
   };
   Kind kind = Kind::kNone;
   long long at_cycle = 0;
 };
+using OutputFault = StreamFault;
 
+// A fault on one of the two pixel inputs. kFlipValidity and kDirtyInvalidBeat do not apply (the pixel streams
+// carry no flag): runSimulation refuses them.
+struct InputFault {
+  enum class Side { kLeft, kRight };
+  Side side = Side::kLeft;
+  StreamFault::Kind kind = StreamFault::Kind::kNone;
+  long long at_cycle = 0;
+};
+
+template <typename Data>
 class FaultInjector : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  // From the DUT.
-  sc_core::sc_in<std::uint16_t> dut_data{"dut_data"};
-  sc_core::sc_in<bool> dut_invalid{"dut_invalid"}, dut_valid{"dut_valid"}, dut_sop{"dut_sop"}, dut_eop{"dut_eop"};
-  sc_core::sc_out<bool> dut_ready{"dut_ready"};
-  // To the sink and the output monitor.
-  sc_core::sc_out<std::uint16_t> data{"data"};
-  sc_core::sc_out<bool> invalid{"invalid"}, valid{"valid"}, sop{"sop"}, eop{"eop"};
+  // From the stream's writer (the DUT's disparity port, or a PixelSource).
+  sc_core::sc_in<Data> up_data{"up_data"};
+  sc_core::sc_in<bool> up_flag{"up_flag"}, up_valid{"up_valid"}, up_sop{"up_sop"}, up_eop{"up_eop"};
+  sc_core::sc_out<bool> up_ready{"up_ready"};
+  // To its reader and the monitor watching it (the sink and the output monitor, or the DUT's input and the input
+  // monitor).
+  sc_core::sc_out<Data> data{"data"};
+  sc_core::sc_out<bool> flag{"flag"}, valid{"valid"}, sop{"sop"}, eop{"eop"};
   sc_core::sc_in<bool> ready{"ready"};
 
-  FaultInjector(sc_core::sc_module_name name, OutputFault fault, sc_core::sc_time period);
+  FaultInjector(sc_core::sc_module_name name, StreamFault fault, sc_core::sc_time period);
 
   // The edge at which the fault took effect; -1 while it has not.
   long long faultCycle() const { return fault_cycle_; }
 
  private:
   struct Beat {
-    std::uint16_t data = 0;
-    bool invalid = false, sop = false, eop = false;
+    Data data{};
+    bool flag = false, sop = false, eop = false;
   };
-  Beat dutBeat() const;
+  Beat upBeat() const;
   bool qualifies(const Beat& b) const;
   void tick();   // clocked: the fault's state
-  void drive();  // combinational: the stream the sink sees and the ready the DUT sees
+  void drive();  // combinational: the stream downstream sees and the ready upstream sees
 
-  OutputFault fault_;
+  StreamFault fault_;
   sc_core::sc_time period_;
   long long fault_cycle_ = -1;
   Beat held_;  // the duplicated beat
   sc_core::sc_signal<bool> armed_{"armed"};        // the next qualifying beat to move is the one to break
   sc_core::sc_signal<bool> duplicating_{"duplicating"};
-  sc_core::sc_signal<bool> changing_{"changing"};  // kChangeWhileStalled: this cycle the held beat's data changes
+  sc_core::sc_signal<bool> changing_{"changing"};  // while stalled: this cycle the waiting beat is altered
   sc_core::sc_signal<bool> stalled_{"stalled"};
+};
+
+extern template class FaultInjector<std::uint8_t>;   // a pixel input
+extern template class FaultInjector<std::uint16_t>;  // the disparity stream
+
+// The signals between a PixelSource and the FaultInjector on its input.
+struct PixelSourceWires {
+  sc_core::sc_signal<std::uint8_t> data{"fault_src_data"};
+  sc_core::sc_signal<bool> valid{"fault_src_valid"}, ready{"fault_src_ready"}, sop{"fault_src_sop"},
+      eop{"fault_src_eop"};
+  sc_core::sc_signal<bool> no_flag{"fault_src_no_flag"}, flag_out{"fault_flag_out"};
 };
 
 }  // namespace tb

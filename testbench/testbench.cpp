@@ -247,7 +247,8 @@ class Bench {
             result.violations),
         tb_process_("tb_process", testbenchBlocks()) {
     if (options.output_fault.kind != OutputFault::Kind::kNone)
-      injector_ = std::make_unique<FaultInjector>("fault_injector", options.output_fault, period_);
+      injector_ = std::make_unique<FaultInjector<std::uint16_t>>("fault_injector", options.output_fault, period_);
+    makeInputInjector();
     for (long long n : beats_) expected_beats_ += n;
     bindDut();
     bindTestbench();
@@ -262,6 +263,7 @@ class Bench {
 
  private:
   StreamMonitor<std::uint8_t>::BeatCallback inputRecorder(bool left);
+  void makeInputInjector();
   std::vector<rtl::ClockedBlock*> testbenchBlocks();
   void bindDut();
   void bindTestbench();
@@ -309,7 +311,10 @@ class Bench {
   StreamMonitor<std::uint8_t> left_monitor_, right_monitor_;
   StreamMonitor<std::uint16_t> disp_monitor_;
   TestbenchProcess tb_process_;
-  std::unique_ptr<FaultInjector> injector_;  // test-only, see SimOptions::output_fault
+  std::unique_ptr<FaultInjector<std::uint16_t>> injector_;  // test-only, see SimOptions::output_fault
+  // Test-only, see SimOptions::input_fault: the injector on one input and the wires from its source.
+  std::unique_ptr<FaultInjector<std::uint8_t>> input_injector_;
+  std::unique_ptr<PixelSourceWires> source_wires_;
   // --model hdl/lockstep (hdl_cosim.hpp): the Verilated stereo_top; its outputs in lockstep (or the parked SystemC
   // model's with --model hdl) go to shadow_; parked_clk_ never ticks.
   Wires shadow_{"shadow_"};
@@ -351,6 +356,18 @@ StreamMonitor<std::uint8_t>::BeatCallback Bench::inputRecorder(bool left) {
   };
 }
 
+void Bench::makeInputInjector() {
+  const InputFault& fault = options_.input_fault;
+  if (fault.kind == StreamFault::Kind::kNone) return;
+  if (injector_) throw std::logic_error("SimOptions::output_fault and input_fault: one fault per run");
+  if (fault.kind == StreamFault::Kind::kFlipValidity || fault.kind == StreamFault::Kind::kDirtyInvalidBeat)
+    throw std::logic_error("SimOptions::input_fault: the pixel inputs carry no validity flag");
+  source_wires_ = std::make_unique<PixelSourceWires>();
+  input_injector_ = std::make_unique<FaultInjector<std::uint8_t>>(
+      fault.side == InputFault::Side::kLeft ? "left_fault_injector" : "right_fault_injector",
+      StreamFault{fault.kind, fault.at_cycle}, period_);
+}
+
 std::vector<rtl::ClockedBlock*> Bench::testbenchBlocks() {
   std::vector<rtl::ClockedBlock*> blocks{&left_source_, &right_source_, &left_monitor_, &right_monitor_,
                                          &disp_monitor_};
@@ -362,7 +379,8 @@ void Bench::bindDut() {
   if (options_.model != Model::kSystemC) {
     // --model hdl: the Verilated stereo_top drives the testbench; the SystemC model stays elaborated (for its
     // resource estimate) on a clock that never ticks. --model lockstep: both run on the same inputs.
-    if (injector_) throw std::logic_error("SimOptions::output_fault applies to the SystemC model alone");
+    if (injector_ || input_injector_)
+      throw std::logic_error("SimOptions::output_fault and input_fault apply to the SystemC model alone");
     const bool lockstep = options_.model == Model::kLockstep;
     if (lockstep) tb::bindDut(dut_, clk_, w_, w_);
     else tb::bindDut(dut_, parked_clk_, w_, shadow_);
@@ -397,16 +415,16 @@ void Bench::bindDut() {
   dut_.disp_ready(w_.dut_disp_ready);
   dut_.disp_sop(w_.dut_disp_sop);
   dut_.disp_eop(w_.dut_disp_eop);
-  FaultInjector& f = *injector_;
+  FaultInjector<std::uint16_t>& f = *injector_;
   f.clk(clk_);
-  f.dut_data(w_.dut_disp_data);
-  f.dut_invalid(w_.dut_disp_invalid);
-  f.dut_valid(w_.dut_disp_valid);
-  f.dut_ready(w_.dut_disp_ready);
-  f.dut_sop(w_.dut_disp_sop);
-  f.dut_eop(w_.dut_disp_eop);
+  f.up_data(w_.dut_disp_data);
+  f.up_flag(w_.dut_disp_invalid);
+  f.up_valid(w_.dut_disp_valid);
+  f.up_ready(w_.dut_disp_ready);
+  f.up_sop(w_.dut_disp_sop);
+  f.up_eop(w_.dut_disp_eop);
   f.data(w_.disp_data);
-  f.invalid(w_.disp_invalid);
+  f.flag(w_.disp_invalid);
   f.valid(w_.disp_valid);
   f.ready(w_.disp_ready);
   f.sop(w_.disp_sop);
@@ -414,10 +432,37 @@ void Bench::bindDut() {
 }
 
 void Bench::bindTestbench() {
-  connect(left_source_, clk_, w_.reset, w_.left_data, w_.left_valid, w_.left_ready, w_.left_sop, w_.left_eop,
-          w_.cfg_width, w_.cfg_height);
-  connect(right_source_, clk_, w_.reset, w_.right_data, w_.right_valid, w_.right_ready, w_.right_sop, w_.right_eop,
-          w_.right_cfg_width, w_.right_cfg_height);
+  const bool left_fault = input_injector_ && options_.input_fault.side == InputFault::Side::kLeft;
+  const bool right_fault = input_injector_ && !left_fault;
+  if (left_fault)
+    connect(left_source_, clk_, w_.reset, source_wires_->data, source_wires_->valid, source_wires_->ready,
+            source_wires_->sop, source_wires_->eop, w_.cfg_width, w_.cfg_height);
+  else
+    connect(left_source_, clk_, w_.reset, w_.left_data, w_.left_valid, w_.left_ready, w_.left_sop, w_.left_eop,
+            w_.cfg_width, w_.cfg_height);
+  if (right_fault)
+    connect(right_source_, clk_, w_.reset, source_wires_->data, source_wires_->valid, source_wires_->ready,
+            source_wires_->sop, source_wires_->eop, w_.right_cfg_width, w_.right_cfg_height);
+  else
+    connect(right_source_, clk_, w_.reset, w_.right_data, w_.right_valid, w_.right_ready, w_.right_sop,
+            w_.right_eop, w_.right_cfg_width, w_.right_cfg_height);
+  if (input_injector_) {
+    // Between the source and the DUT's input; the input monitor watches the DUT's side.
+    FaultInjector<std::uint8_t>& f = *input_injector_;
+    f.clk(clk_);
+    f.up_data(source_wires_->data);
+    f.up_flag(source_wires_->no_flag);
+    f.up_valid(source_wires_->valid);
+    f.up_ready(source_wires_->ready);
+    f.up_sop(source_wires_->sop);
+    f.up_eop(source_wires_->eop);
+    f.data(left_fault ? w_.left_data : w_.right_data);
+    f.flag(source_wires_->flag_out);
+    f.valid(left_fault ? w_.left_valid : w_.right_valid);
+    f.ready(left_fault ? w_.left_ready : w_.right_ready);
+    f.sop(left_fault ? w_.left_sop : w_.right_sop);
+    f.eop(left_fault ? w_.left_eop : w_.right_eop);
+  }
   sink_.clk(clk_);
   sink_.ready(w_.disp_ready);
   tb_process_.clk(clk_);
@@ -643,6 +688,7 @@ void Bench::collect() {
   r.dut_error_code = w_.status_code.read();
   r.footprint = dut_.footprint();
   if (injector_) r.fault_cycle = injector_->faultCycle();
+  if (input_injector_) r.fault_cycle = input_injector_->faultCycle();
   r.model = options_.model;
   if (hdl_) {
     r.lockstep = hdl_->lockstep();

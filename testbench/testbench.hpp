@@ -41,9 +41,10 @@ struct SimOptions {
   stereo::Progress* progress = nullptr;  // --progress: the simulation's percentage and time left (null = none)
   Model model = Model::kSystemC;         // the SystemC model, the Verilated HDL, or both compared in lockstep
   LockstepTamper lockstep_tamper;        // test-only: makes a lockstep run diverge on purpose
-  // Test-only: break the disparity stream once on purpose (fault_injector.hpp) to see a checker fire. stereo_tb
-  // never sets it; it is not reachable from any command line.
+  // Test-only: break the disparity stream, or one pixel input, once on purpose (fault_injector.hpp) to see a
+  // checker fire; at most one of the two per run. stereo_tb never sets them; no command line reaches them.
   OutputFault output_fault;
+  InputFault input_fault;
 };
 
 struct Frame {
@@ -78,7 +79,7 @@ struct SimResult {
   bool watchdog_fired = false;
   long long watchdog_cycle = -1;       // the cycle at which it fired
   long long last_activity_cycle = 0;   // the last edge at which a beat moved on any interface
-  long long fault_cycle = -1;          // SimOptions::output_fault: the edge at which it took effect
+  long long fault_cycle = -1;          // SimOptions::output_fault or input_fault: the edge it took effect at
   long long simulated_cycles = 0;
   double wall_seconds = 0.0;
   rtl::Footprint footprint;

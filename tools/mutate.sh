@@ -44,7 +44,7 @@ declare -A sets=(
   [opencv]='^Grid/OpenCvMode\.EveryCodeEqualsGoldenAndStereoBM/(w5_d16_t10_u15_cap31_p4_h41|w7_d16_t0_u0_cap31_p4_h33_stripes|w9_d16_t10_u15_cap31_p16_h32_stripes)( |$)|^BlockLatency\.|^SubpixelArithmetic'
   [timing]='^Timing\.|^TopEstimate\.ReferenceConfigurationByHand|^Named/Regression\.BitExactWithGoldenAndTimingAsDocumented/(w3_d16_p16_150x33|w5_d24_p3_99x31)( |$)|^Points/ResetMidRun\.FollowingFramesExact/mid_first_frame( |$)|^Sweep\.'
   [golden]='^Golden(Stages|Ties|KnownShift|Validity|Input|Census|Match|LeftRight|Median)\.|^Census/GoldenMatchVsReference|^OddSizes/GoldenVsBruteForce|^BmStages|^BmLeftRight|^Grid/BmVersusOpenCv\.EveryCodeEqualXSobel/w5_d16( |$)|^RunStereoBM|^Named/Regression\.BitExactWithGoldenAndTimingAsDocumented/w5_d16_p4_flat_64x17( |$)'
-  [tb]='^CheckerFires\.|^FailingRunExitsOne\.'
+  [tb]='^(CheckerFires|InputFaultFires)\.|^FailingRunExitsOne\.'
   [tbcli]='^FailingRunExitsOne\.'
   [common]='^(DisparityMap|ImageIo|Pfm|GroundTruth|Masks|DerivedOcclusion|Metrics|PipelineConfig|Cases/PfmMalformed|LoaderBadInput|GoldenCli)\.|^Cases/PfmMalformed'
 )

@@ -54,9 +54,9 @@ stereo_add_gtest(test_tb_opencv_mode
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
-# The checkers seen failing: the test-only FaultInjector breaks the output stream once per test.
+# The checkers seen failing: the test-only FaultInjector breaks the output stream or one input once per test.
 stereo_add_gtest(test_tb_checkers
-  SOURCES checker_test.cpp trace_opencv_test.cpp
+  SOURCES checker_test.cpp input_fault_test.cpp trace_opencv_test.cpp
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 120)

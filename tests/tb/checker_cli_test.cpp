@@ -11,12 +11,13 @@
 
 namespace {
 
-tooltest::ToolRun faultRun(const std::string& fault, long long at_cycle) {
+// The fault on the disparity stream, or with stream "left" / "right" on that pixel input.
+tooltest::ToolRun faultRun(const std::string& fault, long long at_cycle, const std::string& stream = "output") {
   const std::filesystem::path bin = tooltest::toolPath("tb_fault_run");
-  const std::filesystem::path scratch =
-      std::filesystem::temp_directory_path() / ("tb_fault_run_" + fault + "_" + std::to_string(::getpid()));
+  const std::filesystem::path scratch = std::filesystem::temp_directory_path() /
+                                        ("tb_fault_run_" + stream + "_" + fault + "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(scratch);
-  tooltest::ToolRun r = tooltest::runTool(bin, {fault, std::to_string(at_cycle)}, scratch);
+  tooltest::ToolRun r = tooltest::runTool(bin, {fault, std::to_string(at_cycle), stream}, scratch);
   std::filesystem::remove_all(scratch);
   return r;
 }
@@ -56,6 +57,23 @@ TEST(FailingRunExitsOne, DroppedBeat) {
 
 TEST(FailingRunExitsOne, Watchdog) { expectFailure(faultRun("stall", 150), "watchdog: no beat moved"); }
 
-TEST(FailingRunExitsOne, UsageErrorExitsTwo) { EXPECT_EQ(faultRun("no-such-fault", 0).status, 2); }
+// Faults on the pixel inputs: the input monitor names the rule (and the DUT its code), or the watchdog fires.
+TEST(FailingRunExitsOne, LeftInputStartOfPacketInsideAFrame) {
+  const tooltest::ToolRun r = faultRun("set-sop", 150, "left");
+  expectFailure(r, "left_monitor: startofpacket inside a frame");
+  EXPECT_NE(r.err.find("DUT status_error, code 2"), std::string::npos) << r.err;
+}
+
+TEST(FailingRunExitsOne, RightInputDroppedPixel) {
+  expectFailure(faultRun("drop", 150, "right"), "right_monitor: endofpacket before the frame's last beat");
+}
+
+TEST(FailingRunExitsOne, LeftInputStalled) { expectFailure(faultRun("stall", 150, "left"), "watchdog: no beat moved"); }
+
+TEST(FailingRunExitsOne, UsageErrorExitsTwo) {
+  EXPECT_EQ(faultRun("no-such-fault", 0).status, 2);
+  EXPECT_EQ(faultRun("drop", 0, "middle").status, 2);
+  EXPECT_EQ(faultRun("validity", 0, "left").status, 2);  // a pixel input has no validity flag
+}
 
 }  // namespace

@@ -3,7 +3,9 @@
 // fault took effect and with its rule, and that the run fails with that reason. One simulation per test process.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "sim_support.hpp"
 
@@ -210,6 +212,63 @@ TEST(CheckerFires, WatchdogStopsAStalledRunAtItsLimit) {
                                    cycleText(r.last_activity_cycle) + " to " + cycleText(r.watchdog_cycle)),
             std::string::npos)
       << r.failureReason();
+}
+
+// The verdict on hand-made results: a clean result passes silently; each finding alone fails it and is named in
+// the reason with its first cycle (tb::verdict exits 1 exactly when the reason is not empty).
+TEST(CheckerFires, VerdictFailsOnEachFindingAloneAndNamesIt) {
+  tb::SimResult clean;
+  clean.compared_pixels = 256;
+  clean.timing.resize(1);
+  clean.abandoned = {false};
+  ASSERT_TRUE(clean.passed());
+  ASSERT_EQ(clean.failureReason(), "");
+  struct Case {
+    const char* finding;
+    std::function<void(tb::SimResult&)> set;
+    std::string words;
+  };
+  const std::vector<Case> cases{
+      {"value", [](tb::SimResult& r) { r.golden_mismatches = 2; }, "scoreboard: 2 wrong value(s)"},
+      {"validity", [](tb::SimResult& r) { r.validity_mismatches = 1; }, "scoreboard: 1 wrong validity"},
+      {"dirty invalid beat",
+       [](tb::SimResult& r) {
+         r.dirty_invalid_beats = 1;
+         r.first_dirty_invalid_cycle = 77;
+       },
+       "scoreboard: 1 invalid beat(s) with disp_data not 0 (first at cycle 77)"},
+      {"missing", [](tb::SimResult& r) { r.missing_pixels = 3; }, "scoreboard: 3 expected pixel(s) never came out"},
+      {"violation",
+       [](tb::SimResult& r) { r.violations = {{91, "right_monitor", "missing endofpacket"}}; },
+       "1 protocol violation(s) (first: cycle 91 right_monitor: missing endofpacket)"},
+      {"DUT status",
+       [](tb::SimResult& r) {
+         r.dut_error = true;
+         r.dut_error_code = 3;
+       },
+       "DUT status_error, code 3"},
+      {"watchdog",
+       [](tb::SimResult& r) {
+         r.watchdog_fired = true;
+         r.last_activity_cycle = 10;
+         r.watchdog_cycle = 2000;
+       },
+       "watchdog: no beat moved on any interface from cycle 10 to cycle 2000"},
+      {"lockstep",
+       [](tb::SimResult& r) {
+         r.lockstep.divergences = 1;
+         r.lockstep.first = tb::Divergence{300, "disp_data", 5, 4};
+       },
+       "lockstep: the SystemC model and the HDL diverge at "},
+      {"nothing compared", [](tb::SimResult& r) { r.compared_pixels = 0; }, "no output pixel compared"},
+      {"every frame cut by a reset", [](tb::SimResult& r) { r.abandoned = {true}; }, "no frame came out whole"},
+  };
+  for (const Case& c : cases) {
+    tb::SimResult r = clean;
+    c.set(r);
+    EXPECT_FALSE(r.passed()) << c.finding;
+    EXPECT_NE(r.failureReason().find(c.words), std::string::npos) << c.finding << ": " << r.failureReason();
+  }
 }
 
 TEST(CheckerFires, WatchdogHonoursAGivenLimit) {

@@ -1,9 +1,11 @@
 // tb_fault_run (test-only, not installed): one small simulation with one FaultInjector fault, ending the way
-// stereo_tb ends (tb::verdict: exit 1 with the failure reason on stderr). Usage: tb_fault_run <fault> <at-cycle>.
-// The fault names are those of FaultKinds below; "none" runs clean.
+// stereo_tb ends (tb::verdict: exit 1 with the failure reason on stderr).
+// Usage: tb_fault_run <fault> <at-cycle> [output|left|right]: the fault on the disparity stream (the default) or on
+// one pixel input. The fault names are those of `kinds` below; "none" runs clean.
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include <systemc>
@@ -19,9 +21,12 @@ int sc_main(int argc, char* argv[]) {
       {"none", Kind::kNone},          {"value", Kind::kCorruptValue},   {"validity", Kind::kFlipValidity},
       {"drop", Kind::kDropBeat},      {"duplicate", Kind::kDuplicateBeat}, {"set-sop", Kind::kSetSop},
       {"clear-sop", Kind::kClearSop}, {"set-eop", Kind::kSetEop},       {"clear-eop", Kind::kClearEop},
-      {"change-while-stalled", Kind::kChangeWhileStalled}, {"stall", Kind::kStallForever}};
-  if (argc != 3 || kinds.count(argv[1]) == 0) {
-    std::fprintf(stderr, "tb_fault_run: usage: tb_fault_run <fault> <at-cycle>\n");
+      {"change-while-stalled", Kind::kChangeWhileStalled}, {"withdraw-while-stalled", Kind::kWithdrawWhileStalled},
+      {"stall", Kind::kStallForever}};
+  const std::string stream = argc == 4 ? argv[3] : "output";
+  if ((argc != 3 && argc != 4) || kinds.count(argv[1]) == 0 ||
+      (stream != "output" && stream != "left" && stream != "right")) {
+    std::fprintf(stderr, "tb_fault_run: usage: tb_fault_run <fault> <at-cycle> [output|left|right]\n");
     return 2;
   }
   tb::SimOptions o;
@@ -29,8 +34,14 @@ int sc_main(int argc, char* argv[]) {
   o.config.sad.disparities = 8;
   o.config.parallel_units = 8;
   o.config.max_width = 64;
-  o.output_fault = {kinds.at(argv[1]), std::atoll(argv[2])};
-  if (o.output_fault.kind == Kind::kChangeWhileStalled) o.output_stall_probability = 0.5;
+  const Kind kind = kinds.at(argv[1]);
+  const long long at_cycle = std::atoll(argv[2]);
+  if (stream == "output") {
+    o.output_fault = {kind, at_cycle};
+    if (kind == Kind::kChangeWhileStalled || kind == Kind::kWithdrawWhileStalled) o.output_stall_probability = 0.5;
+  } else {
+    o.input_fault = {stream == "left" ? tb::InputFault::Side::kLeft : tb::InputFault::Side::kRight, kind, at_cycle};
+  }
   // A ramp shifted by 2: every pixel has one best disparity.
   cv::Mat1b left(8, 32), right(8, 32);
   for (int y = 0; y < 8; ++y)
@@ -39,6 +50,11 @@ int sc_main(int argc, char* argv[]) {
       right(y, x) = static_cast<std::uint8_t>(((x + 2) * 37 + y * 11) % 251);
     }
   const std::vector<tb::Frame> frames{tb::Frame{left, right, golden::computeSad(left, right, o.config.sad)}};
-  const tb::SimResult r = tb::runSimulation(o, frames);
-  return tb::verdict("tb_fault_run", r.failureReason());
+  try {
+    const tb::SimResult r = tb::runSimulation(o, frames);
+    return tb::verdict("tb_fault_run", r.failureReason());
+  } catch (const std::logic_error& e) {  // a fault the stream cannot take (a validity flip on a pixel input)
+    std::fprintf(stderr, "tb_fault_run: %s\n", e.what());
+    return 2;
+  }
 }
