@@ -47,6 +47,9 @@ declare -A sets=(
   [tb]='^(CheckerFires|InputFaultFires)\.|^FailingRunExitsOne\.'
   [tbcli]='^FailingRunExitsOne\.'
   [common]='^(DisparityMap|ImageIo|Pfm|GroundTruth|Masks|DerivedOcclusion|Metrics|PipelineConfig|Cases/PfmMalformed|LoaderBadInput|GoldenCli)\.|^Cases/PfmMalformed'
+  [matching]='^MatchingBlocks\.|^MatchingSim\.'
+  [browser]='^ReportBrowser\.'
+  [eval]='^(Pictures|Progress)\.'
 )
 
 # The executables each set needs: a mutant rebuilds only these (make brings any stale one up to date when its
@@ -61,6 +64,9 @@ declare -A targets=(
   [tb]='test_tb_checkers test_tb_checker_cli tb_fault_run'
   [tbcli]='test_tb_checker_cli tb_fault_run'
   [common]='test_eval_unit test_rtl_unit test_golden_cli stereo_golden'
+  [matching]='test_rtl_latency test_tb_matching'
+  [browser]='test_tb_report_browser stereo_tb'
+  [eval]='test_eval_unit'
 )
 
 # The scratch copy: every file git knows of (committed or not), plus untracked files not ignored.
