@@ -44,9 +44,12 @@ declare -A sets=(
   [opencv]='^Grid/OpenCvMode\.EveryCodeEqualsGoldenAndStereoBM/(w5_d16_t10_u15_cap31_p4_h41|w7_d16_t0_u0_cap31_p4_h33_stripes|w9_d16_t10_u15_cap31_p16_h32_stripes)( |$)|^BlockLatency\.|^SubpixelArithmetic'
   [timing]='^Timing\.|^TopEstimate\.ReferenceConfigurationByHand|^Named/Regression\.BitExactWithGoldenAndTimingAsDocumented/(w3_d16_p16_150x33|w5_d24_p3_99x31)( |$)|^Points/ResetMidRun\.FollowingFramesExact/mid_first_frame( |$)|^Sweep\.'
   [golden]='^Golden(Stages|Ties|KnownShift|Validity|Input|Census|Match|LeftRight|Median)\.|^Census/GoldenMatchVsReference|^OddSizes/GoldenVsBruteForce|^BmStages|^BmLeftRight|^Grid/BmVersusOpenCv\.EveryCodeEqualXSobel/w5_d16( |$)|^RunStereoBM|^Named/Regression\.BitExactWithGoldenAndTimingAsDocumented/w5_d16_p4_flat_64x17( |$)'
-  [tb]='^CheckerFires\.|^FailingRunExitsOne\.'
+  [tb]='^(CheckerFires|InputFaultFires)\.|^FailingRunExitsOne\.'
   [tbcli]='^FailingRunExitsOne\.'
   [common]='^(DisparityMap|ImageIo|Pfm|GroundTruth|Masks|DerivedOcclusion|Metrics|PipelineConfig|Cases/PfmMalformed|LoaderBadInput|GoldenCli)\.|^Cases/PfmMalformed'
+  [matching]='^MatchingBlocks\.|^MatchingSim\.'
+  [browser]='^ReportBrowser\.'
+  [eval]='^(Pictures|Progress)\.'
 )
 
 # The executables each set needs: a mutant rebuilds only these (make brings any stale one up to date when its
@@ -61,6 +64,9 @@ declare -A targets=(
   [tb]='test_tb_checkers test_tb_checker_cli tb_fault_run'
   [tbcli]='test_tb_checker_cli tb_fault_run'
   [common]='test_eval_unit test_rtl_unit test_golden_cli stereo_golden'
+  [matching]='test_rtl_latency test_tb_matching'
+  [browser]='test_tb_report_browser stereo_tb'
+  [eval]='test_eval_unit'
 )
 
 # The scratch copy: every file git knows of (committed or not), plus untracked files not ignored.
@@ -105,6 +111,10 @@ while IFS=$'\t' read -r id file pattern replacement tests ci bug; do
   count=$(python3 - "$target" "$pattern" "$replacement" <<'PY'
 import sys
 path, pattern, replacement = sys.argv[1:4]
+# "\n" and "\t" in the list stand for a newline and a tab (a pattern may span lines); "\\" for a backslash.
+def unescape(s):
+    return s.replace("\\\\", "\0").replace("\\n", "\n").replace("\\t", "\t").replace("\0", "\\")
+pattern, replacement = unescape(pattern), unescape(replacement)
 try:
     text = open(path).read()
 except OSError:
