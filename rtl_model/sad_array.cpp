@@ -6,6 +6,8 @@
 #include <emmintrin.h>
 #endif
 
+#include "window_sum.hpp"
+
 namespace rtl {
 
 SadArray::SadArray(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
@@ -121,10 +123,9 @@ void SadArray::computeColumnCosts(int first_disparity) {
 
 namespace {
 
-// The window-sum stage of p units: S = S + C(x) - C(x - w) (wrapping at the cost width), C(x) replaces C(x - w)
-// in the history ring, and S goes to the output register. The four arrays never overlap. Built twice (AVX2 and
-// baseline x86-64, chosen when the program loads) where the compiler supports it: the loop is the array's
-// per-unit work.
+// The window-sum stage of p units: slideWindowSum (window_sum.hpp) for each, and S goes to the output register.
+// The four arrays never overlap. Built twice (AVX2 and baseline x86-64, chosen when the program loads) where the
+// compiler supports it: the loop is the array's per-unit work.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 [[gnu::target_clones("avx2", "default")]]
 #endif
@@ -132,9 +133,8 @@ void accumulateUnits(std::uint32_t* __restrict sum, std::uint32_t* __restrict ol
                      const std::uint32_t* __restrict column, std::uint32_t* __restrict cost, std::size_t p,
                      std::uint32_t mask) {
   for (std::size_t u = 0; u < p; ++u) {
-    const std::uint32_t s = (sum[u] + column[u] - oldest[u]) & mask;
+    const std::uint32_t s = slideWindowSum(sum[u], oldest[u], column[u], mask);
     sum[u] = s;
-    oldest[u] = column[u];
     cost[u] = s;
   }
 }

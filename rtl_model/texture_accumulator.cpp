@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "window_sum.hpp"
+
 namespace rtl {
 
 TextureAccumulator::TextureAccumulator(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
@@ -28,8 +30,7 @@ void TextureAccumulator::tick() {
   // Stage 3: the window sum, on the pixel's first group (the texture does not depend on the disparity).
   out_.slot = stage2_slot_;
   if (stage2_slot_.work && stage2_slot_.new_column) {
-    out_.texture = (out_.texture + column_sum_ - history_[static_cast<std::size_t>(oldest_)]) & mask_;
-    history_[static_cast<std::size_t>(oldest_)] = column_sum_;
+    out_.texture = slideWindowSum(out_.texture, history_[static_cast<std::size_t>(oldest_)], column_sum_, mask_);
     oldest_ = oldest_ + 1 == window_ ? 0 : oldest_ + 1;
   }
   // Stage 2: the column sum of |P_L - cap|.
