@@ -83,12 +83,14 @@ class HdlCoSim::Checker : public sc_core::sc_module {
   sc_core::sc_time period_;
 };
 
-// The test-only output change: passes the HDL's disp_data on, bit 0 flipped from a given cycle.
+// The test-only output change: passes one of the HDL's disparity outputs on with bit 0 flipped from a given cycle
+// (disp_data: its lowest bit; disp_invalid: the flag inverted).
+template <typename T>
 class HdlCoSim::Tamper : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<std::uint16_t> in{"in"};
-  sc_core::sc_out<std::uint16_t> out{"out"};
+  sc_core::sc_in<T> in{"in"};
+  sc_core::sc_out<T> out{"out"};
 
   Tamper(sc_core::sc_module_name name, long long from_cycle, sc_core::sc_time period)
       : sc_module(name), from_cycle_(from_cycle), period_(period) {
@@ -100,28 +102,8 @@ class HdlCoSim::Tamper : public sc_core::sc_module {
  private:
   void pass() {
     const bool flip = cycleOf(period_) >= static_cast<double>(from_cycle_) - 1e-9;
-    out.write(static_cast<std::uint16_t>(in.read() ^ (flip ? 1u : 0u)));
+    out.write(static_cast<T>(in.read() ^ static_cast<T>(flip)));
   }
-  long long from_cycle_;
-  sc_core::sc_time period_;
-};
-
-// The same for disp_invalid: inverted from a given cycle.
-class HdlCoSim::InvalidTamper : public sc_core::sc_module {
- public:
-  sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> in{"in"};
-  sc_core::sc_out<bool> out{"out"};
-
-  InvalidTamper(sc_core::sc_module_name name, long long from_cycle, sc_core::sc_time period)
-      : sc_module(name), from_cycle_(from_cycle), period_(period) {
-    SC_HAS_PROCESS(InvalidTamper);
-    SC_METHOD(pass);
-    sensitive << in << clk.pos();
-  }
-
- private:
-  void pass() { out.write(in.read() != (cycleOf(period_) >= static_cast<double>(from_cycle_) - 1e-9)); }
   long long from_cycle_;
   sc_core::sc_time period_;
 };
@@ -153,7 +135,7 @@ HdlCoSim::HdlCoSim(const stereo::PipelineConfig& config, sc_core::sc_clock& clk,
                          &out.status_code};
   if (tamper.disp_data_from_cycle >= 0) {
     raw_disp_data_ = std::make_unique<sc_core::sc_signal<std::uint16_t>>("hdl_raw_disp_data");
-    tamper_ = std::make_unique<Tamper>("hdl_tamper", tamper.disp_data_from_cycle, clk.period());
+    tamper_ = std::make_unique<Tamper<std::uint16_t>>("hdl_tamper", tamper.disp_data_from_cycle, clk.period());
     tamper_->clk(clk);
     tamper_->in(*raw_disp_data_);
     tamper_->out(out.disp.data);
@@ -161,7 +143,7 @@ HdlCoSim::HdlCoSim(const stereo::PipelineConfig& config, sc_core::sc_clock& clk,
   }
   if (tamper.disp_invalid_from_cycle >= 0) {
     raw_disp_invalid_ = std::make_unique<sc_core::sc_signal<bool>>("hdl_raw_disp_invalid");
-    invalid_tamper_ = std::make_unique<InvalidTamper>("hdl_invalid_tamper", tamper.disp_invalid_from_cycle,
+    invalid_tamper_ = std::make_unique<Tamper<bool>>("hdl_invalid_tamper", tamper.disp_invalid_from_cycle,
                                                       clk.period());
     invalid_tamper_->clk(clk);
     invalid_tamper_->in(*raw_disp_invalid_);

@@ -63,15 +63,15 @@ class HdlCoSim {
 
  private:
   class Checker;
+  template <typename T>
   class Tamper;
-  class InvalidTamper;
   std::shared_ptr<hdl::Plugin> plugin_;
   DutWires& in_;
   DutWires& out_;
   std::unique_ptr<sc_core::sc_signal<std::uint16_t>> raw_disp_data_;
-  std::unique_ptr<Tamper> tamper_;
+  std::unique_ptr<Tamper<std::uint16_t>> tamper_;
   std::unique_ptr<sc_core::sc_signal<bool>> raw_disp_invalid_;
-  std::unique_ptr<InvalidTamper> invalid_tamper_;
+  std::unique_ptr<Tamper<bool>> invalid_tamper_;
   std::unique_ptr<hdl::Instance> instance_;
   std::unique_ptr<Checker> checker_;
 };

@@ -30,6 +30,8 @@ TEST(StreamPrint, EveryBeatPrintsItsSlotAndFields) {
   EXPECT_EQ(text(rtl::TextureBeat{s, 99}), slot + " texture=99");
   EXPECT_EQ(text(rtl::PixelCostsBeat{s, {4, 5}, 12}), slot + " costs=2 texture=12");
   EXPECT_EQ(text(rtl::CheckedBeat{s, 3, 10, 11, 12}), slot + " d=3 best=10");
+  EXPECT_EQ(text(rtl::CensusBeat{s, {0x1f, 0xa}}), slot + " census=a:1f");
+  EXPECT_EQ(text(rtl::CensusColumnBeat{s, {}}), slot);
 }
 
 }  // namespace

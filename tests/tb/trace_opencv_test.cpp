@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "golden/bm.hpp"
+#include "golden/sad.hpp"
 #include "sim_support.hpp"
 
 namespace {
@@ -33,6 +34,33 @@ TEST(TraceOpenCvMode, VcdHoldsThePrefiltersAndTheOpenCvBuses) {
   // The OpenCV buses by their hierarchical names (scopes checked and coded under dut).
   EXPECT_NE(vcd.find("$scope module checked $end"), std::string::npos);
   EXPECT_NE(vcd.find("$scope module coded $end"), std::string::npos);
+}
+
+// Issue 10's blocks in the trace: the census transforms' vectors, the left-right check's output, validity and
+// rejection count, the median's output (the SAD mode's own trace is Trace.VcdHoldsPortsAndInternals).
+TEST(TraceMatchingStages, VcdHoldsTheCensusCheckAndMedianRegisters) {
+  tb::SimOptions options;
+  options.config = simtest::pipeline(5, 16, 8, 64);
+  options.config.sad.cost = stereo::CostFunction::kCensus;
+  options.config.sad.census_window = 3;
+  options.config.sad.lr_check = 1;
+  options.config.sad.median = 3;
+  options.vcd_path = ::testing::TempDir() + "/stereo_trace_matching_test.vcd";
+  auto [l, r] = simtest::makePair(simtest::SceneKind::kSynthetic, 40, 14, 5, 16);
+  const tb::SimResult result =
+      tb::runSimulation(options, {tb::Frame{l, r, golden::computeSad(l, r, options.config.sad)}});
+  simtest::expectVerified(result);
+  std::ifstream in(options.vcd_path);
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string vcd = text.str();
+  for (const char* scope : {"left_census", "right_census", "lr_check", "median", "checked", "out"})
+    EXPECT_NE(vcd.find(std::string("$scope module ") + scope + " $end"), std::string::npos) << scope;
+  for (const char* name : {"census_lo", "census_hi", "ram_read_address", "pixel_valid", "rejected"})
+    EXPECT_TRUE(std::regex_search(vcd, std::regex(std::string("\\$var wire +[0-9]+ +[^ ]+ +") + name +
+                                                  "( \\[[0-9:]+\\])? +\\$end")))
+        << name;
 }
 
 // The buses no block's trace() adds (the column, cost, texture, pixel-costs and census-column beats: sc_signal<T>
