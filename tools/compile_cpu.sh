@@ -21,6 +21,6 @@ export COMPILE_CPU_LOG="$(cd "$(dirname "$build")" 2>/dev/null && pwd)/$(basenam
 rm -f "$COMPILE_CPU_LOG"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER="$root/tools/compile_cpu.sh" "$@" >/dev/null
 cmake --build "$build" --clean-first -j 2 >/dev/null
-awk '{ match($2, /CMakeFiles\/[^\/]+\.dir/); t = substr($2, RSTART + 11, RLENGTH - 15); cpu[t] += $1; n[t]++; all += $1 }
-     END { for (t in cpu) printf "%8.1f s %3d files  %s\n", cpu[t], n[t], t; printf "%8.1f s total (%s)\n", all, ENVIRON["COMPILE_CPU_LOG"] }' \
-  "$COMPILE_CPU_LOG" | sort -rn
+awk '{ match($2, /CMakeFiles\/[^\/]+\.dir/); t = substr($2, RSTART + 11, RLENGTH - 15); cpu[t] += $1; n[t]++ }
+     END { for (t in cpu) printf "%8.1f s %3d files  %s\n", cpu[t], n[t], t }' "$COMPILE_CPU_LOG" | sort -rn
+awk '{ all += $1 } END { printf "%8.1f s total, %d objects (%s)\n", all, NR, ENVIRON["COMPILE_CPU_LOG"] }' "$COMPILE_CPU_LOG"
