@@ -136,7 +136,7 @@ void StereoTop::bindCostsAndWinner() {
   sad_array.costs(costs_);
   CostBeat idle;
   idle.cost.assign(static_cast<std::size_t>(config_.parallel_units), 0);
-  costs_.write(idle);
+  costs_.write(idle);  // the initial value (before the simulation starts)
 
   wta.clk(clk);
   wta.reset(reset);
@@ -205,6 +205,7 @@ void StereoTop::bindOutput(sc_core::sc_signal_inout_if<WinnerBeat>& winner) {
 void StereoTop::clockFromOneProcess() {
   // One clocked process for the whole design: the blocks' edges in reverse pipeline order (ClockedBlock).
   for (ClockedBlock* block : clockedBlocks()) block->clockedByParent();
+  for (RegisterBusBase* bus : registerBuses()) bus->committedBy(buses_);
   SC_HAS_PROCESS(StereoTop);
   SC_METHOD(tick);
   sensitive << clk.pos();
@@ -222,6 +223,18 @@ std::vector<ClockedBlock*> StereoTop::clockedBlocks() {
   if (lr) blocks.push_back(&lr->check);
   if (median) blocks.push_back(&median->filter);
   return blocks;
+}
+
+std::vector<RegisterBusBase*> StereoTop::registerBuses() {
+  std::vector<RegisterBusBase*> buses{&slot_, &left_column_, &right_column_, &costs_, &winner_, &credit_return_,
+                                      &output_overflow_};
+  if (opencv) buses.insert(buses.end(), {&opencv->texture_bus, &opencv->pixel_costs, &opencv->checked, &opencv->coded});
+  if (census)
+    buses.insert(buses.end(), {&census->left_vectors, &census->right_vectors, &census->left_columns,
+                               &census->right_columns});
+  if (lr) buses.push_back(&lr->checked);
+  if (median) buses.push_back(&median->filtered);
+  return buses;
 }
 
 void StereoTop::tick() {
@@ -251,6 +264,8 @@ void StereoTop::tick() {
     opencv->right_prefilter.tick();
     opencv->left_prefilter.tick();
   }
+  // The edge: every register bus written above loads its new value (the blocks' own registers already have).
+  buses_.commit();
 }
 
 int StereoTop::outputDataBits() const {

@@ -33,6 +33,7 @@
 #include "lr_check.hpp"
 #include "median_filter.hpp"
 #include "prefilter_xsobel.hpp"
+#include "register_bus.hpp"
 #include "subpixel_unit.hpp"
 #include "texture_accumulator.hpp"
 #include "uniqueness_checker.hpp"
@@ -98,6 +99,9 @@ class StereoTop : public sc_core::sc_module {
   void clockFromOneProcess();
   // The design's clocked blocks, which this module clocks from its one process, tick().
   std::vector<ClockedBlock*> clockedBlocks();
+  // Every register bus of the elaborated design.
+  std::vector<RegisterBusBase*> registerBuses();
+  void start_of_simulation() override { buses_.start(); }
   void tick();
   void combineUpstreamErrors();
   // Bits of disp_data's value: the disparity, or the CV_16S code in the OpenCV mode.
@@ -124,10 +128,10 @@ class StereoTop : public sc_core::sc_module {
     UniquenessChecker checker;
     SubpixelUnit subpixel;
     PixelStream left, right;
-    sc_core::sc_signal<TextureBeat> texture_bus{"texture_bus"};
-    sc_core::sc_signal<PixelCostsBeat> pixel_costs{"pixel_costs"};
-    sc_core::sc_signal<CheckedBeat> checked{"checked"};
-    sc_core::sc_signal<WinnerBeat> coded{"coded"};
+    RegisterBus<TextureBeat> texture_bus{"texture_bus"};
+    RegisterBus<PixelCostsBeat> pixel_costs{"pixel_costs"};
+    RegisterBus<CheckedBeat> checked{"checked"};
+    RegisterBus<WinnerBeat> coded{"coded"};
   };
   std::unique_ptr<OpenCvBlocks> opencv;  // set in the OpenCV mode
 
@@ -135,22 +139,22 @@ class StereoTop : public sc_core::sc_module {
   struct CensusBlocks {
     explicit CensusBlocks(const stereo::PipelineConfig& config);
     CensusTransform left_census, right_census;
-    sc_core::sc_signal<CensusBeat, sc_core::SC_UNCHECKED_WRITERS> left_vectors{"left_vectors"};
-    sc_core::sc_signal<CensusBeat, sc_core::SC_UNCHECKED_WRITERS> right_vectors{"right_vectors"};
-    sc_core::sc_signal<CensusColumnBeat, sc_core::SC_UNCHECKED_WRITERS> left_columns{"left_census_columns"};
-    sc_core::sc_signal<CensusColumnBeat, sc_core::SC_UNCHECKED_WRITERS> right_columns{"right_census_columns"};
+    RegisterBus<CensusBeat> left_vectors{"left_vectors"};
+    RegisterBus<CensusBeat> right_vectors{"right_vectors"};
+    RegisterBus<CensusColumnBeat> left_columns{"left_census_columns"};
+    RegisterBus<CensusColumnBeat> right_columns{"right_census_columns"};
   };
   std::unique_ptr<CensusBlocks> census;  // set with census cost
   // The left-right check and the median, each with the bus it drives.
   struct LrBlocks {
     explicit LrBlocks(const stereo::PipelineConfig& config);
     LrCheck check;
-    sc_core::sc_signal<WinnerBeat, sc_core::SC_UNCHECKED_WRITERS> checked{"lr_checked"};
+    RegisterBus<WinnerBeat> checked{"lr_checked"};
   };
   struct MedianBlocks {
     explicit MedianBlocks(const stereo::PipelineConfig& config);
     MedianFilter filter;
-    sc_core::sc_signal<WinnerBeat, sc_core::SC_UNCHECKED_WRITERS> filtered{"median_filtered"};
+    RegisterBus<WinnerBeat> filtered{"median_filtered"};
   };
   std::unique_ptr<LrBlocks> lr;          // set with the left-right check
   std::unique_ptr<MedianBlocks> median;  // set with the median
@@ -163,16 +167,16 @@ class StereoTop : public sc_core::sc_module {
   DisparityOutput output;
 
  private:
-  // The internal buses: one output port drives each, so the kernel's writer check is skipped.
-  template <typename T>
-  using Bus = sc_core::sc_signal<T, sc_core::SC_UNCHECKED_WRITERS>;
-  Bus<Slot> slot_{"slot"};
-  Bus<ColumnBeat> left_column_{"left_column"};
-  Bus<ColumnBeat> right_column_{"right_column"};
-  Bus<CostBeat> costs_{"costs"};
-  Bus<WinnerBeat> winner_{"winner"};
-  Bus<bool> credit_return_{"credit_return"};
-  Bus<bool> output_overflow_{"output_overflow"};
+  // The internal buses between blocks this module clocks: register buses, loaded by buses_ at the end of tick()
+  // (register_bus.hpp). The prefilters' outputs stay signals: an OR gate process watches their error flags.
+  BusDomain buses_;
+  RegisterBus<Slot> slot_{"slot"};
+  RegisterBus<ColumnBeat> left_column_{"left_column"};
+  RegisterBus<ColumnBeat> right_column_{"right_column"};
+  RegisterBus<CostBeat> costs_{"costs"};
+  RegisterBus<WinnerBeat> winner_{"winner"};
+  RegisterBus<bool> credit_return_{"credit_return"};
+  RegisterBus<bool> output_overflow_{"output_overflow"};
   sc_core::sc_signal<bool> upstream_error_{"upstream_error"};
   sc_core::sc_signal<bool> no_error_{"no_error"};
 };

@@ -7,6 +7,7 @@ stereo_add_gtest(test_rtl_unit
   TIMEOUT 60)
 stereo_add_gtest(test_rtl_blocks
   SOURCES line_buffer_test.cpp wta_tree_test.cpp frame_controller_test.cpp m4k_ram_block_test.cpp
+          register_bus_test.cpp
   LIBS stereo_rtl stereo_sc_gtest_main
   LABELS sim
   TIMEOUT 60)
