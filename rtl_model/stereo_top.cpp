@@ -38,7 +38,7 @@ StereoTop::LrBlocks::LrBlocks(const stereo::PipelineConfig& config)
 StereoTop::MedianBlocks::MedianBlocks(const stereo::PipelineConfig& config) : filter("median", config) {}
 
 StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : sc_module(name),
+    : ClockedBlock(name, clk),
       config_(validated(config)),
       opencv(config_.openCvMode() ? std::make_unique<OpenCvBlocks>(config_) : nullptr),
       census(config_.sad.census() ? std::make_unique<CensusBlocks>(config_) : nullptr),
@@ -206,10 +206,7 @@ void StereoTop::clockFromOneProcess() {
   // One clocked process for the whole design: the blocks' edges in reverse pipeline order (ClockedBlock).
   for (ClockedBlock* block : clockedBlocks()) block->clockedByParent();
   for (RegisterBusBase* bus : registerBuses()) bus->committedBy(buses_);
-  SC_HAS_PROCESS(StereoTop);
-  SC_METHOD(tick);
-  sensitive << clk.pos();
-  dont_initialize();
+  // ClockedBlock makes the process on clk (unless a testbench clocks this module from its own).
 }
 
 std::vector<ClockedBlock*> StereoTop::clockedBlocks() {

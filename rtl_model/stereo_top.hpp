@@ -39,6 +39,7 @@
 #include "uniqueness_checker.hpp"
 
 #include "avalon_st.hpp"
+#include "clocked_block.hpp"
 #include "disparity_output.hpp"
 #include "frame_controller.hpp"
 #include "line_buffer.hpp"
@@ -60,7 +61,9 @@ struct Footprint {
   ResourceEstimate resources;    // StereoTop::estimate(), carried along so a finished run can report it
 };
 
-class StereoTop : public sc_core::sc_module {
+// A ClockedBlock itself: alone it clocks its blocks from a process of its own; a testbench may instead call its
+// tick() from a process (or a clock) that ticks other blocks too (clockedByParent()).
+class StereoTop : public ClockedBlock {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> reset{"reset"};
@@ -82,6 +85,8 @@ class StereoTop : public sc_core::sc_module {
   ResourceEstimate estimate() const;
   // Adds the ports, the internal buses and each block's key registers to a trace file.
   void trace(sc_core::sc_trace_file* tf) const;
+  // One rising edge of clk: every block's tick() in reverse pipeline order, then the register buses' commit.
+  void tick() override;
 
  private:
   static const stereo::PipelineConfig& validated(const stereo::PipelineConfig& config);
@@ -96,13 +101,12 @@ class StereoTop : public sc_core::sc_module {
   void bindOpenCvStages();
   sc_core::sc_signal_inout_if<WinnerBeat>& bindMatchingStages();
   void bindOutput(sc_core::sc_signal_inout_if<WinnerBeat>& winner);
-  void clockFromOneProcess();
+  void clockFromOneProcess();  // the blocks and buses, clocked by tick()
   // The design's clocked blocks, which this module clocks from its one process, tick().
   std::vector<ClockedBlock*> clockedBlocks();
   // Every register bus of the elaborated design.
   std::vector<RegisterBusBase*> registerBuses();
   void start_of_simulation() override { buses_.start(); }
-  void tick();
   void combineUpstreamErrors();
   // Bits of disp_data's value: the disparity, or the CV_16S code in the OpenCV mode.
   int outputDataBits() const;

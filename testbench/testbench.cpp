@@ -202,6 +202,13 @@ bool edgeClockWillDo(const SimOptions& options) {
   return options.vcd_path.empty() && options.model == Model::kSystemC;
 }
 
+// With the rising-edge-only clock and no fault injector (whose processes wait for the edge), the clock ticks the
+// testbench's blocks and the DUT itself (EdgeClock's direct mode): one process and one delta per cycle.
+bool directClockWillDo(const SimOptions& options) {
+  return edgeClockWillDo(options) && options.output_fault.kind == OutputFault::Kind::kNone &&
+         options.input_fault.kind == StreamFault::Kind::kNone;
+}
+
 // The elaborated testbench: clock, wires, DUT, sources, sink, the three monitors and the frames it holds (each with
 // its scoreboard and the cycle of every input beat, for the latency figures), and the cycle of the last beat on any
 // interface (for the watchdog).
@@ -235,8 +242,8 @@ class Bench {
               window_.at(static_cast<std::size_t>(f)).scoreboard->onOutput(cycle, 0, i, data, invalid);
               last_activity_ = cycle;
             },
-            result.violations),
-        tb_process_("tb_process", testbenchBlocks()) {
+            result.violations) {
+    clockTestbench();
     if (options.output_fault.kind != OutputFault::Kind::kNone)
       injector_ = std::make_unique<FaultInjector<std::uint16_t>>("fault_injector", options.output_fault, period_);
     makeInputInjector();
@@ -256,6 +263,10 @@ class Bench {
   StreamMonitor<std::uint8_t>::BeatCallback inputRecorder(bool left);
   void makeInputInjector();
   std::vector<rtl::ClockedBlock*> testbenchBlocks();
+  // The testbench's blocks (and in direct mode the DUT) from one process: the clock's or tb_process_.
+  void clockTestbench();
+  // Reset, written between two sc_start calls (EdgeClock::deferNextEdge).
+  void driveReset(bool on);
   void bindDut();
   void bindTestbench();
   // The waveform window (SimOptions::vcd_*): the selection is checked at elaboration; the trace file opens at
@@ -301,7 +312,7 @@ class Bench {
   DisparitySink sink_;
   StreamMonitor<std::uint8_t> left_monitor_, right_monitor_;
   StreamMonitor<std::uint16_t> disp_monitor_;
-  TestbenchProcess tb_process_;
+  std::unique_ptr<TestbenchProcess> tb_process_;  // unless the clock ticks the blocks (directClockWillDo)
   std::unique_ptr<FaultInjector<std::uint16_t>> injector_;  // test-only, see SimOptions::output_fault
   // Test-only, see SimOptions::input_fault: the injector on one input and the wires from its source.
   std::unique_ptr<FaultInjector<std::uint8_t>> input_injector_;
@@ -366,6 +377,22 @@ std::vector<rtl::ClockedBlock*> Bench::testbenchBlocks() {
   return blocks;
 }
 
+void Bench::clockTestbench() {
+  if (!directClockWillDo(options_)) {
+    tb_process_ = std::make_unique<TestbenchProcess>("tb_process", testbenchBlocks());
+    return;
+  }
+  std::vector<rtl::ClockedBlock*> blocks = testbenchBlocks();
+  blocks.push_back(&dut_);
+  for (rtl::ClockedBlock* b : blocks) b->clockedByParent();
+  edge_clock_->tickDirectly(std::move(blocks));
+}
+
+void Bench::driveReset(bool on) {
+  w_.reset.write(on);
+  if (edge_clock_) edge_clock_->deferNextEdge();
+}
+
 void Bench::bindDut() {
   if (options_.model != Model::kSystemC) {
     // --model hdl: the Verilated stereo_top drives the testbench; the SystemC model stays elaborated (for its
@@ -427,7 +454,7 @@ void Bench::bindTestbench() {
   }
   sink_.clk(clk_);
   sink_.ready(w_.disp.ready);
-  tb_process_.clk(clk_);
+  if (tb_process_) tb_process_->clk(clk_);
   watch(left_monitor_, clk_, w_.reset, w_.left, w_.no_flag);
   watch(right_monitor_, clk_, w_.reset, w_.right, w_.no_flag);
   watch(disp_monitor_, clk_, w_.reset, w_.disp, w_.disp.invalid);
@@ -515,18 +542,18 @@ void Bench::resetMidRun() {
   left_monitor_.resyncTo(resume);
   right_monitor_.resyncTo(resume);
   disp_monitor_.resyncTo(resume);
-  w_.reset.write(true);
+  driveReset(true);
   advance(options_.reset_cycles);
-  w_.reset.write(false);
+  driveReset(false);
   last_activity_ = cycle_;
 }
 
 bool Bench::run(long long watchdog) {
   const auto t0 = std::chrono::steady_clock::now();
   if (options_.progress) options_.progress->start("simulation", static_cast<double>(expected_beats_), "output pixels");
-  w_.reset.write(true);
+  driveReset(true);
   advance(kInitialResetCycles);
-  w_.reset.write(false);
+  driveReset(false);
   const long long chunk = std::min(kMaxStepCycles, std::max(kMinStepCycles, watchdog / 4));
   bool reset_done = options_.reset_at_cycle < 0;
   bool watchdog_fired = false;

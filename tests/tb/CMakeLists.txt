@@ -10,6 +10,11 @@ stereo_add_gtest(test_tb_sequence
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+stereo_add_gtest(test_tb_edge_clock
+  SOURCES edge_clock_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 60)
 stereo_add_gtest(test_tb_waveform
   SOURCES waveform_test.cpp
   LIBS ${TB_TEST_LIBS}
