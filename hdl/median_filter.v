@@ -3,26 +3,32 @@
 //
 // A position is one pixel of the stream (a slot that ends a pixel: a work slot's last group, or a flush slot).
 // Two lines of cells {valid, disparity} live in a block RAM (m4k_ram), one word per column holding rows y - 2
-// (low half) and y - 1 (high half). Three stages:
+// (low half) and y - 1 (high half). Four stages:
 //   1. the arriving position's cell, column and slot are registered; the RAM reads the slot's column (it reads
 //      every cycle; the word is used only after a position);
 //   2. after a position the RAM word and the registered cell form the image column (rows y - 2 .. y), which
 //      shifts into the 3 x 3 window register (oldest column left) and, without its top row, goes back to the RAM
 //      at the column; the slot moves on;
-//   3. the window's centre cell (pixel q = p - W - 1 for the position p that entered last) leaves with the median
-//      of the nine disparities when all nine cells are valid, else with its own disparity, and with its own
-//      validity; the slot of stage 2 goes with it. Between positions the output carries the slot with its
-//      validity flag and holds the last disparity.
+//   3. after a position the first 15 compare-exchanges of the median network run on the window's disparities and
+//      the four values the rest reads (positions 2, 4, 6, 7) are registered, with the all-valid flag of the nine
+//      cells and the centre cell (pixel q = p - W - 1 for the position p that entered last); the slot moves on;
+//   4. q leaves with the median (the network's last four compare-exchanges on the kept values) when all nine cells
+//      were valid, else with its own disparity, and with its own validity; the slot of stage 3 goes with it.
+//      Between positions the output carries the slot with its validity flag and holds the last disparity.
 // The median is the classic 19 compare-exchange network on nine values (each cell a comparator and two 2:1
-// muxes). Valid pixels have a column in [1, W - 2] and a row in [1, H - 2], so an all-valid window never wraps
-// a row or reaches into another frame; the frame controller delays the outputs by W + 1 more positions.
+// muxes): each column sorted, then the largest minimum (position 6), the smallest maximum (2) and the column
+// medians' median begun (4, 7) in five layers; stage 4's chain through position 4 finishes the medians' median
+// and takes the median of the three. (All 19 in one stage were nine cells in series, ~38 MHz by stereo_synth's
+// delay model, the design's deepest path.) Valid pixels have a column in [1, W - 2] and a row in [1, H - 2], so an
+// all-valid window never wraps a row or reaches into another frame; the frame controller delays the outputs by
+// W + 1 more positions.
 //
 // Parameters: MAX_WIDTH (RAM depth), COLUMN_BITS = bitsFor(MAX_WIDTH - 1), GROUP_BITS, SWEEPS (D / P),
 // DISPARITY_BITS = bitsFor(D - 1).
 // Ports: ctrl_i/valid_i/column_i/disparity_i (the beat before: lr_check's or wta_tree's, the slot's column),
 // ctrl_o/valid_o/disparity_o.
-// Latency: 3 cycles, plus W + 1 positions, as rtl::MedianFilter::kLatency.
-// Reset (synchronous): the slot and event registers, the window and the output clear; the RAM keeps its words
+// Latency: 4 cycles, plus W + 1 positions, as rtl::MedianFilter::kLatency.
+// Reset (synchronous): the slot and event registers, the window, the kept values and the output clear; the RAM keeps its words
 // (nothing valid reads a word this frame has not written).
 module median_filter #(
   parameter integer MAX_WIDTH      = 1024,
@@ -62,6 +68,13 @@ module median_filter #(
   reg                   s2_valid_q;
   reg [9*CELL-1:0]      window_q;  // cell 3 i + j: column i (0 oldest), row j (0 top)
   // Stage 3.
+  reg [CTRL_BITS-1:0]   s3_ctrl_q;
+  reg                   s3_event_q;
+  reg                   s3_valid_q;
+  reg [4*DB-1:0]        kept_q;  // the network's positions {7, 6, 4, 2} after its first 15 cells
+  reg                   all_valid_q;
+  reg [CELL-1:0]        centre_q;
+  // Stage 4.
   reg [CTRL_BITS-1:0]   out_ctrl_q;
   reg                   out_valid_q;
   reg [DB-1:0]          out_disparity_q;
@@ -83,39 +96,63 @@ module median_filter #(
     .q_o    (rows)
   );
 
-  // The median network on the window's disparities.
-  reg [9*DB-1:0] v;
-  reg [DB-1:0]   lo, hi;
-  integer n;
-  reg [3:0] a, b;
-  // The 19 compare-exchanges (a, b): after each, value a <= value b.
-  localparam [19*8-1:0] PAIRS = {
+  // The median network: compare-exchanges (a, b), after each value a <= value b; the first 15 on the window's
+  // disparities (stage 3), the last 4 on the kept values (stage 4).
+  localparam [15*8-1:0] FRONT_PAIRS = {
     4'd1, 4'd2, 4'd4, 4'd5, 4'd7, 4'd8,
     4'd0, 4'd1, 4'd3, 4'd4, 4'd6, 4'd7,
     4'd1, 4'd2, 4'd4, 4'd5, 4'd7, 4'd8,
     4'd0, 4'd3, 4'd5, 4'd8, 4'd4, 4'd7,
-    4'd3, 4'd6, 4'd1, 4'd4, 4'd2, 4'd5,
+    4'd3, 4'd6, 4'd1, 4'd4, 4'd2, 4'd5};
+  localparam [4*8-1:0] BACK_PAIRS = {
     4'd4, 4'd7, 4'd4, 4'd2, 4'd6, 4'd4,
     4'd4, 4'd2};
+
+  reg [9*DB-1:0] front;
+  reg [DB-1:0]   front_lo, front_hi;
+  reg [3:0]      front_a, front_b;
+  integer        fn;
   always @* begin
-    for (n = 0; n < 9; n = n + 1) v[n*DB +: DB] = window_q[n*CELL +: DB];
-    for (n = 0; n < 19; n = n + 1) begin
-      a = PAIRS[(18 - n)*8 + 4 +: 4];
-      b = PAIRS[(18 - n)*8 +: 4];
-      lo = v[a*DB +: DB];
-      hi = v[b*DB +: DB];
-      if (lo > hi) begin
-        v[a*DB +: DB] = hi;
-        v[b*DB +: DB] = lo;
+    for (fn = 0; fn < 9; fn = fn + 1) front[fn*DB +: DB] = window_q[fn*CELL +: DB];
+    for (fn = 0; fn < 15; fn = fn + 1) begin
+      front_a  = FRONT_PAIRS[(14 - fn)*8 + 4 +: 4];
+      front_b  = FRONT_PAIRS[(14 - fn)*8 +: 4];
+      front_lo = front[front_a*DB +: DB];
+      front_hi = front[front_b*DB +: DB];
+      if (front_lo > front_hi) begin
+        front[front_a*DB +: DB] = front_hi;
+        front[front_b*DB +: DB] = front_lo;
       end
     end
   end
-  wire [DB-1:0] median = v[4*DB +: DB];
+  wire [4*DB-1:0] kept_d = {front[7*DB +: DB], front[6*DB +: DB], front[4*DB +: DB], front[2*DB +: DB]};
+
+  reg [9*DB-1:0] back;  // positions 0, 1, 3, 5 and 8 stay 0: no cell of the last four reads them
+  reg [DB-1:0]   back_lo, back_hi;
+  reg [3:0]      back_a, back_b;
+  integer        bn;
+  always @* begin
+    back = {(9*DB){1'b0}};
+    back[2*DB +: DB] = kept_q[0*DB +: DB];
+    back[4*DB +: DB] = kept_q[1*DB +: DB];
+    back[6*DB +: DB] = kept_q[2*DB +: DB];
+    back[7*DB +: DB] = kept_q[3*DB +: DB];
+    for (bn = 0; bn < 4; bn = bn + 1) begin
+      back_a  = BACK_PAIRS[(3 - bn)*8 + 4 +: 4];
+      back_b  = BACK_PAIRS[(3 - bn)*8 +: 4];
+      back_lo = back[back_a*DB +: DB];
+      back_hi = back[back_b*DB +: DB];
+      if (back_lo > back_hi) begin
+        back[back_a*DB +: DB] = back_hi;
+        back[back_b*DB +: DB] = back_lo;
+      end
+    end
+  end
+  wire [DB-1:0] median = back[4*DB +: DB];
 
   wire all_valid = window_q[0*CELL+DB] && window_q[1*CELL+DB] && window_q[2*CELL+DB] && window_q[3*CELL+DB] &&
                    window_q[4*CELL+DB] && window_q[5*CELL+DB] && window_q[6*CELL+DB] && window_q[7*CELL+DB] &&
                    window_q[8*CELL+DB];
-  wire [CELL-1:0] centre = window_q[4*CELL +: CELL];
 
   always @(posedge clk_i) begin
     if (rst_i) begin
@@ -127,18 +164,33 @@ module median_filter #(
       s2_event_q      <= 1'b0;
       s2_valid_q      <= 1'b0;
       window_q        <= {(9*CELL){1'b0}};
+      s3_ctrl_q       <= {CTRL_BITS{1'b0}};
+      s3_event_q      <= 1'b0;
+      s3_valid_q      <= 1'b0;
+      kept_q          <= {(4*DB){1'b0}};
+      all_valid_q     <= 1'b0;
+      centre_q        <= {CELL{1'b0}};
       out_ctrl_q      <= {CTRL_BITS{1'b0}};
       out_valid_q     <= 1'b0;
       out_disparity_q <= {DB{1'b0}};
     end else begin
-      // Stage 3.
-      out_ctrl_q <= s2_ctrl_q;
-      if (s2_event_q) begin
-        out_disparity_q <= all_valid ? median : centre[DB-1:0];
-        out_valid_q     <= centre[DB];
+      // Stage 4.
+      out_ctrl_q <= s3_ctrl_q;
+      if (s3_event_q) begin
+        out_disparity_q <= all_valid_q ? median : centre_q[DB-1:0];
+        out_valid_q     <= centre_q[DB];
       end else begin
-        out_valid_q <= s2_valid_q;
+        out_valid_q <= s3_valid_q;
       end
+      // Stage 3.
+      if (s2_event_q) begin
+        kept_q      <= kept_d;
+        all_valid_q <= all_valid;
+        centre_q    <= window_q[4*CELL +: CELL];
+      end
+      s3_ctrl_q  <= s2_ctrl_q;
+      s3_event_q <= s2_event_q;
+      s3_valid_q <= s2_valid_q;
       // Stage 2.
       if (s1_event_q) window_q <= {column_in, window_q[9*CELL-1:3*CELL]};
       s2_ctrl_q  <= s1_ctrl_q;

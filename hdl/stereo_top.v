@@ -32,7 +32,7 @@
 //   ELEMENT_BITS = bufferedPixelBits() (8, or c^2 - 1), LANE_BITS = pixelCostBits() = bitsFor(m),
 //   COST_BITS = bitsFor(w^2 m), COLUMN_COST_BITS = bitsFor(w m), DISPARITY_BITS = bitsFor(D - 1),
 //   COLUMN_BITS = bitsFor(MAX_WIDTH - 1), WTA_LEVELS = ceil(log2 P), SWEEPS = D / P, GROUP_BITS = bitsFor(D/P - 1),
-//   PIPELINE_LATENCY = 2 (+ 3 census) + 2 + 3 + (WTA_LEVELS + 1) (+ 1 check) (+ 3 median) + 1,
+//   PIPELINE_LATENCY = 2 (+ 3 census) + 2 + 3 + (WTA_LEVELS + 1) (+ 1 check) (+ 4 median) + 1,
 //   FIFO_DEPTH = PIPELINE_LATENCY + 4.
 // Latency: PIPELINE_LATENCY cycles from the edge that accepts the pixel completing a window to the edge at which
 // the sink accepts its disparity (P = D; with P < D add 3 (D / P - 1), rtl::Timing::latencyCycles); the check
@@ -94,7 +94,7 @@ module stereo_top #(
   localparam integer MEDIAN_ON        = MEDIAN == 3 ? 1 : 0;
   localparam integer DELAYED          = LR_ON != 0 || MEDIAN_ON != 0 ? 1 : 0;
   localparam integer PIPELINE_LATENCY /*verilator public*/ = 2 + CENSUS_LATENCY + 2 + 3 + (WTA_LEVELS + 1) + LR_ON +
-                                                             3 * MEDIAN_ON + 1;
+                                                             4 * MEDIAN_ON + 1;
   localparam integer FIFO_DEPTH       /*verilator public*/ = PIPELINE_LATENCY + 4;
   localparam integer CTRL_BITS = GROUP_BITS + 7;
 

@@ -385,7 +385,7 @@ TEST(MatchingBlocks, MedianFilterLatencyAndNeighbourhoods) {
   rec.clk(clk), rec.in(out);
   sc_core::sc_start(period() * static_cast<double>(slots.size() + 10));
 
-  EXPECT_EQ(rtl::MedianFilter::kLatency, 3);
+  EXPECT_EQ(rtl::MedianFilter::kLatency, 4);
   EXPECT_EQ(delays(slots, rec.recorded), std::set<long long>{rtl::MedianFilter::kLatency});
   int event = 0, compared = 0, filtered = 0;
   for (std::size_t i = 0; i < slots.size(); ++i) {
