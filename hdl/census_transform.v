@@ -41,8 +41,12 @@ module census_transform #(
   localparam integer WORD_BITS = 8 * (C - 1);    // one RAM word: the c - 1 rows above
   localparam integer BITS      = C * C - 1;
 
-  // Stage 1: slot, pixel, write-back address (the RAM registers column_i itself).
-  reg  [CTRL_BITS-1:0]   ctrl1_q, ctrl2_q, ctrl3_q;
+  // The slot through the three stages: stage k at [(k-1)*CTRL_BITS +: CTRL_BITS].
+  wire [3*CTRL_BITS-1:0] ctrl_q;
+  wire [CTRL_BITS-1:0]   ctrl1_q = ctrl_q[0 +: CTRL_BITS];
+  wire [CTRL_BITS-1:0]   ctrl2_q = ctrl_q[CTRL_BITS +: CTRL_BITS];
+  wire [CTRL_BITS-1:0]   ctrl3_q = ctrl_q[2*CTRL_BITS +: CTRL_BITS];
+  // Stage 1: pixel, write-back address (the RAM registers column_i itself).
   reg  [COLUMN_BITS-1:0] addr1_q, addr2_q, addr3_q;
   reg  [7:0]             px1_q;
   // Stage 2: the window, column i (0 = oldest) at [i*COL +: COL], row j (0 = top) at byte j of a column.
@@ -84,17 +88,12 @@ module census_transform #(
     end
   endgenerate
 
-  always @(posedge clk_i) begin
-    if (rst_i) begin
-      ctrl1_q <= {CTRL_BITS{1'b0}};
-      ctrl2_q <= {CTRL_BITS{1'b0}};
-      ctrl3_q <= {CTRL_BITS{1'b0}};
-    end else begin
-      ctrl1_q <= ctrl_i;
-      ctrl2_q <= ctrl1_q;
-      ctrl3_q <= ctrl2_q;
-    end
-  end
+  delay_line #(.WIDTH(CTRL_BITS), .DEPTH(3)) u_ctrl (
+    .clk_i (clk_i),
+    .rst_i (rst_i),
+    .in_i  (ctrl_i),
+    .taps_o(ctrl_q)
+  );
 
   always @(posedge clk_i) begin
     px1_q   <= px_i;

@@ -35,12 +35,14 @@ module line_buffer #(
   localparam integer E         = ELEMENT_BITS;
   localparam integer WORD_BITS = E * (WINDOW - 1);
 
-  // Stage 1: the slot, its pixel and the write-back address; the RAM's own address register holds column_i.
-  reg  [CTRL_BITS-1:0]   ctrl1_q;
+  // The slot through the two stages: stage k at [(k-1)*CTRL_BITS +: CTRL_BITS].
+  wire [2*CTRL_BITS-1:0] ctrl_q;
+  wire [CTRL_BITS-1:0]   ctrl1_q = ctrl_q[0 +: CTRL_BITS];
+  wire [CTRL_BITS-1:0]   ctrl2_q = ctrl_q[CTRL_BITS +: CTRL_BITS];
+  // Stage 1: the pixel and the write-back address; the RAM's own address register holds column_i.
   reg  [E-1:0]           px1_q;
   reg  [COLUMN_BITS-1:0] addr1_q;
   // Stage 2: the column register.
-  reg  [CTRL_BITS-1:0]   ctrl2_q;
   reg  [E*WINDOW-1:0]    column_q;
 
   wire [WORD_BITS-1:0] ram_q;
@@ -60,15 +62,12 @@ module line_buffer #(
     .q_o    (ram_q)
   );
 
-  always @(posedge clk_i) begin
-    if (rst_i) begin
-      ctrl1_q <= {CTRL_BITS{1'b0}};
-      ctrl2_q <= {CTRL_BITS{1'b0}};
-    end else begin
-      ctrl1_q <= ctrl_i;
-      ctrl2_q <= ctrl1_q;
-    end
-  end
+  delay_line #(.WIDTH(CTRL_BITS), .DEPTH(2)) u_ctrl (
+    .clk_i (clk_i),
+    .rst_i (rst_i),
+    .in_i  (ctrl_i),
+    .taps_o(ctrl_q)
+  );
 
   always @(posedge clk_i) begin
     px1_q   <= px_i;

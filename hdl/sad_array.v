@@ -35,18 +35,17 @@ module sad_array #(
   localparam integer COLUMN = ELEMENT_BITS * WINDOW;
   localparam integer GROUPS = DISPARITIES / PARALLEL_UNITS;
 
-  reg [CTRL_BITS-1:0] ctrl1_q, ctrl2_q, ctrl3_q;
-  always @(posedge clk_i) begin
-    if (rst_i) begin
-      ctrl1_q <= {CTRL_BITS{1'b0}};
-      ctrl2_q <= {CTRL_BITS{1'b0}};
-      ctrl3_q <= {CTRL_BITS{1'b0}};
-    end else begin
-      ctrl1_q <= ctrl_i;
-      ctrl2_q <= ctrl1_q;
-      ctrl3_q <= ctrl2_q;
-    end
-  end
+  // The slot through the three stages: stage k at [(k-1)*CTRL_BITS +: CTRL_BITS].
+  wire [3*CTRL_BITS-1:0] ctrl_q;
+  wire [CTRL_BITS-1:0]   ctrl1_q = ctrl_q[0 +: CTRL_BITS];
+  wire [CTRL_BITS-1:0]   ctrl2_q = ctrl_q[CTRL_BITS +: CTRL_BITS];
+  wire [CTRL_BITS-1:0]   ctrl3_q = ctrl_q[2*CTRL_BITS +: CTRL_BITS];
+  delay_line #(.WIDTH(CTRL_BITS), .DEPTH(3)) u_ctrl (
+    .clk_i (clk_i),
+    .rst_i (rst_i),
+    .in_i  (ctrl_i),
+    .taps_o(ctrl_q)
+  );
 
   wire [COLUMN-1:0]             left_window;
   wire [COLUMN*DISPARITIES-1:0] right_window;

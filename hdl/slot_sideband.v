@@ -2,7 +2,8 @@
 // the control word from the frame controller down the datapath: the slot's pixel-valid flag (the pixel whose
 // window the slot completes lies in the valid region) and its column (the median's line-buffer address). The
 // SystemC model's rtl::Slot carries them in every block's slot register; here they travel in a shift register of
-// DEPTH stages that follows the control word's stages one for one (every block passes its slot on every cycle).
+// DEPTH stages (a delay_line) that follows the control word's stages one for one (every block passes its slot on
+// every cycle).
 //
 // Parameters: WIDTH (bits per stage), DEPTH (stages, >= 1).
 // Latency: DEPTH cycles. Reset (synchronous): every stage clears, as the slot registers it shadows.
@@ -16,20 +17,14 @@ module slot_sideband #(
   output wire [WIDTH-1:0] out_o
 );
 
-  reg [WIDTH*DEPTH-1:0] stage_q;  // stage 0 in the low bits
-  generate
-    if (DEPTH > 1) begin : g_chain
-      always @(posedge clk_i) begin
-        if (rst_i) stage_q <= {(WIDTH*DEPTH){1'b0}};
-        else stage_q <= {stage_q[WIDTH*(DEPTH-1)-1:0], in_i};
-      end
-    end else begin : g_one
-      always @(posedge clk_i) begin
-        if (rst_i) stage_q <= {WIDTH{1'b0}};
-        else stage_q <= in_i;
-      end
-    end
-  endgenerate
-  assign out_o = stage_q[WIDTH*DEPTH-1 -: WIDTH];
+  wire [WIDTH*DEPTH-1:0] taps;  // stage k at [k*WIDTH +: WIDTH]; only the last leaves
+  wire unused_taps = ^taps;
+  delay_line #(.WIDTH(WIDTH), .DEPTH(DEPTH)) u_stages (
+    .clk_i (clk_i),
+    .rst_i (rst_i),
+    .in_i  (in_i),
+    .taps_o(taps)
+  );
+  assign out_o = taps[WIDTH*DEPTH-1 -: WIDTH];
 
 endmodule
