@@ -66,57 +66,36 @@ module sad_unit #(
   endgenerate
 
   // The w lanes, lane k on row k: for SAD |L - R| as one subtraction whose borrow is the sign, then the
-  // conditional two's complement (d ^ s) + s; for census the ones of L ^ R counted by a balanced adder tree.
+  // conditional two's complement (d ^ s) + s; for census the ones of L ^ R counted by an adder tree of the bits.
   wire [LANE_BITS*WINDOW-1:0] lane_cost;
-  genvar k, pt, pi;
+  genvar k;
   generate
     for (k = 0; k < WINDOW; k = k + 1) begin : g_lane
       if (COST == 0) begin : g_abs
         wire [8:0] d = {1'b0, left_i[E*k +: 8]} - {1'b0, right_sel[E*k +: 8]};
         assign lane_cost[LANE_BITS*k +: LANE_BITS] = (d[7:0] ^ {8{d[8]}}) + {7'd0, d[8]};
       end else begin : g_hamming
-        // The popcount as a balanced tree of pairwise adders over the E bits (ceil(log2 E) levels).
-        localparam integer PC_LEVELS = $clog2(E);
-        wire [E-1:0]         differ = left_i[E*k +: E] ^ right_sel[E*k +: E];
-        wire [LANE_BITS-1:0] pc [0:PC_LEVELS][0:E-1] /*verilator split_var*/;
-        for (pi = 0; pi < E; pi = pi + 1) begin : g_bit
-          assign pc[0][pi] = {{(LANE_BITS-1){1'b0}}, differ[pi]};
-        end
-        for (pt = 1; pt <= PC_LEVELS; pt = pt + 1) begin : g_pc_level
-          localparam integer PC_BELOW = (E + (1 << (pt - 1)) - 1) >> (pt - 1);
-          for (pi = 0; pi < (PC_BELOW + 1) / 2; pi = pi + 1) begin : g_pc_node
-            if (2 * pi + 1 < PC_BELOW) begin : g_add
-              assign pc[pt][pi] = pc[pt-1][2*pi] + pc[pt-1][2*pi+1];
-            end else begin : g_pass
-              assign pc[pt][pi] = pc[pt-1][2*pi];
-            end
-          end
-        end
-        assign lane_cost[LANE_BITS*k +: LANE_BITS] = pc[PC_LEVELS][0];
+        adder_tree #(
+          .INPUTS  (E),
+          .IN_BITS (1),
+          .OUT_BITS(LANE_BITS)
+        ) u_popcount (
+          .terms_i(left_i[E*k +: E] ^ right_sel[E*k +: E]),
+          .sum_o  (lane_cost[LANE_BITS*k +: LANE_BITS])
+        );
       end
     end
   endgenerate
-  // The w lane costs summed by a balanced tree of pairwise adders (level by level, an odd one passing on).
-  // Tree level t holds ceil(w / 2^t) values at [t][i]; level T = clog2(w) is the column cost.
-  localparam integer TREE_LEVELS = $clog2(WINDOW);
-  wire [COLUMN_COST_BITS-1:0] tree [0:TREE_LEVELS][0:WINDOW-1] /*verilator split_var*/;
-  genvar t, i;
-  generate
-    for (i = 0; i < WINDOW; i = i + 1) begin : g_leaf
-      assign tree[0][i] = {{(COLUMN_COST_BITS-LANE_BITS){1'b0}}, lane_cost[LANE_BITS*i +: LANE_BITS]};
-    end
-    for (t = 1; t <= TREE_LEVELS; t = t + 1) begin : g_level
-      localparam integer BELOW = (WINDOW + (1 << (t - 1)) - 1) >> (t - 1);
-      for (i = 0; i < (BELOW + 1) / 2; i = i + 1) begin : g_node
-        if (2 * i + 1 < BELOW) begin : g_add
-          assign tree[t][i] = tree[t-1][2*i] + tree[t-1][2*i+1];
-        end else begin : g_pass
-          assign tree[t][i] = tree[t-1][2*i];
-        end
-      end
-    end
-  endgenerate
-  wire [COLUMN_COST_BITS-1:0] column_cost_d = tree[TREE_LEVELS][0];
+  // The column cost: the w lane costs summed by an adder tree.
+  wire [COLUMN_COST_BITS-1:0] column_cost_d;
+  adder_tree #(
+    .INPUTS  (WINDOW),
+    .IN_BITS (LANE_BITS),
+    .OUT_BITS(COLUMN_COST_BITS)
+  ) u_column_sum (
+    .terms_i(lane_cost),
+    .sum_o  (column_cost_d)
+  );
 
   reg [COLUMN_COST_BITS-1:0] column_cost_q;
   always @(posedge clk_i) begin

@@ -9,7 +9,7 @@ endif()
 file(GLOB STEREO_HDL_SOURCES ${CMAKE_SOURCE_DIR}/hdl/*.v)
 # Lint of every module at its default parameters, and of the top at configurations that exercise each generate
 # branch: P < D, one unit, a non-power-of-two tree, one disparity, the largest window.
-foreach(module m4k_ram delay_line census_transform line_buffer window_registers sad_unit sad_array wta_tree frame_controller
+foreach(module m4k_ram delay_line adder_tree census_transform line_buffer window_registers sad_unit sad_array wta_tree frame_controller
                disparity_output lr_check median_filter slot_sideband stereo_top)
   add_test(NAME hdl_lint_${module}
            COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module ${module}
