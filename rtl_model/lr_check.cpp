@@ -36,10 +36,12 @@ Resources LrCheck::estimate() const {
   const int db = config_.disparityBits();
   const int control = slotControlBits(config_);
   Resources r;
-  // The running winners: D entries, shifted at a pixel's first slot (the shift is a 2:1 choice per bit with the
-  // update, folded into the entry's LUT with the candidate's select); P comparators, each entry loaded from its
-  // comparator's candidate (a registered 2:1 mux of cost, index and exists).
-  r += mux(2, (cb + db + 1) * disparities_, true);
+  // The running winners: D entries of cost, index and exists, shifted at a pixel's first slot and loaded from
+  // their comparator's candidate when it wins. Each bit is a registered 3:1 choice of the shifted-in neighbour,
+  // the entry itself and the candidate: five inputs (those three bits, the shift and the load), more than one
+  // 4-input LUT holds, so two LUTs per bit (hdl/lr_check.v's run_d; counted as one, the estimate was 660 LEs
+  // against the netlist's 878 at census c 5, w 5, D 16, P 4).
+  r += mux(3, (cb + db + 1) * disparities_, true);
   r += (comparator(cb) + glue(1)) * parallel_units_;
   // With D / P groups unit u compares against R[g P + u]: a G:1 select of the entry into the comparator.
   r += mux(groups_, cb + 1, false) * parallel_units_;

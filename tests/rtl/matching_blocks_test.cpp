@@ -449,6 +449,13 @@ TEST(MatchingBlocks, EstimatesAgainstHandCounts) {
   stereo::PipelineConfig small = testcfg::pipeline(3, 8, 4, 32), large = testcfg::pipeline(3, 32, 4, 32);
   rtl::LrCheck lr_small("lr_small", small, 1), lr_large("lr_large", large, 1);
   EXPECT_GE(lr_small.estimate().registers, lr_small.registerBits());
+  // The check at w = 3, D = 8, P = 4 (cb 12, db 3, two groups, 8 slot control bits, alignment 3): the running
+  // winners 8 x 16 bits, each a 3:1 choice of 2 LUTs (256); 4 comparators of 13 LEs and their candidate LUT (56);
+  // 4 group selects of 13 bits (52); F 8 x 4, the left line 7 x 4 and the alignment 3 x 5 register bits (75); the
+  // 8:1 select of 4 bits (20), |F - dL| (7), its comparator (4) and the verdict (1); the 32-bit counter; the output
+  // register of 3 + 8 + 1 bits. 515 LEs.
+  EXPECT_EQ(small.costBits(), 12);
+  EXPECT_EQ(lr_small.estimate().logic_elements, 515);
   EXPECT_GT(lr_large.estimate().logic_elements, 3 * lr_small.estimate().logic_elements);
   rtl::MedianFilter med("med", small);
   EXPECT_EQ(med.estimate().memory_bits, 32 * 2 * (small.disparityBits() + 1));
