@@ -20,6 +20,8 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <systemc>
@@ -95,7 +97,12 @@ class RegisterBusIf : public sc_core::sc_object, public sc_core::sc_signal_inout
     cur_ = next_ = value;
   }
   void commit() override {
-    cur_ = next_;
+    // A beat that owns memory (CostBeat's P costs) trades buffers instead of copying them: next_ then holds the old
+    // value, which the writer's next write replaces whole. (A trace refers to cur_'s fields, which stay in place.)
+    if constexpr (std::is_trivially_copyable_v<T>)
+      cur_ = next_;
+    else
+      std::swap(cur_, next_);
     pending_ = false;
   }
 
