@@ -18,6 +18,7 @@
 
 #include "avalon_st.hpp"
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 
 namespace tb {
 
@@ -33,10 +34,11 @@ class StreamMonitor : public rtl::ClockedBlock {
   using BeatCallback =
       std::function<void(long long cycle, int frame, long long index, const Data& data, bool flag)>;
 
+  // The ports it reads at every edge read the bound signals' values directly (rtl::ViewIn).
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  rtl::StreamWatch<Data> stream{""};  // data, valid, ready, sop, eop
-  sc_core::sc_in<bool> flag{"flag"};  // the payload's flag beside data (disp_invalid; a constant 0 for pixels)
+  rtl::ViewIn<bool> reset{"reset"};
+  rtl::AvalonSt<Data, rtl::ViewIn, rtl::ViewIn> stream{""};  // data, valid, ready, sop, eop
+  rtl::ViewIn<bool> flag{"flag"};  // the payload's flag beside data (disp_invalid; a constant 0 for pixels)
 
   StreamMonitor(sc_core::sc_module_name name, std::vector<long long> frame_beats, sc_core::sc_time period,
                 BeatCallback on_beat, std::vector<Violation>& violations)
