@@ -45,6 +45,7 @@ class StreamMonitor : public rtl::ClockedBlock {
       : ClockedBlock(name, clk),
         frame_beats_(std::move(frame_beats)),
         period_(period),
+        now_(sc_core::sc_time_stamp()),
         on_beat_(std::move(on_beat)),
         violations_(violations) {}
 
@@ -58,7 +59,6 @@ class StreamMonitor : public rtl::ClockedBlock {
 
   // One rising edge of clk: its own process, or the testbench's (rtl::ClockedBlock).
   void tick() override {
-    const long long cycle = static_cast<long long>(sc_core::sc_time_stamp() / period_);
     if (reset.read()) {
       pending_ = false;
       return;
@@ -70,7 +70,7 @@ class StreamMonitor : public rtl::ClockedBlock {
     const bool s = stream.sop.read();
     const bool e = stream.eop.read();
     if (pending_ && !(v && d == held_data_ && f == held_flag_ && s == held_sop_ && e == held_eop_))
-      violate(cycle, "valid dropped or data/sop/eop changed before the beat moved");
+      violate("valid dropped or data/sop/eop changed before the beat moved");
     pending_ = v && !r;
     held_data_ = d;
     held_flag_ = f;
@@ -78,13 +78,13 @@ class StreamMonitor : public rtl::ClockedBlock {
     held_eop_ = e;
     if (!(v && r)) return;
     if (complete()) {
-      violate(cycle, "beat after the last expected frame");
+      violate("beat after the last expected frame");
       return;
     }
     const long long last = frame_beats_[frame_] - 1;
-    if (s != (index_ == 0)) violate(cycle, s ? "startofpacket inside a frame" : "missing startofpacket");
-    if (e != (index_ == last)) violate(cycle, e ? "endofpacket before the frame's last beat" : "missing endofpacket");
-    on_beat_(cycle, static_cast<int>(frame_), index_, d, f);
+    if (s != (index_ == 0)) violate(s ? "startofpacket inside a frame" : "missing startofpacket");
+    if (e != (index_ == last)) violate(e ? "endofpacket before the frame's last beat" : "missing endofpacket");
+    on_beat_(cycle(), static_cast<int>(frame_), index_, d, f);
     if (++index_ > last) {
       index_ = 0;
       ++frame_;
@@ -92,10 +92,14 @@ class StreamMonitor : public rtl::ClockedBlock {
   }
 
  private:
-  void violate(long long cycle, const std::string& rule) { violations_.push_back({cycle, name(), rule}); }
+  // The edge's cycle, taken only when a beat moves or a rule breaks. now_ is the kernel's current time, the object
+  // sc_time_stamp() returns a reference to: read in place, it spares a library call per edge.
+  long long cycle() const { return static_cast<long long>(now_ / period_); }
+  void violate(const std::string& rule) { violations_.push_back({cycle(), name(), rule}); }
 
   std::vector<long long> frame_beats_;
   sc_core::sc_time period_;
+  const sc_core::sc_time& now_;
   BeatCallback on_beat_;
   std::vector<Violation>& violations_;
   std::size_t frame_ = 0;

@@ -60,6 +60,12 @@ stereo_add_gtest(test_tb_checkers
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 120)
+# tb::StreamMonitor alone with its own process: its cycles against the kernel's time.
+stereo_add_gtest(test_tb_monitor
+  SOURCES monitor_cycle_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 60)
 # tb_fault_run: a test-only executable (never installed, not stereo_tb) that ends a faulty run as stereo_tb does.
 add_executable(tb_fault_run checker_tool_main.cpp)
 target_link_libraries(tb_fault_run PRIVATE stereo_tb_lib)
