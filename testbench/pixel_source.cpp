@@ -4,7 +4,11 @@ namespace tb {
 
 PixelSource::PixelSource(sc_core::sc_module_name name, const SourceFrames& frames, double gap_probability,
                          std::uint64_t seed)
-    : ClockedBlock(name, clk), frames_(frames), gap_probability_(gap_probability), rng_(seed) {}
+    : ClockedBlock(name, clk),
+      frames_(frames),
+      frame_count_(frames.count()),
+      gap_probability_(gap_probability),
+      rng_(seed) {}
 
 const SourceFrame& PixelSource::current() {
   if (current_.pixels == nullptr) current_ = frames_.frame(frame_);
@@ -14,8 +18,9 @@ const SourceFrame& PixelSource::current() {
 void PixelSource::present() {
   const SourceFrame& f = current();
   const long long last = static_cast<long long>(f.width) * f.height - 1;
-  out.data.write(f.pixels[index_]);
-  // The framing and size signals change rarely: write them only then (a write costs the kernel even when equal).
+  // Each signal is written only when its value changes (a write costs the kernel even when equal): the framing and
+  // size signals change rarely, and neighbouring pixels are often equal.
+  rtl::loadOnChange(out.data, f.pixels[index_]);
   rtl::loadOnChange(out.sop, index_ == 0);
   rtl::loadOnChange(out.eop, index_ == last);
   if (index_ == 0) {

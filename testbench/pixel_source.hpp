@@ -13,6 +13,7 @@
 
 #include "avalon_st.hpp"
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 
 namespace tb {
 
@@ -22,7 +23,8 @@ struct SourceFrame {
   int height = 0;
 };
 
-// Where a source takes its frames from: frame(i) stays readable until the source has moved past frame i.
+// Where a source takes its frames from: frame(i) stays readable until the source has moved past frame i. count()
+// is fixed: the source reads it once, when it is built.
 class SourceFrames {
  public:
   virtual ~SourceFrames() = default;
@@ -32,16 +34,17 @@ class SourceFrames {
 
 class PixelSource : public rtl::ClockedBlock {
  public:
+  // The ports it reads at every edge (its own outputs too) read the signals' values directly (rtl::ViewIn/ViewOut).
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  rtl::StreamOut<std::uint8_t> out{""};  // data, valid, ready, sop, eop
+  rtl::ViewIn<bool> reset{"reset"};
+  rtl::AvalonSt<std::uint8_t, rtl::ViewOut, rtl::ViewIn> out{""};  // data, valid, ready, sop, eop
   sc_core::sc_out<std::uint16_t> cfg_width{"cfg_width"};
   sc_core::sc_out<std::uint16_t> cfg_height{"cfg_height"};
 
   PixelSource(sc_core::sc_module_name name, const SourceFrames& frames, double gap_probability, std::uint64_t seed);
   void tick() override;  // one rising edge of clk (own process, or the testbench's, see rtl::ClockedBlock)
 
-  bool finished() const { return frame_ >= frames_.count(); }
+  bool finished() const { return frame_ >= frame_count_; }
   // The frame being streamed and its next pixel.
   std::size_t frame() const { return frame_; }
   long long pixel() const { return index_; }
@@ -60,6 +63,7 @@ class PixelSource : public rtl::ClockedBlock {
   const SourceFrame& current();
 
   const SourceFrames& frames_;
+  std::size_t frame_count_;  // frames_.count()
   std::size_t frame_ = 0;
   SourceFrame current_;  // frames_.frame(frame_), fetched when the source begins it
   long long index_ = 0;  // next pixel of the current frame
