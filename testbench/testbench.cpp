@@ -169,6 +169,26 @@ class FrameWindow {
   std::size_t peak_ = 0;
 };
 
+// The live frame a monitor's beats belong to, looked up in the window only when the monitor moves on to another
+// frame (a beat per cycle would otherwise pay for a lookup each). A frame leaves the window only after its last
+// beat on every interface (or after a reset, when the monitors move past it), so the kept frame is still held.
+class FrameCursor {
+ public:
+  explicit FrameCursor(FrameWindow& window) : window_(window) {}
+  LiveFrame& at(std::size_t f) {
+    if (live_ == nullptr || f != frame_) {
+      live_ = &window_.at(f);
+      frame_ = f;
+    }
+    return *live_;
+  }
+
+ private:
+  FrameWindow& window_;
+  std::size_t frame_ = 0;
+  LiveFrame* live_ = nullptr;
+};
+
 // One side of the window, as a source reads it.
 class SideView : public SourceFrames {
  public:
@@ -231,8 +251,9 @@ class Bench {
         right_monitor_("right_monitor", beats_, period_, inputRecorder(false), result.violations),
         disp_monitor_(
             "disp_monitor", beats_, period_,
-            [this](long long cycle, int f, long long i, std::uint16_t data, bool invalid) {
-              window_.at(static_cast<std::size_t>(f)).scoreboard->onOutput(cycle, 0, i, data, invalid);
+            [this, frames = FrameCursor(window_)](long long cycle, int f, long long i, std::uint16_t data,
+                                                  bool invalid) mutable {
+              frames.at(static_cast<std::size_t>(f)).scoreboard->onOutput(cycle, 0, i, data, invalid);
               last_activity_ = cycle;
             },
             result.violations),
@@ -340,8 +361,9 @@ long long watchdogLimit(const SimOptions& options, int max_width) {
 namespace {
 
 StreamMonitor<std::uint8_t>::BeatCallback Bench::inputRecorder(bool left) {
-  return [this, left](long long cycle, int f, long long i, std::uint8_t, bool) {
-    LiveFrame& live = window_.at(static_cast<std::size_t>(f));
+  return [this, left, frames = FrameCursor(window_)](long long cycle, int f, long long i, std::uint8_t,
+                                                     bool) mutable {
+    LiveFrame& live = frames.at(static_cast<std::size_t>(f));
     (left ? live.left_cycles : live.right_cycles)[static_cast<std::size_t>(i)] = cycle;
     last_activity_ = cycle;
   };
