@@ -1,5 +1,10 @@
 // Every signal between the testbench and a DUT (rtl::StereoTop or the Verilated stereo_top), named as the ports
 // they join, and the one place that binds a DUT's ports to them.
+//
+// They are SC_UNCHECKED_WRITERS signals: the kernel's one-writer check costs a call at every write (about 1 % of a
+// simulated cycle's instructions on the pixel inputs alone), and each wire here has one writer by construction,
+// the port bound to it in bindDut() or in the testbench's binding (reset alone is written by the testbench between
+// simulation steps).
 #pragma once
 
 #include <cstdint>
@@ -10,6 +15,12 @@
 #include "avalon_st.hpp"
 
 namespace tb {
+
+template <typename T>
+using Wire = sc_core::sc_signal<T, sc_core::SC_UNCHECKED_WRITERS>;
+template <typename Data>
+using StreamWires = rtl::AvalonSt<Data, Wire, Wire>;
+using DisparityWires = rtl::DisparitySt<Wire, Wire>;
 
 struct DutWires {
   explicit DutWires(const std::string& prefix = "")
@@ -26,22 +37,22 @@ struct DutWires {
         no_flag((prefix + "no_flag").c_str()),
         dut_disp(prefix + "dut_disp_") {}
 
-  sc_core::sc_signal<bool> reset;
-  rtl::StreamWires<std::uint8_t> left, right;  // left_data, left_valid, left_ready, left_sop, left_eop; right_*
-  sc_core::sc_signal<std::uint16_t> cfg_width, cfg_height;
-  sc_core::sc_signal<std::uint16_t> right_cfg_width, right_cfg_height;
-  rtl::DisparityWires disp;  // disp_data, disp_invalid, disp_valid, disp_ready, disp_sop, disp_eop
-  sc_core::sc_signal<bool> status_error;
-  sc_core::sc_signal<std::uint8_t> status_code;
-  sc_core::sc_signal<bool> no_flag;
+  Wire<bool> reset;
+  StreamWires<std::uint8_t> left, right;  // left_data, left_valid, left_ready, left_sop, left_eop; right_*
+  Wire<std::uint16_t> cfg_width, cfg_height;
+  Wire<std::uint16_t> right_cfg_width, right_cfg_height;
+  DisparityWires disp;  // disp_data, disp_invalid, disp_valid, disp_ready, disp_sop, disp_eop
+  Wire<bool> status_error;
+  Wire<std::uint8_t> status_code;
+  Wire<bool> no_flag;
   // Between the DUT and the testbench's FaultInjector, when a test asks for one (SimOptions::output_fault).
-  rtl::DisparityWires dut_disp;
+  DisparityWires dut_disp;
 };
 
 // Binds a DUT with rtl::StereoTop's ports to `w`, its disparity stream to `disp` (w.disp unless a FaultInjector
 // sits between the DUT and the testbench).
 template <typename Dut, typename Clock>
-void bindDut(Dut& dut, Clock& clk, DutWires& w, rtl::DisparityWires& disp) {
+void bindDut(Dut& dut, Clock& clk, DutWires& w, DisparityWires& disp) {
   dut.clk(clk);
   dut.reset(w.reset);
   dut.left.bind(w.left);

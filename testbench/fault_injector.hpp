@@ -21,6 +21,7 @@
 #include <systemc>
 
 #include "avalon_st.hpp"
+#include "dut_wires.hpp"
 
 namespace tb {
 
@@ -98,8 +99,8 @@ extern template class FaultInjector<std::uint16_t>;  // the disparity stream
 
 // The signals between a PixelSource and the FaultInjector on its input.
 struct PixelSourceWires {
-  rtl::StreamWires<std::uint8_t> pixels{"fault_src_"};  // fault_src_data, _valid, _ready, _sop, _eop
-  sc_core::sc_signal<bool> no_flag{"fault_src_no_flag"}, flag_out{"fault_flag_out"};
+  StreamWires<std::uint8_t> pixels{"fault_src_"};  // fault_src_data, _valid, _ready, _sop, _eop
+  Wire<bool> no_flag{"fault_src_no_flag"}, flag_out{"fault_flag_out"};
 };
 
 }  // namespace tb

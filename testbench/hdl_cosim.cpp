@@ -1,6 +1,7 @@
 #include "hdl_cosim.hpp"
 
 #include <cstdio>
+#include <type_traits>
 
 #include "stereo/sad_config.hpp"
 
@@ -29,6 +30,9 @@ std::string Divergence::describe() const {
 
 namespace {
 
+// The plugin binds to the testbench's own wires: one signal type on both sides of the plugin interface.
+static_assert(std::is_same_v<Wire<bool>, hdl::Signal<bool>>, "hdl::PortSignals and DutWires differ");
+
 double cycleOf(const sc_core::sc_time& period) { return sc_core::sc_time_stamp() / period; }
 
 }  // namespace
@@ -50,7 +54,7 @@ class HdlCoSim::Checker : public sc_core::sc_module {
 
  private:
   template <typename T>
-  void check(const char* port, const sc_core::sc_signal<T>& a, const sc_core::sc_signal<T>& b, long long cycle,
+  void check(const char* port, const Wire<T>& a, const Wire<T>& b, long long cycle,
              int& differing) {
     if (a.read() == b.read()) return;
     ++differing;
@@ -134,7 +138,7 @@ HdlCoSim::HdlCoSim(const stereo::PipelineConfig& config, sc_core::sc_clock& clk,
                          &out.status_error,
                          &out.status_code};
   if (tamper.disp_data_from_cycle >= 0) {
-    raw_disp_data_ = std::make_unique<sc_core::sc_signal<std::uint16_t>>("hdl_raw_disp_data");
+    raw_disp_data_ = std::make_unique<Wire<std::uint16_t>>("hdl_raw_disp_data");
     tamper_ = std::make_unique<Tamper<std::uint16_t>>("hdl_tamper", tamper.disp_data_from_cycle, clk.period());
     tamper_->clk(clk);
     tamper_->in(*raw_disp_data_);
@@ -142,7 +146,7 @@ HdlCoSim::HdlCoSim(const stereo::PipelineConfig& config, sc_core::sc_clock& clk,
     ports.disp_data = raw_disp_data_.get();
   }
   if (tamper.disp_invalid_from_cycle >= 0) {
-    raw_disp_invalid_ = std::make_unique<sc_core::sc_signal<bool>>("hdl_raw_disp_invalid");
+    raw_disp_invalid_ = std::make_unique<Wire<bool>>("hdl_raw_disp_invalid");
     invalid_tamper_ = std::make_unique<Tamper<bool>>("hdl_invalid_tamper", tamper.disp_invalid_from_cycle,
                                                       clk.period());
     invalid_tamper_->clk(clk);

@@ -68,9 +68,9 @@ class HdlCoSim {
   std::shared_ptr<hdl::Plugin> plugin_;
   DutWires& in_;
   DutWires& out_;
-  std::unique_ptr<sc_core::sc_signal<std::uint16_t>> raw_disp_data_;
+  std::unique_ptr<Wire<std::uint16_t>> raw_disp_data_;
   std::unique_ptr<Tamper<std::uint16_t>> tamper_;
-  std::unique_ptr<sc_core::sc_signal<bool>> raw_disp_invalid_;
+  std::unique_ptr<Wire<bool>> raw_disp_invalid_;
   std::unique_ptr<Tamper<bool>> invalid_tamper_;
   std::unique_ptr<hdl::Instance> instance_;
   std::unique_ptr<Checker> checker_;

@@ -10,32 +10,37 @@
 
 namespace tb::hdl {
 
-constexpr int kAbiVersion = 3;
+constexpr int kAbiVersion = 4;
 
-// The signals a DUT binds to, named as stereo_top's ports (the same types as rtl::StereoTop's ports).
+// The type of the testbench's wires (tb::Wire in dut_wires.hpp, which hdl_cosim.cpp checks): signals without the
+// kernel's one-writer check.
+template <typename T>
+using Signal = sc_core::sc_signal<T, sc_core::SC_UNCHECKED_WRITERS>;
+
+// The signals a DUT binds to, named as stereo_top's ports (the same value types as rtl::StereoTop's ports).
 struct PortSignals {
   sc_core::sc_signal_in_if<bool>* clk;
-  sc_core::sc_signal<bool>* reset;
-  sc_core::sc_signal<std::uint8_t>* left_data;
-  sc_core::sc_signal<bool>* left_valid;
-  sc_core::sc_signal<bool>* left_ready;
-  sc_core::sc_signal<bool>* left_sop;
-  sc_core::sc_signal<bool>* left_eop;
-  sc_core::sc_signal<std::uint8_t>* right_data;
-  sc_core::sc_signal<bool>* right_valid;
-  sc_core::sc_signal<bool>* right_ready;
-  sc_core::sc_signal<bool>* right_sop;
-  sc_core::sc_signal<bool>* right_eop;
-  sc_core::sc_signal<std::uint16_t>* cfg_width;
-  sc_core::sc_signal<std::uint16_t>* cfg_height;
-  sc_core::sc_signal<std::uint16_t>* disp_data;
-  sc_core::sc_signal<bool>* disp_invalid;
-  sc_core::sc_signal<bool>* disp_valid;
-  sc_core::sc_signal<bool>* disp_ready;
-  sc_core::sc_signal<bool>* disp_sop;
-  sc_core::sc_signal<bool>* disp_eop;
-  sc_core::sc_signal<bool>* status_error;
-  sc_core::sc_signal<std::uint8_t>* status_code;
+  Signal<bool>* reset;
+  Signal<std::uint8_t>* left_data;
+  Signal<bool>* left_valid;
+  Signal<bool>* left_ready;
+  Signal<bool>* left_sop;
+  Signal<bool>* left_eop;
+  Signal<std::uint8_t>* right_data;
+  Signal<bool>* right_valid;
+  Signal<bool>* right_ready;
+  Signal<bool>* right_sop;
+  Signal<bool>* right_eop;
+  Signal<std::uint16_t>* cfg_width;
+  Signal<std::uint16_t>* cfg_height;
+  Signal<std::uint16_t>* disp_data;
+  Signal<bool>* disp_invalid;
+  Signal<bool>* disp_valid;
+  Signal<bool>* disp_ready;
+  Signal<bool>* disp_sop;
+  Signal<bool>* disp_eop;
+  Signal<bool>* status_error;
+  Signal<std::uint8_t>* status_code;
 };
 
 // The elaborated stereo_top's parameters and derived widths, read from the Verilated model (its public

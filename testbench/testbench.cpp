@@ -35,9 +35,6 @@ constexpr std::size_t kKeptMismatches = 10;
 
 // Every signal between the testbench and the DUT (dut_wires.hpp).
 using Wires = DutWires;
-template <typename T>
-using Wire = sc_core::sc_signal<T>;
-
 using Bool = Wire<bool>;
 using Clock = sc_core::sc_signal_in_if<bool>;
 
@@ -65,7 +62,7 @@ class TestbenchProcess : public sc_core::sc_module {
 };
 
 // A source drives one pixel interface (and, on the left, the frame size).
-void connect(PixelSource& source, Clock& clk, Bool& reset, rtl::StreamWires<std::uint8_t>& pixels,
+void connect(PixelSource& source, Clock& clk, Bool& reset, StreamWires<std::uint8_t>& pixels,
              Wire<std::uint16_t>& cfg_width, Wire<std::uint16_t>& cfg_height) {
   source.clk(clk);
   source.reset(reset);
@@ -431,7 +428,7 @@ void Bench::bindTestbench() {
           w_.right_cfg_height);
   if (input_injector_) {
     // Between the source and the DUT's input; the input monitor watches the DUT's side.
-    rtl::StreamWires<std::uint8_t>& dut_side = left_fault ? w_.left : w_.right;
+    StreamWires<std::uint8_t>& dut_side = left_fault ? w_.left : w_.right;
     FaultInjector<std::uint8_t>& f = *input_injector_;
     f.clk(clk_);
     f.up_data(source_wires_->pixels.data);
