@@ -43,6 +43,17 @@ class Scoreboard {
   const std::vector<long long>& outputCycles(int f) const { return cycles_[static_cast<std::size_t>(f)]; }
 
  private:
+  // Frame f's maps for the per-beat work, by beat index: the expected ones (continuous) and the outputs_ and
+  // cycles_ entries.
+  struct FrameMaps {
+    cv::Mat1s expected_value;
+    cv::Mat1b expected_valid;
+    int width = 0;
+    short* value = nullptr;
+    std::uint8_t* valid = nullptr;
+    long long* cycles = nullptr;
+  };
+
   const std::vector<stereo::DisparityMap>& expected_;
   std::vector<stereo::DisparityMap> outputs_;
   std::vector<std::vector<long long>> cycles_;
@@ -55,6 +66,7 @@ class Scoreboard {
   long long dirty_invalid_ = 0;
   long long first_dirty_cycle_ = -1;
   std::vector<Mismatch> first_;
+  std::vector<FrameMaps> maps_;
 };
 
 }  // namespace tb
