@@ -11,7 +11,7 @@
 
 namespace tb {
 
-class DisparitySink : public rtl::ClockedBlock {
+class DisparitySink final : public rtl::ClockedBlock {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_out<bool> ready{"ready"};

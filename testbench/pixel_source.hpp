@@ -32,7 +32,7 @@ class SourceFrames {
   virtual SourceFrame frame(std::size_t i) const = 0;
 };
 
-class PixelSource : public rtl::ClockedBlock {
+class PixelSource final : public rtl::ClockedBlock {
  public:
   // The ports it reads at every edge (its own outputs too) read the signals' values directly (rtl::ViewIn/ViewOut).
   sc_core::sc_in<bool> clk{"clk"};

@@ -29,7 +29,7 @@ struct Violation {
 };
 
 template <typename Data>
-class StreamMonitor : public rtl::ClockedBlock {
+class StreamMonitor final : public rtl::ClockedBlock {
  public:
   using BeatCallback =
       std::function<void(long long cycle, int frame, long long index, const Data& data, bool flag)>;

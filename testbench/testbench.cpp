@@ -40,14 +40,29 @@ using Clock = sc_core::sc_signal_in_if<bool>;
 
 // The testbench's clocked blocks (the sources, the monitors, the sink when it stalls) run from this one process, in
 // a fixed order, instead of one process each (see rtl::ClockedBlock): they talk to each other and to the DUT only
-// through signals, so the order does not change what any of them sees.
+// through signals, so the order does not change what any of them sees. Held by their own (final) types, so each
+// tick() is a direct call.
 class TestbenchProcess : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
 
-  TestbenchProcess(const sc_core::sc_module_name& name, std::vector<rtl::ClockedBlock*> blocks)
-      : sc_module(name), blocks_(std::move(blocks)) {
-    for (rtl::ClockedBlock* b : blocks_) b->clockedByParent();
+  // `sink` only when it stalls (without stalls it holds ready high and has nothing to do at an edge).
+  TestbenchProcess(const sc_core::sc_module_name& name, PixelSource& left_source, PixelSource& right_source,
+                   StreamMonitor<std::uint8_t>& left_monitor, StreamMonitor<std::uint8_t>& right_monitor,
+                   StreamMonitor<std::uint16_t>& disp_monitor, DisparitySink* sink)
+      : sc_module(name),
+        left_source_(left_source),
+        right_source_(right_source),
+        left_monitor_(left_monitor),
+        right_monitor_(right_monitor),
+        disp_monitor_(disp_monitor),
+        sink_(sink) {
+    left_source_.clockedByParent();
+    right_source_.clockedByParent();
+    left_monitor_.clockedByParent();
+    right_monitor_.clockedByParent();
+    disp_monitor_.clockedByParent();
+    if (sink_ != nullptr) sink_->clockedByParent();
     SC_HAS_PROCESS(TestbenchProcess);
     SC_METHOD(tick);
     sensitive << clk.pos();
@@ -56,9 +71,19 @@ class TestbenchProcess : public sc_core::sc_module {
 
  private:
   void tick() {
-    for (rtl::ClockedBlock* b : blocks_) b->tick();
+    left_source_.tick();
+    right_source_.tick();
+    left_monitor_.tick();
+    right_monitor_.tick();
+    disp_monitor_.tick();
+    if (sink_ != nullptr) sink_->tick();
   }
-  std::vector<rtl::ClockedBlock*> blocks_;
+  PixelSource& left_source_;
+  PixelSource& right_source_;
+  StreamMonitor<std::uint8_t>& left_monitor_;
+  StreamMonitor<std::uint8_t>& right_monitor_;
+  StreamMonitor<std::uint16_t>& disp_monitor_;
+  DisparitySink* sink_;
 };
 
 // A source drives one pixel interface (and, on the left, the frame size).
@@ -254,7 +279,8 @@ class Bench {
               last_activity_ = cycle;
             },
             result.violations),
-        tb_process_("tb_process", testbenchBlocks()) {
+        tb_process_("tb_process", left_source_, right_source_, left_monitor_, right_monitor_, disp_monitor_,
+                    sink_.stalls() ? &sink_ : nullptr) {
     if (options.output_fault.kind != OutputFault::Kind::kNone)
       injector_ = std::make_unique<FaultInjector<std::uint16_t>>("fault_injector", options.output_fault, period_);
     makeInputInjector();
@@ -273,7 +299,6 @@ class Bench {
  private:
   StreamMonitor<std::uint8_t>::BeatCallback inputRecorder(bool left);
   void makeInputInjector();
-  std::vector<rtl::ClockedBlock*> testbenchBlocks();
   void bindDut();
   void bindTestbench();
   // The waveform window (SimOptions::vcd_*): the selection is checked at elaboration; the trace file opens at
@@ -376,13 +401,6 @@ void Bench::makeInputInjector() {
   input_injector_ = std::make_unique<FaultInjector<std::uint8_t>>(
       fault.side == InputFault::Side::kLeft ? "left_fault_injector" : "right_fault_injector",
       StreamFault{fault.kind, fault.at_cycle}, period_);
-}
-
-std::vector<rtl::ClockedBlock*> Bench::testbenchBlocks() {
-  std::vector<rtl::ClockedBlock*> blocks{&left_source_, &right_source_, &left_monitor_, &right_monitor_,
-                                         &disp_monitor_};
-  if (sink_.stalls()) blocks.push_back(&sink_);
-  return blocks;
 }
 
 void Bench::bindDut() {
