@@ -1,10 +1,10 @@
 // Every signal between the testbench and a DUT (rtl::StereoTop or the Verilated stereo_top), named as the ports
 // they join, and the one place that binds a DUT's ports to them.
 //
-// They are SC_UNCHECKED_WRITERS signals: the kernel's one-writer check costs a call at every write (about 1 % of a
-// simulated cycle's instructions on the pixel inputs alone), and each wire here has one writer by construction,
-// the port bound to it in bindDut() or in the testbench's binding (reset alone is written by the testbench between
-// simulation steps).
+// They are SC_UNCHECKED_WRITERS signals: the kernel's one-writer check (one output port bound, one process
+// writing) ran at every write, about 2.5 % of a simulated cycle's instructions here; each wire has one writer by
+// construction: the port bound to it in bindDut() or in the testbench's binding, or (reset) the testbench itself
+// between simulation steps.
 #pragma once
 
 #include <cstdint>
