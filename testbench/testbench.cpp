@@ -35,37 +35,57 @@ constexpr std::size_t kKeptMismatches = 10;
 
 // Every signal between the testbench and the DUT (dut_wires.hpp).
 using Wires = DutWires;
-template <typename T>
-using Wire = sc_core::sc_signal<T>;
-
 using Bool = Wire<bool>;
 using Clock = sc_core::sc_signal_in_if<bool>;
 
 // The testbench's clocked blocks (the sources, the monitors, the sink when it stalls) run from this one process, in
 // a fixed order, instead of one process each (see rtl::ClockedBlock): they talk to each other and to the DUT only
-// through signals, so the order does not change what any of them sees.
-class TestbenchProcess : public sc_core::sc_module {
+// through signals, so the order does not change what any of them sees. Held by their own (final) types, so each
+// tick() is a direct call. A ClockedBlock itself: its own process on clk, or the clock's in direct mode
+// (EdgeClock::tickDirectly).
+class TestbenchProcess final : public rtl::ClockedBlock {
  public:
   sc_core::sc_in<bool> clk{"clk"};
 
-  TestbenchProcess(const sc_core::sc_module_name& name, std::vector<rtl::ClockedBlock*> blocks)
-      : sc_module(name), blocks_(std::move(blocks)) {
-    for (rtl::ClockedBlock* b : blocks_) b->clockedByParent();
-    SC_HAS_PROCESS(TestbenchProcess);
-    SC_METHOD(tick);
-    sensitive << clk.pos();
-    dont_initialize();
+  // `sink` only when it stalls (without stalls it holds ready high and has nothing to do at an edge).
+  TestbenchProcess(const sc_core::sc_module_name& name, PixelSource& left_source, PixelSource& right_source,
+                   StreamMonitor<std::uint8_t>& left_monitor, StreamMonitor<std::uint8_t>& right_monitor,
+                   StreamMonitor<std::uint16_t>& disp_monitor, DisparitySink* sink)
+      : ClockedBlock(name, clk),
+        left_source_(left_source),
+        right_source_(right_source),
+        left_monitor_(left_monitor),
+        right_monitor_(right_monitor),
+        disp_monitor_(disp_monitor),
+        sink_(sink) {
+    left_source_.clockedByParent();
+    right_source_.clockedByParent();
+    left_monitor_.clockedByParent();
+    right_monitor_.clockedByParent();
+    disp_monitor_.clockedByParent();
+    if (sink_ != nullptr) sink_->clockedByParent();
+  }
+
+  void tick() override {
+    left_source_.tick();
+    right_source_.tick();
+    left_monitor_.tick();
+    right_monitor_.tick();
+    disp_monitor_.tick();
+    if (sink_ != nullptr) sink_->tick();
   }
 
  private:
-  void tick() {
-    for (rtl::ClockedBlock* b : blocks_) b->tick();
-  }
-  std::vector<rtl::ClockedBlock*> blocks_;
+  PixelSource& left_source_;
+  PixelSource& right_source_;
+  StreamMonitor<std::uint8_t>& left_monitor_;
+  StreamMonitor<std::uint8_t>& right_monitor_;
+  StreamMonitor<std::uint16_t>& disp_monitor_;
+  DisparitySink* sink_;
 };
 
 // A source drives one pixel interface (and, on the left, the frame size).
-void connect(PixelSource& source, Clock& clk, Bool& reset, rtl::StreamWires<std::uint8_t>& pixels,
+void connect(PixelSource& source, Clock& clk, Bool& reset, StreamWires<std::uint8_t>& pixels,
              Wire<std::uint16_t>& cfg_width, Wire<std::uint16_t>& cfg_height) {
   source.clk(clk);
   source.reset(reset);
@@ -169,6 +189,26 @@ class FrameWindow {
   std::size_t peak_ = 0;
 };
 
+// The live frame a monitor's beats belong to, looked up in the window only when the monitor moves on to another
+// frame (a beat per cycle would otherwise pay for a lookup each). A frame leaves the window only after its last
+// beat on every interface (or after a reset, when the monitors move past it), so the kept frame is still held.
+class FrameCursor {
+ public:
+  explicit FrameCursor(FrameWindow& window) : window_(window) {}
+  LiveFrame& at(std::size_t f) {
+    if (live_ == nullptr || f != frame_) {
+      live_ = &window_.at(f);
+      frame_ = f;
+    }
+    return *live_;
+  }
+
+ private:
+  FrameWindow& window_;
+  std::size_t frame_ = 0;
+  LiveFrame* live_ = nullptr;
+};
+
 // One side of the window, as a source reads it.
 class SideView : public SourceFrames {
  public:
@@ -238,11 +278,14 @@ class Bench {
         right_monitor_("right_monitor", beats_, period_, inputRecorder(false), result.violations),
         disp_monitor_(
             "disp_monitor", beats_, period_,
-            [this](long long cycle, int f, long long i, std::uint16_t data, bool invalid) {
-              window_.at(static_cast<std::size_t>(f)).scoreboard->onOutput(cycle, 0, i, data, invalid);
+            [this, frames = FrameCursor(window_)](long long cycle, int f, long long i, std::uint16_t data,
+                                                  bool invalid) mutable {
+              frames.at(static_cast<std::size_t>(f)).scoreboard->onOutput(cycle, 0, i, data, invalid);
               last_activity_ = cycle;
             },
-            result.violations) {
+            result.violations),
+        tb_process_("tb_process", left_source_, right_source_, left_monitor_, right_monitor_, disp_monitor_,
+                    sink_.stalls() ? &sink_ : nullptr) {
     clockTestbench();
     if (options.output_fault.kind != OutputFault::Kind::kNone)
       injector_ = std::make_unique<FaultInjector<std::uint16_t>>("fault_injector", options.output_fault, period_);
@@ -262,8 +305,7 @@ class Bench {
  private:
   StreamMonitor<std::uint8_t>::BeatCallback inputRecorder(bool left);
   void makeInputInjector();
-  std::vector<rtl::ClockedBlock*> testbenchBlocks();
-  // The testbench's blocks (and in direct mode the DUT) from one process: the clock's or tb_process_.
+  // In direct mode (directClockWillDo) the clock ticks tb_process_'s blocks and the DUT itself.
   void clockTestbench();
   // Reset, written between two sc_start calls (EdgeClock::deferNextEdge).
   void driveReset(bool on);
@@ -312,7 +354,7 @@ class Bench {
   DisparitySink sink_;
   StreamMonitor<std::uint8_t> left_monitor_, right_monitor_;
   StreamMonitor<std::uint16_t> disp_monitor_;
-  std::unique_ptr<TestbenchProcess> tb_process_;  // unless the clock ticks the blocks (directClockWillDo)
+  TestbenchProcess tb_process_;
   std::unique_ptr<FaultInjector<std::uint16_t>> injector_;  // test-only, see SimOptions::output_fault
   // Test-only, see SimOptions::input_fault: the injector on one input and the wires from its source.
   std::unique_ptr<FaultInjector<std::uint8_t>> input_injector_;
@@ -351,8 +393,9 @@ long long watchdogLimit(const SimOptions& options, int max_width) {
 namespace {
 
 StreamMonitor<std::uint8_t>::BeatCallback Bench::inputRecorder(bool left) {
-  return [this, left](long long cycle, int f, long long i, std::uint8_t, bool) {
-    LiveFrame& live = window_.at(static_cast<std::size_t>(f));
+  return [this, left, frames = FrameCursor(window_)](long long cycle, int f, long long i, std::uint8_t,
+                                                     bool) mutable {
+    LiveFrame& live = frames.at(static_cast<std::size_t>(f));
     (left ? live.left_cycles : live.right_cycles)[static_cast<std::size_t>(i)] = cycle;
     last_activity_ = cycle;
   };
@@ -370,22 +413,11 @@ void Bench::makeInputInjector() {
       StreamFault{fault.kind, fault.at_cycle}, period_);
 }
 
-std::vector<rtl::ClockedBlock*> Bench::testbenchBlocks() {
-  std::vector<rtl::ClockedBlock*> blocks{&left_source_, &right_source_, &left_monitor_, &right_monitor_,
-                                         &disp_monitor_};
-  if (sink_.stalls()) blocks.push_back(&sink_);
-  return blocks;
-}
-
 void Bench::clockTestbench() {
-  if (!directClockWillDo(options_)) {
-    tb_process_ = std::make_unique<TestbenchProcess>("tb_process", testbenchBlocks());
-    return;
-  }
-  std::vector<rtl::ClockedBlock*> blocks = testbenchBlocks();
-  blocks.push_back(&dut_);
-  for (rtl::ClockedBlock* b : blocks) b->clockedByParent();
-  edge_clock_->tickDirectly(std::move(blocks));
+  if (!directClockWillDo(options_)) return;
+  tb_process_.clockedByParent();
+  dut_.clockedByParent();
+  edge_clock_->tickDirectly({&tb_process_, &dut_});
 }
 
 void Bench::driveReset(bool on) {
@@ -436,7 +468,7 @@ void Bench::bindTestbench() {
           w_.right_cfg_height);
   if (input_injector_) {
     // Between the source and the DUT's input; the input monitor watches the DUT's side.
-    rtl::StreamWires<std::uint8_t>& dut_side = left_fault ? w_.left : w_.right;
+    StreamWires<std::uint8_t>& dut_side = left_fault ? w_.left : w_.right;
     FaultInjector<std::uint8_t>& f = *input_injector_;
     f.clk(clk_);
     f.up_data(source_wires_->pixels.data);
@@ -454,7 +486,7 @@ void Bench::bindTestbench() {
   }
   sink_.clk(clk_);
   sink_.ready(w_.disp.ready);
-  if (tb_process_) tb_process_->clk(clk_);
+  tb_process_.clk(clk_);
   watch(left_monitor_, clk_, w_.reset, w_.left, w_.no_flag);
   watch(right_monitor_, clk_, w_.reset, w_.right, w_.no_flag);
   watch(disp_monitor_, clk_, w_.reset, w_.disp, w_.disp.invalid);

@@ -187,7 +187,10 @@ breakdown() {
       if (name ~ /^sc_core::/ && name ~ /sc_signal|sc_port|sc_in|sc_out|check_write|prim_channel|update\(/)
         part = "SystemC signals and ports (read, write, update)"
       else if (name ~ /^sc_core::/) part = "SystemC scheduler, events and clock"
-      else if (name ~ /^rtl::(SadArray|SadUnit|WindowRegisters)::/ || name ~ /^rtl::\(anonymous namespace\)::accumulateUnits/)
+      else if (name ~ /^tb::EdgeClock::/) part = "SystemC scheduler, events and clock"
+      else if (name ~ /^rtl::(RegisterBus|BusDomain)/) part = "DUT register buses (write, commit)"
+      else if (name ~ /^rtl::(SadArray|SadUnit|WindowRegisters)::/ ||
+               name ~ /^rtl::\(anonymous namespace\)::(accumulateUnits|narrowColumnCosts)/)
         part = "SAD array (window registers + P SAD units)"
       else if (name ~ /^rtl::(WtaTree|wta)/) part = "WTA tree"
       else if (name ~ /^rtl::/) part = "other DUT blocks (controller, line buffers, output)"
