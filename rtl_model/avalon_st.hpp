@@ -16,12 +16,14 @@
 
 #include <systemc>
 
+#include "port_view.hpp"
+
 namespace rtl {
 
 template <typename T>
-using InPort = sc_core::sc_in<T>;
+using InPort = ViewIn<T>;
 template <typename T>
-using OutPort = sc_core::sc_out<T>;
+using OutPort = ViewOut<T>;
 template <typename T>
 using Wire = sc_core::sc_signal<T>;
 

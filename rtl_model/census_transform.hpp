@@ -24,6 +24,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "line_buffer.hpp"
 #include "m4k_ram.hpp"
 #include "resources.hpp"
@@ -37,9 +38,9 @@ class CensusTransform : public ClockedBlock {
   static constexpr int kLatency = 3;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<Slot> slot_in{"slot_in"};
-  sc_core::sc_out<CensusBeat> census{"census"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<Slot> slot_in{"slot_in"};
+  ViewOut<CensusBeat> census{"census"};
 
   // census_window: c, odd, 3..9.
   CensusTransform(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int census_window, Image image);

@@ -14,6 +14,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -23,10 +24,10 @@ namespace rtl {
 class CostVectorStore : public ClockedBlock {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<CostBeat> costs{"costs"};
-  sc_core::sc_in<TextureBeat> texture{"texture"};
-  sc_core::sc_out<PixelCostsBeat> pixel_costs{"pixel_costs"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<CostBeat> costs{"costs"};
+  ViewIn<TextureBeat> texture{"texture"};
+  ViewOut<PixelCostsBeat> pixel_costs{"pixel_costs"};
 
   CostVectorStore(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
   void tick() override;  // one rising edge of clk (see ClockedBlock)

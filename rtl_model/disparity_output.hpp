@@ -16,6 +16,7 @@
 
 #include "avalon_st.hpp"
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "register_fifo.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
@@ -28,11 +29,11 @@ class DisparityOutput : public ClockedBlock {
   static constexpr int kLatency = 1;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<WinnerBeat> winner{"winner"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<WinnerBeat> winner{"winner"};
   DisparityOut disp{"disp_"};  // the Avalon-ST disparity port: disp_data, disp_invalid, disp_valid, ...
-  sc_core::sc_out<bool> credit_return{"credit_return"};
-  sc_core::sc_out<bool> overflow{"overflow"};  // sticky: a push found the FIFO full (never expected)
+  ViewOut<bool> credit_return{"credit_return"};
+  ViewOut<bool> overflow{"overflow"};  // sticky: a push found the FIFO full (never expected)
 
   // pixel_valid_gates: with delayed output (left-right check, median) a pixel also leaves invalid when its beat's
   // slot.pixel_valid is low (rejected by the check).

@@ -39,6 +39,7 @@
 
 #include "avalon_st.hpp"
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "register_fifo.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
@@ -71,17 +72,17 @@ class FrameController : public ClockedBlock {
   static constexpr int kInputFifoDepth = 2;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
+  ViewIn<bool> reset{"reset"};
   StreamIn<std::uint8_t> left{"left_"};  // left_data, left_valid, left_ready, left_sop, left_eop
   StreamIn<std::uint8_t> right{"right_"};
-  sc_core::sc_in<std::uint16_t> cfg_width{"cfg_width"};
-  sc_core::sc_in<std::uint16_t> cfg_height{"cfg_height"};
-  sc_core::sc_out<Slot> slot{"slot"};
-  sc_core::sc_in<bool> credit_return{"credit_return"};
-  sc_core::sc_in<bool> output_overflow{"output_overflow"};
-  sc_core::sc_in<bool> upstream_error{"upstream_error"};
-  sc_core::sc_out<bool> status_error{"status_error"};
-  sc_core::sc_out<std::uint8_t> status_code{"status_code"};
+  ViewIn<std::uint16_t> cfg_width{"cfg_width"};
+  ViewIn<std::uint16_t> cfg_height{"cfg_height"};
+  ViewOut<Slot> slot{"slot"};
+  ViewIn<bool> credit_return{"credit_return"};
+  ViewIn<bool> output_overflow{"output_overflow"};
+  ViewIn<bool> upstream_error{"upstream_error"};
+  ViewOut<bool> status_error{"status_error"};
+  ViewOut<std::uint8_t> status_code{"status_code"};
 
   FrameController(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int output_fifo_depth);
   void tick() override;  // one rising edge of clk (see ClockedBlock)

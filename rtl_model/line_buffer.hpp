@@ -19,6 +19,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "m4k_ram.hpp"
 #include "matching_cost.hpp"
 #include "resources.hpp"
@@ -34,9 +35,9 @@ class LineBuffer : public ClockedBlock {
   static constexpr int kLatency = 2;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<Slot> slot_in{"slot_in"};
-  sc_core::sc_out<ColumnBeat> column_out{"column_out"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<Slot> slot_in{"slot_in"};
+  ViewOut<ColumnBeat> column_out{"column_out"};
   // Census cost only.
   OptionalIn<CensusBeat> census_in{"census_in"};
   OptionalOut<CensusColumnBeat> census_out{"census_out"};

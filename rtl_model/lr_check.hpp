@@ -34,6 +34,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -45,10 +46,10 @@ class LrCheck : public ClockedBlock {
   static constexpr int kLatency = 1;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<CostBeat> costs{"costs"};
-  sc_core::sc_in<WinnerBeat> winner{"winner"};
-  sc_core::sc_out<WinnerBeat> checked{"checked"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<CostBeat> costs{"costs"};
+  ViewIn<WinnerBeat> winner{"winner"};
+  ViewOut<WinnerBeat> checked{"checked"};
 
   // max_difference: N >= 0.
   LrCheck(sc_core::sc_module_name name, const stereo::PipelineConfig& config, int max_difference);

@@ -38,7 +38,8 @@ M4kRam::M4kRam(int depth, int word_bytes)
       mem_(static_cast<std::size_t>(depth) * word_bytes, 0),
       q_(static_cast<std::size_t>(std::max(word_bytes, 1)), 0),
       read_word_(q_.size(), 0),
-      write_word_(q_.size(), 0) {}
+      write_word_(q_.size(), 0),
+      now_(&sc_core::sc_time_stamp()) {}
 
 void M4kRam::outOfRange(int address, const char* port) const {
   const std::string text = std::string(port) + " address " + std::to_string(address) + " outside [0, " +
@@ -65,7 +66,7 @@ void M4kRam::settlePending(const sc_core::sc_time& now) const {
 
 void M4kRam::read(int address) {
   if (!check(address, "read")) return;
-  const sc_core::sc_time& now = sc_core::sc_time_stamp();
+  const sc_core::sc_time& now = *now_;
   settle(now);
   if (read_pending_) SC_REPORT_ERROR("rtl::M4kRam", "two reads at one clock edge (one read port)");
   read_address_ = address;
@@ -77,7 +78,7 @@ void M4kRam::read(int address) {
 
 void M4kRam::write(int address, const std::uint8_t* word) {
   if (!check(address, "write")) return;
-  const sc_core::sc_time& now = sc_core::sc_time_stamp();
+  const sc_core::sc_time& now = *now_;
   settle(now);
   if (write_pending_) SC_REPORT_ERROR("rtl::M4kRam", "two writes at one clock edge (one write port)");
   write_address_ = address;

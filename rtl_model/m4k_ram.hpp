@@ -52,7 +52,7 @@ class M4kRam {
   void write(int address, const std::uint8_t* word);
   // The registered output: the word of the latest read issued at an earlier edge (zeros before any).
   const std::uint8_t* q() const {
-    settle(sc_core::sc_time_stamp());
+    settle(*now_);
     return q_.data();
   }
   int lastReadAddress() const { return read_address_; }
@@ -88,6 +88,9 @@ class M4kRam {
   sc_core::sc_time write_time_;
   int read_address_ = 0;
   int write_address_ = 0;
+  // The kernel's current time, the object sc_time_stamp() returns a reference to (one per process): read in
+  // place, it spares a library call per access.
+  const sc_core::sc_time* now_;
 };
 
 }  // namespace rtl

@@ -30,6 +30,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "m4k_ram.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
@@ -46,9 +47,9 @@ class MedianFilter : public ClockedBlock {
   static constexpr std::array<int, 4> kKept{2, 4, 6, 7};
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<WinnerBeat> in{"in"};
-  sc_core::sc_out<WinnerBeat> out{"out"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<WinnerBeat> in{"in"};
+  ViewOut<WinnerBeat> out{"out"};
 
   MedianFilter(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
   void tick() override;  // one rising edge of clk (see ClockedBlock)

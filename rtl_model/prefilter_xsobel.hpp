@@ -28,6 +28,7 @@
 
 #include "avalon_st.hpp"
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "m4k_ram.hpp"
 #include "register_fifo.hpp"
 #include "resources.hpp"
@@ -41,14 +42,14 @@ class PrefilterXSobel : public ClockedBlock {
   static constexpr int kFifoDepth = 4;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
+  ViewIn<bool> reset{"reset"};
   StreamIn<std::uint8_t> in{"in_"};  // in_data, in_valid, in_ready, in_sop, in_eop
-  sc_core::sc_in<std::uint16_t> in_cfg_width{"in_cfg_width"};
-  sc_core::sc_in<std::uint16_t> in_cfg_height{"in_cfg_height"};
+  ViewIn<std::uint16_t> in_cfg_width{"in_cfg_width"};
+  ViewIn<std::uint16_t> in_cfg_height{"in_cfg_height"};
   StreamOut<std::uint8_t> out{"out_"};
-  sc_core::sc_out<std::uint16_t> out_cfg_width{"out_cfg_width"};
-  sc_core::sc_out<std::uint16_t> out_cfg_height{"out_cfg_height"};
-  sc_core::sc_out<bool> status_error{"status_error"};
+  ViewOut<std::uint16_t> out_cfg_width{"out_cfg_width"};
+  ViewOut<std::uint16_t> out_cfg_height{"out_cfg_height"};
+  ViewOut<bool> status_error{"status_error"};
 
   PrefilterXSobel(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
   void tick() override;  // one rising edge of clk (see ClockedBlock)

@@ -18,6 +18,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "resources.hpp"
 #include "sad_unit.hpp"
 #include "stereo/config.hpp"
@@ -31,10 +32,10 @@ class SadArray : public ClockedBlock {
   static constexpr int kLatency = 3;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<ColumnBeat> left_column{"left_column"};
-  sc_core::sc_in<ColumnBeat> right_column{"right_column"};
-  sc_core::sc_out<CostBeat> costs{"costs"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<ColumnBeat> left_column{"left_column"};
+  ViewIn<ColumnBeat> right_column{"right_column"};
+  ViewOut<CostBeat> costs{"costs"};
   OptionalIn<CensusColumnBeat> left_census{"left_census"};
   OptionalIn<CensusColumnBeat> right_census{"right_census"};
 

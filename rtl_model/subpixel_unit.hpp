@@ -15,6 +15,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -27,9 +28,9 @@ class SubpixelUnit : public ClockedBlock {
   static constexpr int kLatency = kQuotientBits + 2;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<CheckedBeat> checked{"checked"};
-  sc_core::sc_out<WinnerBeat> winner{"winner"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<CheckedBeat> checked{"checked"};
+  ViewOut<WinnerBeat> winner{"winner"};
 
   SubpixelUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
   void tick() override;  // one rising edge of clk (see ClockedBlock)

@@ -14,6 +14,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -25,9 +26,9 @@ class TextureAccumulator : public ClockedBlock {
   static constexpr int kLatency = 3;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<ColumnBeat> left_column{"left_column"};
-  sc_core::sc_out<TextureBeat> texture{"texture"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<ColumnBeat> left_column{"left_column"};
+  ViewOut<TextureBeat> texture{"texture"};
 
   TextureAccumulator(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
   void tick() override;  // one rising edge of clk (see ClockedBlock)

@@ -13,6 +13,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -24,10 +25,10 @@ class UniquenessChecker : public ClockedBlock {
   static constexpr int kLatency = 1;
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<WinnerBeat> winner{"winner"};
-  sc_core::sc_in<PixelCostsBeat> pixel_costs{"pixel_costs"};
-  sc_core::sc_out<CheckedBeat> checked{"checked"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<WinnerBeat> winner{"winner"};
+  ViewIn<PixelCostsBeat> pixel_costs{"pixel_costs"};
+  ViewOut<CheckedBeat> checked{"checked"};
 
   UniquenessChecker(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
   void tick() override;  // one rising edge of clk (see ClockedBlock)

@@ -25,6 +25,7 @@
 #include <systemc>
 
 #include "clocked_block.hpp"
+#include "port_view.hpp"
 #include "resources.hpp"
 #include "stereo/config.hpp"
 #include "stream.hpp"
@@ -78,9 +79,9 @@ class WtaTree : public ClockedBlock {
   static int latency(const stereo::PipelineConfig& config) { return config.wtaLevels() + 1; }
 
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> reset{"reset"};
-  sc_core::sc_in<CostBeat> costs{"costs"};
-  sc_core::sc_out<WinnerBeat> winner{"winner"};
+  ViewIn<bool> reset{"reset"};
+  ViewIn<CostBeat> costs{"costs"};
+  ViewOut<WinnerBeat> winner{"winner"};
 
   WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& config);
   void tick() override;  // one rising edge of clk (see ClockedBlock)

@@ -142,14 +142,14 @@ benchmark_table() {
     local label size
     label="$(basename "$(figure "$first" scene)")"
     size="$(figure "$first" width)x$(figure "$first" height)"
-    wall_rows+=("$(printf '| %s | %s | %s | %s | %s | %d/%d | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.0f |' \
+    wall_rows+=("$(printf '| %s | %s | %s | %s | %s | %d/%d | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.1f |' \
       "$label" "$size" "$window" "$disparities" "$units" "$passed" "$runs" \
       "$(figure "$first" simulation.cycles_per_frame)" \
       "$(column simulation.cycles_per_second | median)" "$(column simulation.cycles_per_second | spread)" \
       "$(column simulation.wall_seconds | median)" "$(column golden.median_seconds | median)" \
       "$(column opencv_bm.median_seconds | median)" "$(column ratios.sim_over_golden | median)" \
       "$(column ratios.sim_over_opencv_bm | median)")")
-    cpu_rows+=("$(printf '| %s | %s | %s | %s | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.0f |' \
+    cpu_rows+=("$(printf '| %s | %s | %s | %s | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.1f |' \
       "$label" "$size" "$window" "$disparities" "$units" \
       "$(column simulation.cycles_per_cpu_second | median)" "$(column simulation.cycles_per_cpu_second | spread)" \
       "$(column simulation.cpu_seconds | median)" "$(column golden.median_cpu_seconds | median)" \

@@ -186,7 +186,7 @@ int run(const Options& o) {
 
   std::printf("stereo_bench: %s %dx%d w=%d D=%d P=%d: sim %s, %lld cycles in %.3f s = %.0f cycles/s "
               "(CPU time %.3f s = %.0f cycles/s); golden %.4f s, StereoBM %.4f s (medians of %d); "
-              "sim/golden %.1fx, sim/StereoBM %.0fx\n",
+              "sim/golden %.1fx, sim/StereoBM %.1fx\n",
               scene.name.c_str(), scene.left.cols, scene.left.rows, config.sad.window, config.sad.disparities,
               config.parallel_units, sim.passed() ? "PASS" : "FAIL", sim.simulated_cycles, sim.wall_seconds,
               cycles_per_s, sim_cpu_s, cycles_per_cpu_s, golden_s, bm_s, o.repeats, sim.wall_seconds / golden_s,
