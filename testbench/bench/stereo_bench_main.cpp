@@ -203,12 +203,12 @@ int run(const Options& o) {
                      {"build_seconds", hdl->build_seconds}};
     report["ratios"]["hdl_over_sim"] = hdl->wall_seconds / sim.wall_seconds;
     report["ratios"]["hdl_cpu_over_sim_cpu"] = hdl->cpu_seconds / sim_cpu_s;
+    char built[64] = "";
+    if (hdl->build_seconds > 0.0) std::snprintf(built, sizeof built, ", plugin built in %.1f s", hdl->build_seconds);
     std::printf("stereo_bench: HDL (Verilated hdl/stereo_top.v) %s, %lld cycles in %.3f s = %.0f cycles/s (CPU time "
                 "%.3f s = %.0f cycles/s); HDL/SystemC wall %.2fx%s\n",
                 hdl->passed ? "PASS" : "FAIL", hdl->simulated_cycles, hdl->wall_seconds, hdl_rate, hdl->cpu_seconds,
-                hdl_cpu_rate, hdl->wall_seconds / sim.wall_seconds,
-                hdl->build_seconds > 0.0 ? (", plugin built in " + std::to_string(hdl->build_seconds) + " s").c_str()
-                                         : "");
+                hdl_cpu_rate, hdl->wall_seconds / sim.wall_seconds, built);
   }
   if (stage) {
     std::ofstream(json_tmp) << report.dump(2) << '\n';
