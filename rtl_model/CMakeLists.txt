@@ -10,6 +10,7 @@ add_library(stereo_rtl STATIC
   window_registers.cpp
   sad_unit.cpp
   sad_array.cpp
+  column_costs.cpp
   wta_tree.cpp
   frame_controller.cpp
   disparity_output.cpp

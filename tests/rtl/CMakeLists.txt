@@ -1,7 +1,7 @@
 # tests/rtl: the SystemC model's blocks. Unit tests need no simulation kernel; block tests each elaborate a small
 # harness, one simulation per test process.
 stereo_add_gtest(test_rtl_unit
-  SOURCES m4k_test.cpp wta_test.cpp config_test.cpp stream_print_test.cpp
+  SOURCES m4k_test.cpp wta_test.cpp config_test.cpp stream_print_test.cpp column_costs_test.cpp
   LIBS stereo_rtl stereo_sc_gtest_main
   LABELS unit
   TIMEOUT 60)
