@@ -555,7 +555,11 @@ void Bench::advance(long long cycles) {
     long long step = cycles;
     const long long boundary = nextTraceBoundary();
     if (boundary > cycle_) step = std::min(step, boundary - cycle_);
+    // The simulation's wall time is the sc_start calls' alone: loading frames (and their golden maps) and handing
+    // finished ones over (the caller's scoring) happen between them.
+    const auto t0 = std::chrono::steady_clock::now();
     sc_core::sc_start(static_cast<double>(step) * period_);
+    wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cycle_ += step;
     cycles -= step;
     updateTrace();
@@ -581,7 +585,6 @@ void Bench::resetMidRun() {
 }
 
 bool Bench::run(long long watchdog) {
-  const auto t0 = std::chrono::steady_clock::now();
   if (options_.progress) options_.progress->start("simulation", static_cast<double>(expected_beats_), "output pixels");
   driveReset(true);
   advance(kInitialResetCycles);
@@ -609,7 +612,6 @@ bool Bench::run(long long watchdog) {
     if (options_.progress) options_.progress->update(static_cast<double>(received()));
   }
   if (!watchdog_fired && !(hdl_ && hdl_->diverged())) advance(2 * rtl::Timing::pipelineLatency(options_.config) + kExtraBeatWindowCycles);
-  wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (options_.progress) options_.progress->finish();
   if (vcd_ != nullptr) closeTrace();
   return !watchdog_fired;

@@ -81,7 +81,7 @@ struct SimResult {
   long long last_activity_cycle = 0;   // the last edge at which a beat moved on any interface
   long long fault_cycle = -1;          // SimOptions::output_fault or input_fault: the edge it took effect at
   long long simulated_cycles = 0;
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;          // steady-clock time inside sc_start (the model and the testbench's processes)
   rtl::Footprint footprint;
   // The most frames the run held at once (loaded and not yet checked to their last output beat): a few, whatever
   // the number of frames streamed.
