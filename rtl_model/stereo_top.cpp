@@ -9,6 +9,7 @@ namespace rtl {
 
 const stereo::PipelineConfig& StereoTop::validated(const stereo::PipelineConfig& config) {
   config.validate();
+  if (config.sad.sgm()) throw stereo::ConfigError("aggregation sgm: the SystemC model has no SGM blocks yet");
   return config;
 }
 

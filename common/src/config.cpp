@@ -1,5 +1,6 @@
 #include "stereo/config.hpp"
 
+#include <cctype>
 #include <string>
 
 namespace stereo {
@@ -8,10 +9,41 @@ namespace {
 std::string str(int v) { return std::to_string(v); }
 }  // namespace
 
+std::string sgmPathsName(unsigned mask) {
+  std::string name;
+  for (int i = 0; i < sgm_path::kCount; ++i)
+    if ((mask & sgm_path::kOrder[i]) != 0u) name += (name.empty() ? "" : ",") + std::string(sgm_path::kNames[i]);
+  return name;
+}
+
+unsigned parseSgmPaths(const std::string& text) {
+  std::string upper;
+  for (char ch : text) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  if (upper == "ALL") return sgm_path::kAll;
+  unsigned mask = 0;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = upper.find(',', start);
+    const std::string item = upper.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    unsigned bit = 0;
+    for (int i = 0; i < sgm_path::kCount; ++i)
+      if (item == sgm_path::kNames[i]) bit = sgm_path::kOrder[i];
+    if (bit == 0u)
+      throw ConfigError("sgm-paths: '" + item + "' is not a path (a comma-separated subset of L, TL, T, TR, or all)" +
+                        (text.empty() ? std::string(": the list is empty") : std::string()));
+    if ((mask & bit) != 0u) throw ConfigError("sgm-paths: " + item + " is given twice in '" + text + "'");
+    mask |= bit;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return mask;
+}
+
 void SadConfig::validate() const {
-  if (window < Limits::kMinWindow || window > Limits::kMaxWindow || window % 2 == 0)
-    throw ConfigError("window must be odd and in [" + str(Limits::kMinWindow) + ", " + str(Limits::kMaxWindow) +
-                      "], got " + str(window));
+  const int min_window = sgm() ? kMinSgmWindow : Limits::kMinWindow;
+  if (window < min_window || window > Limits::kMaxWindow || window % 2 == 0)
+    throw ConfigError("window must be odd and in [" + str(min_window) + ", " + str(Limits::kMaxWindow) + "], got " +
+                      str(window) + (window == 1 ? " (a 1-pixel window needs --aggregation sgm)" : ""));
   if (disparities < Limits::kMinDisparities || disparities > Limits::kMaxDisparities)
     throw ConfigError("disparities must be in [" + str(Limits::kMinDisparities) + ", " +
                       str(Limits::kMaxDisparities) + "], got " + str(disparities));
@@ -23,6 +55,15 @@ void SadConfig::validate() const {
   if (lr_check < kOff) throw ConfigError("lr-check must be >= 0, got " + str(lr_check));
   if (median != kOff && median != kMedianSize)
     throw ConfigError("median must be " + str(kMedianSize) + " (a 3x3 median), got " + str(median));
+  if (aggregation != Aggregation::kBox && aggregation != Aggregation::kSgm)
+    throw ConfigError("aggregation must be box or sgm, got " + str(static_cast<int>(aggregation)));
+  if (sgm()) {
+    if (sgm_paths == 0u || (sgm_paths & ~sgm_path::kAll) != 0u)
+      throw ConfigError("sgm-paths must be a non-empty subset of L, TL, T, TR, got mask " + str(static_cast<int>(sgm_paths)));
+    if (sgm_p1 < 0) throw ConfigError("sgm-p1 must be >= 0, got " + str(sgm_p1));
+    if (sgm_p2 <= sgm_p1 || sgm_p2 > kMaxSgmP2)
+      throw ConfigError("sgm-p2 must be in (sgm-p1 = " + str(sgm_p1) + ", " + str(kMaxSgmP2) + "], got " + str(sgm_p2));
+  }
 }
 
 void SadConfig::validateFrame(int width, int height) const {
@@ -53,6 +94,7 @@ void PipelineConfig::validate() const {
     b.validate();
     if (b.prefilter != BmPrefilter::kXSobel)
       throw ConfigError("the hardware implements the xsobel prefilter only (normalized runs in stereo_golden)");
+    if (sad.sgm()) throw ConfigError("aggregation sgm applies to --mode sad only");
     if (b.leftRightCheck())
       throw ConfigError("disp12-max-diff (the left-right check) is a software step the hardware model does not run "
                         "(use stereo_golden)");
@@ -82,6 +124,8 @@ std::string PipelineConfig::describeMatching() const {
   if (!openCvMode()) {
     d += std::string(" cost ") + sad.costName();
     if (sad.census()) d += " c" + str(sad.census_window);
+    if (sad.sgm())
+      d += " sgm " + sgmPathsName(sad.sgm_paths) + " p1 " + str(sad.sgm_p1) + " p2 " + str(sad.sgm_p2);
     return d + " lr " + onOff(sad.lrCheck(), sad.lr_check) + " median " + onOff(sad.medianFilter(), sad.median);
   }
   const BmConfig b = bmConfig();

@@ -24,13 +24,28 @@ void addMatchingOptions(CLI::App& app, MatchingOptions& o) {
                                      "default off)");
   o.median_option =
       app.add_option("--median", o.median, "3: 3x3 median of the disparities after the check (default off)");
-  for (CLI::Option* opt : {o.cost_option, o.census_window_option, o.lr_check_option, o.median_option})
+  o.aggregation_option =
+      app.add_option("--aggregation", o.aggregation,
+                     "cost aggregation (--mode sad): box = the window sum, sgm = semi-global matching along "
+                     "--sgm-paths")
+          ->check(CLI::IsMember({"box", "sgm"}))
+          ->capture_default_str();
+  o.sgm_paths_option = app.add_option("--sgm-paths", o.sgm_paths,
+                                      "SGM paths: a comma-separated subset of L, TL, T, TR (or all)")
+                           ->capture_default_str();
+  o.sgm_p1_option =
+      app.add_option("--sgm-p1", o.sgm_p1, "SGM penalty P1 for a disparity step of 1 (>= 0)")->capture_default_str();
+  o.sgm_p2_option =
+      app.add_option("--sgm-p2", o.sgm_p2, "SGM penalty P2 for a larger step (P1 < P2 <= 65535)")->capture_default_str();
+  for (CLI::Option* opt : {o.cost_option, o.census_window_option, o.lr_check_option, o.median_option,
+                           o.aggregation_option, o.sgm_paths_option, o.sgm_p1_option, o.sgm_p2_option})
     opt->group(cli::kMatching);
 }
 
 void MatchingOptions::checkGiven(bool opencv_mode) const {
   if (opencv_mode) {
-    for (const CLI::Option* opt : {cost_option, census_window_option, lr_check_option, median_option})
+    for (const CLI::Option* opt : {cost_option, census_window_option, lr_check_option, median_option,
+                                   aggregation_option, sgm_paths_option, sgm_p1_option, sgm_p2_option})
       if (opt != nullptr && opt->count() > 0)
         throw InputError(opt->get_name() + " applies to --mode sad only" +
                          (opt == lr_check_option ? " (the OpenCV mode's left-right check is --disp12-max-diff)" : ""));
@@ -38,6 +53,10 @@ void MatchingOptions::checkGiven(bool opencv_mode) const {
   }
   if (census_window_option != nullptr && census_window_option->count() > 0 && cost != "census")
     throw InputError("--census-window has no effect without --cost census");
+  if (aggregation != "sgm")
+    for (const CLI::Option* opt : {sgm_paths_option, sgm_p1_option, sgm_p2_option})
+      if (opt != nullptr && opt->count() > 0)
+        throw InputError(opt->get_name() + " has no effect without --aggregation sgm");
 }
 
 void MatchingOptions::applyTo(SadConfig& sad) const {
@@ -51,6 +70,10 @@ void MatchingOptions::applyTo(SadConfig& sad) const {
   sad.census_window = census_window;
   sad.lr_check = lr_check;
   sad.median = median;
+  sad.aggregation = aggregation == "sgm" ? Aggregation::kSgm : Aggregation::kBox;
+  if (sad.sgm()) sad.sgm_paths = parseSgmPaths(sgm_paths);
+  sad.sgm_p1 = sgm_p1;
+  sad.sgm_p2 = sgm_p2;
 }
 
 }  // namespace stereo

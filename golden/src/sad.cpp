@@ -116,6 +116,7 @@ MatchResult match(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::S
                              std::to_string(left.rows) + " but right image is " + std::to_string(right.cols) +
                              "x" + std::to_string(right.rows));
   config.validateFrame(left.cols, left.rows);
+  if (config.sgm()) throw stereo::ConfigError("aggregation sgm: the golden model has no SGM stage yet");
 
   MatchResult result;
   const cv::Mat1b valid = validRegion(left.size(), config);

@@ -241,3 +241,87 @@ TEST(MatchingOptions, BadValuesGiveOneLineNamingTheOption) {
 }
 
 }  // namespace
+
+// Semi-global aggregation: the path list's spelling both ways, each constraint's message, the bound that sizes
+// every SGM register (L_r <= maxCost + P2) and the options that set them.
+TEST(SgmConfig, PathListsParseAndPrintInOneOrder) {
+  EXPECT_EQ(stereo::sgmPathsName(stereo::sgm_path::kAll), "L,TL,T,TR");
+  EXPECT_EQ(stereo::sgmPathsName(stereo::sgm_path::kTop | stereo::sgm_path::kLeft), "L,T");
+  EXPECT_EQ(stereo::parseSgmPaths("tr,L"), stereo::sgm_path::kTopRight | stereo::sgm_path::kLeft);
+  EXPECT_EQ(stereo::parseSgmPaths("all"), stereo::sgm_path::kAll);
+  EXPECT_EQ(stereo::parseSgmPaths("TL"), stereo::sgm_path::kTopLeft);
+  EXPECT_TRUE(contains(reason([] { stereo::parseSgmPaths("L,X"); }), "'X' is not a path"));
+  EXPECT_TRUE(contains(reason([] { stereo::parseSgmPaths(""); }), "the list is empty"));
+  EXPECT_TRUE(contains(reason([] { stereo::parseSgmPaths("T,t"); }), "T is given twice"));
+  EXPECT_TRUE(contains(reason([] { stereo::parseSgmPaths("L,"); }), "'' is not a path"));
+}
+
+TEST(SgmConfig, ConstraintsNameTheParameter) {
+  SadConfig s = census(3, 16, 5);
+  s.aggregation = stereo::Aggregation::kSgm;
+  EXPECT_EQ(reason([&] { s.validate(); }), "");
+  s.window = 1;  // the pixel's own cost: allowed with SGM only
+  EXPECT_EQ(reason([&] { s.validate(); }), "");
+  EXPECT_EQ(s.margin(), 2);
+  s.aggregation = stereo::Aggregation::kBox;
+  EXPECT_TRUE(contains(reason([&] { s.validate(); }), "needs --aggregation sgm"));
+  s.aggregation = stereo::Aggregation::kSgm;
+  s.sgm_paths = 0;
+  EXPECT_TRUE(contains(reason([&] { s.validate(); }), "sgm-paths must be a non-empty subset"));
+  s.sgm_paths = 16;
+  EXPECT_TRUE(contains(reason([&] { s.validate(); }), "sgm-paths"));
+  s.sgm_paths = stereo::sgm_path::kAll;
+  s.sgm_p1 = -1;
+  EXPECT_EQ(reason([&] { s.validate(); }), "sgm-p1 must be >= 0, got -1");
+  s.sgm_p1 = 20;
+  s.sgm_p2 = 20;
+  EXPECT_EQ(reason([&] { s.validate(); }), "sgm-p2 must be in (sgm-p1 = 20, 65535], got 20");
+  s.sgm_p2 = 65536;
+  EXPECT_TRUE(contains(reason([&] { s.validate(); }), "sgm-p2 must be in"));
+  stereo::PipelineConfig p;
+  p.sad.aggregation = stereo::Aggregation::kSgm;
+  p.mode = stereo::Mode::kOpenCvBm;
+  p.sad.window = 21;
+  EXPECT_EQ(reason([&] { p.validate(); }), "aggregation sgm applies to --mode sad only");
+}
+
+TEST(SgmConfig, WidthsFollowTheBoundOnLr) {
+  stereo::PipelineConfig p;
+  p.sad = census(3, 64, 5);  // window cost <= 9 x 24 = 216
+  p.parallel_units = 64;
+  EXPECT_EQ(p.aggregatedCostBits(), p.costBits());
+  EXPECT_EQ(p.sgmPathBits(), 0);
+  p.sad.aggregation = stereo::Aggregation::kSgm;
+  p.sad.sgm_p2 = 128;  // L_r <= 344: 9 bits; S over 4 paths <= 1376: 11 bits
+  EXPECT_EQ(p.sad.maxPathCost(), 344u);
+  EXPECT_EQ(p.sgmPathBits(), 9);
+  EXPECT_EQ(p.sad.sgmPathCount(), 4);
+  EXPECT_EQ(p.aggregatedCostBits(), 11);
+  p.sad.sgm_paths = stereo::sgm_path::kLeft | stereo::sgm_path::kTop;  // S <= 688: 10 bits
+  EXPECT_EQ(p.aggregatedCostBits(), 10);
+  p.sad.sgm_p2 = 295;  // L_r <= 511: still 9 bits; 296 makes it 10
+  EXPECT_EQ(p.sgmPathBits(), 9);
+  p.sad.sgm_p2 = 296;
+  EXPECT_EQ(p.sgmPathBits(), 10);
+  EXPECT_TRUE(p.sad.extended());
+  EXPECT_EQ(p.describeMatching(), "sad w3 D64 cost census c5 sgm L,T p1 16 p2 296 lr off median off");
+}
+
+TEST(SgmConfig, OptionsFillTheConfig) {
+  Parsed p = parse({"--aggregation", "sgm", "--sgm-paths", "T,L", "--sgm-p1", "4", "--sgm-p2", "40"});
+  EXPECT_EQ(p.error, "");
+  EXPECT_TRUE(p.sad.sgm());
+  EXPECT_EQ(p.sad.sgm_paths, stereo::sgm_path::kLeft | stereo::sgm_path::kTop);
+  EXPECT_EQ(p.sad.sgm_p1, 4);
+  EXPECT_EQ(p.sad.sgm_p2, 40);
+  p = parse({"--aggregation", "sgm"});
+  EXPECT_EQ(p.sad.sgm_paths, stereo::sgm_path::kAll);
+  EXPECT_EQ(p.sad.sgm_p1, SadConfig::kDefaultSgmP1);
+  EXPECT_FALSE(parse({}).sad.sgm());
+  EXPECT_EQ(parse({"--sgm-p1", "4"}).error, "--sgm-p1 has no effect without --aggregation sgm");
+  EXPECT_EQ(parse({"--aggregation", "box", "--sgm-paths", "L"}).error,
+            "--sgm-paths has no effect without --aggregation sgm");
+  EXPECT_TRUE(contains(parse({"--aggregation", "sgm", "--sgm-paths", "Q"}).error, "'Q' is not a path"));
+  EXPECT_TRUE(contains(parse({"--aggregation", "sg"}).error, "cli: --aggregation"));
+  EXPECT_TRUE(contains(parse({"--aggregation", "sgm"}, true).error, "--aggregation applies to --mode sad only"));
+}

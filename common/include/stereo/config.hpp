@@ -49,6 +49,10 @@ struct PipelineConfig {
   int bufferedPixelBits() const { return sad.census() ? sad.censusBits() : bitsFor(maxPixel()); }
   // Rows of grey pixels a CensusTransform block buffers: c - 1 (0 with SAD).
   int censusLineRows() const { return sad.census() ? sad.census_window - 1 : 0; }
+  // SGM (sad.sgm()): bits of one path cost L_r (<= window cost max + P2) and of the path sum S the winner-take-all
+  // tree compares (paths x that); without SGM aggregatedCostBits() is costBits() and sgmPathBits() 0.
+  int sgmPathBits() const { return sad.sgm() ? bitsFor(sad.maxPathCost()) : 0; }
+  int aggregatedCostBits() const { return sad.sgm() ? bitsFor(sad.maxAggregatedCost()) : costBits(); }
   int disparityBits() const { return bitsFor(static_cast<std::uint32_t>(sad.disparities - 1)); }
   int columnBits() const { return bitsFor(static_cast<std::uint32_t>(max_width - 1)); }
   // Register levels of the winner-take-all comparator tree over P costs: ceil(log2 P) (none for one unit).
@@ -61,6 +65,7 @@ struct PipelineConfig {
   // config.canonical; docs/report.md): the matching (every field that changes the output map) and then the hardware
   // that computes it (P, max width), in a fixed order.
   //   sad w9 D64 cost census c5 lr 1 median 3 P64 mw1024       (cost sad; lr off and median off when not run)
+  //   sad w3 D64 cost census c5 sgm L,TL,T,TR p1 16 p2 128 lr 1 median 3 P32 mw1024   (aggregation sgm)
   //   opencv-bm w21 D64 prefilter xsobel cap 31 texture 10 uniqueness 15 lr off speckle off P16 mw1024
   // (prefilter normalized 9: the normalized response of size 9; lr N: disp12MaxDiff; speckle 100/2: window 100,
   // range 2). describeMatching() is the part before " P": what a software model (stereo_golden) computes.

@@ -31,6 +31,31 @@ struct Limits {
   static constexpr int kMaxHeight = 8192;     // the row counter is 13 bits wide
 };
 
+// How the matching costs are combined before the winner-take-all: a window sum (box, the reference design), or
+// semi-global matching along up to four causal raster paths (sgm, defined at SadConfig).
+enum class Aggregation { kBox, kSgm };
+
+// The SGM paths, as bits of SadConfig::sgm_paths: each names the neighbour q = p - r the path comes from.
+namespace sgm_path {
+inline constexpr unsigned kLeft = 1u;      // L: q = (x - 1, y)
+inline constexpr unsigned kTopLeft = 2u;   // TL: q = (x - 1, y - 1)
+inline constexpr unsigned kTop = 4u;       // T: q = (x, y - 1)
+inline constexpr unsigned kTopRight = 8u;  // TR: q = (x + 1, y - 1)
+inline constexpr unsigned kAll = 15u;
+inline constexpr int kCount = 4;
+// The paths in this order (bit i = kOrder[i]), with their names as the command line spells them.
+inline constexpr unsigned kOrder[kCount] = {kLeft, kTopLeft, kTop, kTopRight};
+inline constexpr const char* kNames[kCount] = {"L", "TL", "T", "TR"};
+// The column step dx of q = (x + dx, y + dy) and the row step dy, per bit index.
+inline constexpr int kDx[kCount] = {-1, -1, 0, 1};
+inline constexpr int kDy[kCount] = {0, -1, -1, -1};
+}  // namespace sgm_path
+
+// "L,TL,T,TR" (the paths of mask in kOrder, comma-separated) and back; parseSgmPaths accepts the names in any order
+// and case, or "all", and throws ConfigError (one line) for an unknown, repeated or empty list.
+std::string sgmPathsName(unsigned mask);
+unsigned parseSgmPaths(const std::string& text);
+
 // The matching cost of one pixel pair: the absolute difference of raw grey levels (the reference design), or the
 // Hamming distance of the two pixels' census vectors.
 enum class CostFunction { kSad, kCensus };
@@ -48,13 +73,29 @@ enum class CostFunction { kSad, kCensus };
 //   disparity dL stays valid when the right disparity at x - dL exists and |dR - dL| <= N, else it is rejected.
 // - median 3 (off: kOff): after the check, each valid pixel whose 3 x 3 neighbourhood is all valid takes the median of
 //   the nine disparities; every other pixel passes unchanged.
-// cost, census_window, lr_check and median belong to the plain matcher (Mode::kSad) only; BmConfig rejects them.
+// - aggregation sgm (semi-global matching; box = the window sum above, the default): the cost volume C(p, d) is the
+//   window cost above (window 1 allowed: the pixel's own cost) over the valid region V. For each path r in sgm_paths
+//   and q = p - r (sgm_path::kDx, kDy):
+//     L_r(p, d) = C(p, d)                                                             when q is outside V, else
+//     L_r(p, d) = C(p, d) + min(L_r(q, d), L_r(q, d - 1) + P1, L_r(q, d + 1) + P1, M_r(q) + P2) - M_r(q),
+//   M_r(q) = min over k of L_r(q, k), the d - 1 / d + 1 terms left out at the ends of [0, D). S(p, d) = the sum of
+//   L_r(p, d) over the paths replaces the window cost everywhere after it: the winner, the left-right check's right
+//   disparities and so the median. 0 <= L_r <= maxCost() + P2 exactly (the min is at most M_r(q) + P2 and at least
+//   M_r(q)), so every width is derived from that bound and nothing saturates (PipelineConfig::sgmPathBits()).
+// cost, census_window, lr_check, median and aggregation belong to the plain matcher (Mode::kSad) only; BmConfig
+// rejects them.
 struct SadConfig {
   static constexpr int kOff = -1;            // lr_check and median: the stage is not run
   static constexpr int kMinCensusWindow = 3;
   static constexpr int kMaxCensusWindow = 9;  // 80-bit census vectors
   static constexpr int kMaxCensusBits = kMaxCensusWindow * kMaxCensusWindow - 1;
   static constexpr int kMedianSize = 3;        // the only median size the design has
+  static constexpr int kMinSgmWindow = 1;      // with aggregation sgm the window may be a single pixel
+  static constexpr int kMaxSgmP2 = 65535;      // P1 < P2 <= this (16-bit penalty registers)
+  // SGM defaults: all four paths; the penalties chosen on the census cost (docs/accuracy.md states how).
+  static constexpr unsigned kDefaultSgmPaths = sgm_path::kAll;
+  static constexpr int kDefaultSgmP1 = 16;
+  static constexpr int kDefaultSgmP2 = 128;
 
   int window = 9;
   int disparities = 64;
@@ -62,12 +103,20 @@ struct SadConfig {
   int census_window = 5;  // c, read only with CostFunction::kCensus
   int lr_check = kOff;    // N: largest |dR - dL| kept
   int median = kOff;      // kOff or kMedianSize
+  Aggregation aggregation = Aggregation::kBox;
+  unsigned sgm_paths = kDefaultSgmPaths;  // sgm_path bits, read only with Aggregation::kSgm
+  int sgm_p1 = kDefaultSgmP1;             // P1, read only with Aggregation::kSgm
+  int sgm_p2 = kDefaultSgmP2;             // P2
 
   bool census() const { return cost == CostFunction::kCensus; }
   bool lrCheck() const { return lr_check >= 0; }
   bool medianFilter() const { return median == kMedianSize; }
+  bool sgm() const { return aggregation == Aggregation::kSgm; }
+  bool sgmPath(unsigned path) const { return sgm() && (sgm_paths & path) != 0u; }
+  // Paths aggregated: 0 with box, 1 .. 4 with sgm.
+  int sgmPathCount() const { return sgm() ? __builtin_popcount(sgm_paths & sgm_path::kAll) : 0; }
   // Anything beyond the reference design's plain SAD (what the OpenCV mode cannot take).
-  bool extended() const { return census() || lrCheck() || medianFilter(); }
+  bool extended() const { return census() || lrCheck() || medianFilter() || sgm(); }
 
   int radius() const { return window / 2; }
   // c / 2 with census, else 0: how far a census window reaches beyond its centre.
@@ -87,6 +136,11 @@ struct SadConfig {
   std::uint32_t maxPixelCost() const { return census() ? static_cast<std::uint32_t>(censusBits()) : 255u; }
   // Largest window cost: window^2 * maxPixelCost() (window^2 * 255 with SAD, window^2 * (c^2 - 1) with census).
   std::uint32_t maxCost() const { return static_cast<std::uint32_t>(window) * window * maxPixelCost(); }
+  // SGM: the largest L_r (maxCost() + P2) and the largest S (paths x that); 0 with box.
+  std::uint32_t maxPathCost() const { return sgm() ? maxCost() + static_cast<std::uint32_t>(sgm_p2) : 0u; }
+  std::uint32_t maxAggregatedCost() const {
+    return sgm() ? static_cast<std::uint32_t>(sgmPathCount()) * maxPathCost() : maxCost();
+  }
 
   // Throws ConfigError with a one-line reason naming the parameter.
   void validate() const;
@@ -94,6 +148,8 @@ struct SadConfig {
   void validateFrame(int width, int height) const;
   // "sad" or "census" (the command line's and report.json's spelling).
   const char* costName() const { return census() ? "census" : "sad"; }
+  // "box" or "sgm" (the command line's spelling).
+  const char* aggregationName() const { return sgm() ? "sgm" : "box"; }
 };
 
 }  // namespace stereo
