@@ -11,6 +11,7 @@
 // input (one line on stderr).
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -66,6 +67,11 @@ struct Options {
   // The SAD mode's matching stages, lists under stereo_tb's names: -1 = off for --lr-check and --median.
   std::vector<std::string> costs{"sad"};
   std::vector<int> census_windows{5}, lr_checks{stereo::SadConfig::kOff}, medians{stereo::SadConfig::kOff};
+  // Aggregation: box and/or sgm; with sgm every path set x P1 x P2 (a path set's paths joined by '+': "L+T").
+  std::vector<std::string> aggregations{"box"};
+  std::vector<std::string> sgm_path_sets{"all"};
+  std::vector<int> sgm_p1s{stereo::SadConfig::kDefaultSgmP1}, sgm_p2s{stereo::SadConfig::kDefaultSgmP2};
+  std::vector<std::string> sgm_options_given;
   std::vector<int> prefilter_caps{31}, prefilter_sizes{9}, texture_thresholds{10}, uniqueness_ratios{15},
       speckle_window_sizes{0}, speckle_ranges{0};
   int width = 640, height = 480, max_width = stereo::PipelineConfig{}.max_width;
@@ -109,22 +115,52 @@ void parallelFor(std::size_t n, int jobs, const std::function<void(std::size_t)>
   if (error) std::rethrow_exception(error);
 }
 
-// The SAD mode's variants: every combination of the stage lists (--census-window only with census).
+// One --sgm-paths item ("L+TL+T", "all") as a path mask; ConfigError naming the option otherwise.
+unsigned sgmPathSet(const std::string& item) {
+  std::string list = item;
+  std::replace(list.begin(), list.end(), '+', ',');
+  try {
+    return stereo::parseSgmPaths(list);
+  } catch (const stereo::ConfigError&) {
+    throw stereo::ConfigError("--sgm-paths: '" + item +
+                              "' is not a path set (distinct paths of L, TL, T, TR joined by +, or all)");
+  }
+}
+
+// The SAD mode's variants: every combination of the stage lists (--census-window only with census; the --sgm-*
+// lists only with sgm aggregation).
 std::vector<stereo::SadConfig> sadVariants(const Options& o) {
+  std::vector<stereo::SadConfig> aggregations;
+  for (const std::string& a : o.aggregations) {
+    stereo::SadConfig s;
+    if (a != "sgm") {
+      aggregations.push_back(s);
+      continue;
+    }
+    s.aggregation = stereo::Aggregation::kSgm;
+    for (const std::string& set : o.sgm_path_sets)
+      for (int p1 : o.sgm_p1s)
+        for (int p2 : o.sgm_p2s) {
+          s.sgm_paths = sgmPathSet(set);
+          s.sgm_p1 = p1;
+          s.sgm_p2 = p2;
+          aggregations.push_back(s);
+        }
+  }
   std::vector<stereo::SadConfig> variants;
   for (const std::string& cost : o.costs) {
     const bool census = cost == "census";
     const std::vector<int> windows = census ? o.census_windows : std::vector<int>{stereo::SadConfig{}.census_window};
     for (int c : windows)
       for (int lr : o.lr_checks)
-        for (int median : o.medians) {
-          stereo::SadConfig s;
-          s.cost = census ? stereo::CostFunction::kCensus : stereo::CostFunction::kSad;
-          s.census_window = c;
-          s.lr_check = lr;
-          s.median = median;
-          variants.push_back(s);
-        }
+        for (int median : o.medians)
+          for (stereo::SadConfig s : aggregations) {
+            s.cost = census ? stereo::CostFunction::kCensus : stereo::CostFunction::kSad;
+            s.census_window = c;
+            s.lr_check = lr;
+            s.median = median;
+            variants.push_back(s);
+          }
   }
   return variants;
 }
@@ -306,6 +342,9 @@ bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_t
         args.insert(args.end(), {"--cost", "census", "--census-window", std::to_string(s.census_window)});
       if (s.lrCheck()) args.insert(args.end(), {"--lr-check", std::to_string(s.lr_check)});
       if (s.medianFilter()) args.insert(args.end(), {"--median", std::to_string(s.median)});
+      if (s.sgm())
+        args.insert(args.end(), {"--aggregation", "sgm", "--sgm-paths", stereo::sgmPathsName(s.sgm_paths),
+                                 "--sgm-p1", std::to_string(s.sgm_p1), "--sgm-p2", std::to_string(s.sgm_p2)});
     }
     {
       const std::lock_guard<std::mutex> lock(print_mutex);
@@ -563,6 +602,8 @@ int run(const Options& o, const std::string& command) {
     throw stereo::InputError(o.sad_stage_options_given.front() + " has no effect without sad in --mode");
   if (o.census_window_given && !has(o.costs, "census"))
     throw stereo::InputError("--census-window has no effect without census in --cost");
+  if (!o.sgm_options_given.empty() && !has(o.aggregations, "sgm"))
+    throw stereo::InputError(o.sgm_options_given.front() + " has no effect without sgm in --aggregation");
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
   if (o.max_bad1 && o.scenes.empty()) throw stereo::ConfigError("--max-bad1 needs --scene (bad1 is measured on it)");
@@ -813,7 +854,14 @@ int sc_main(int argc, char* argv[]) {
       list("--cost", o.costs, "sad mode: sad, census (comma-separated)")->check(CLI::IsMember({"sad", "census"})),
       list("--census-window", o.census_windows, "census windows c (with census in --cost)"),
       list("--lr-check", o.lr_checks, "sad mode: left-right check tolerances N (-1 = off)"),
-      list("--median", o.medians, "sad mode: median filter, -1 (off) or 3")};
+      list("--median", o.medians, "sad mode: median filter, -1 (off) or 3"),
+      list("--aggregation", o.aggregations, "sad mode: cost aggregation, box and/or sgm (comma-separated)")
+          ->check(CLI::IsMember({"box", "sgm"}))};
+  const std::vector<CLI::Option*> sgm_options{
+      list("--sgm-paths", o.sgm_path_sets,
+           "sgm: path sets, comma-separated, the paths of a set joined by + (L, TL, T, TR; e.g. L+T,L+TL+T,all)"),
+      list("--sgm-p1", o.sgm_p1s, "sgm: penalties P1 (comma-separated)"),
+      list("--sgm-p2", o.sgm_p2s, "sgm: penalties P2 (comma-separated; a pair with P2 <= P1 is skipped)")};
   const std::vector<CLI::Option*> opencv_options{
       list("--prefilter", o.prefilters, "opencv-bm: xsobel, normalized")->check(CLI::IsMember({"xsobel", "normalized"})),
       list("--prefilter-cap", o.prefilter_caps, "opencv-bm: preFilterCap values"),
@@ -886,6 +934,11 @@ int sc_main(int argc, char* argv[]) {
     for (const CLI::Option* opt : sad_stages)
       if (opt->count() > 0) o.sad_stage_options_given.push_back(opt->get_name());
     o.census_window_given = sad_stages[1]->count() > 0;
+    for (const CLI::Option* opt : sgm_options)
+      if (opt->count() > 0) {
+        o.sgm_options_given.push_back(opt->get_name());
+        o.sad_stage_options_given.push_back(opt->get_name());
+      }
     return run(o, command);
   });
 }

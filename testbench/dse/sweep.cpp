@@ -9,12 +9,22 @@
 
 namespace dse {
 
+namespace {
+// "_sgm-L-TL-T_16_128" with SGM aggregation, else "".
+std::string sgmLabel(const stereo::SadConfig& s) {
+  if (!s.sgm()) return "";
+  std::string paths = stereo::sgmPathsName(s.sgm_paths);
+  std::replace(paths.begin(), paths.end(), ',', '-');
+  return "_sgm-" + paths + "_" + std::to_string(s.sgm_p1) + "_" + std::to_string(s.sgm_p2);
+}
+}  // namespace
+
 std::string Point::label() const {
   std::string l = "w" + std::to_string(config.sad.window) + "_d" + std::to_string(config.sad.disparities) + "_p" +
                   std::to_string(config.parallel_units);
   const stereo::SadConfig& s = config.sad;
   if (!config.openCvMode())
-    return l + (s.census() ? "_census" + std::to_string(s.census_window) : "") +
+    return l + (s.census() ? "_census" + std::to_string(s.census_window) : "") + sgmLabel(s) +
            (s.lrCheck() ? "_lr" + std::to_string(s.lr_check) : "") + (s.medianFilter() ? "_med3" : "");
   return "bm_" + l + (variants > 1 ? "_v" + std::to_string(variant) : "");
 }
@@ -25,6 +35,12 @@ std::string Point::matching() const {
   std::string m = s.census() ? "cost=census c=" + std::to_string(s.census_window) : "";
   if (s.lrCheck()) m += (m.empty() ? "" : " ") + std::string("lr=") + std::to_string(s.lr_check);
   if (s.medianFilter()) m += (m.empty() ? "" : " ") + std::string("median=3");
+  if (s.sgm()) {
+    std::string paths = stereo::sgmPathsName(s.sgm_paths);
+    std::replace(paths.begin(), paths.end(), ',', '+');  // sweep.csv's fields are comma-separated
+    m += (m.empty() ? "" : " ") + std::string("sgm=") + paths + " p1=" + std::to_string(s.sgm_p1) +
+         " p2=" + std::to_string(s.sgm_p2);
+  }
   return m;
 }
 
@@ -65,6 +81,10 @@ void Sweep::addPoint(stereo::Mode mode, int variant, int variants, int w, int d,
     config.sad.census_window = stages.census_window;
     config.sad.lr_check = stages.lr_check;
     config.sad.median = stages.median;
+    config.sad.aggregation = stages.aggregation;
+    config.sad.sgm_paths = stages.sgm_paths;
+    config.sad.sgm_p1 = stages.sgm_p1;
+    config.sad.sgm_p2 = stages.sgm_p2;
   }
   Point pt;
   pt.config = config;

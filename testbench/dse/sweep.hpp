@@ -33,8 +33,8 @@ struct Grid {
   // The OpenCV mode's option combinations (their sad member is not read): one point per variant and window,
   // disparities and P in that mode.
   std::vector<stereo::BmConfig> bm_variants{stereo::BmConfig{}};
-  // The SAD mode's matching stages: one point per variant; only cost, census_window, lr_check and
-  // median are read.
+  // The SAD mode's matching stages: one point per variant; only cost, census_window, lr_check, median and the
+  // aggregation fields (aggregation, sgm_paths, sgm_p1, sgm_p2) are read.
   std::vector<stereo::SadConfig> sad_variants{stereo::SadConfig{}};
   int width = 640;       // frame size the cycle budget is computed for
   int height = 480;
@@ -64,11 +64,11 @@ struct Point {
   bool pareto = false;
 
   bool meetsTarget(double target_fps) const { return fps >= target_fps; }
-  // "w9_d64_p32", with the stages that are on ("_census5", "_lr1", "_med3"); the OpenCV mode "bm_w21_d64_p32",
+  // "w9_d64_p32", with the stages that are on ("_census5", "_sgm-L-T_16_128", "_lr1", "_med3"); the OpenCV mode "bm_w21_d64_p32",
   // with "_v<k>" when the grid has several variants.
   std::string label() const;
   // The matching options beyond window and disparities: the SAD mode's stages ("cost=census c=5 lr=1
-  // median=3", "" for plain SAD), or BmConfig::describe().
+  // median=3 sgm=L+T p1=16 p2=128", "" for plain SAD), or BmConfig::describe().
   std::string matching() const;
 };
 

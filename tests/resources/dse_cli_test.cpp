@@ -479,6 +479,10 @@ TEST_F(StereoDseCli, RejectsBadInputWithOneLine) {
       {"--min-coverage", "0.5", "--out-dir", out.string()},  // needs --scene
       {"--rank", "coverage", "--out-dir", out.string()},
       {"--windows", "9"},
+      {"--sgm-p1", "4", "--out-dir", out.string()},  // needs sgm in --aggregation
+      {"--aggregation", "sgm", "--sgm-paths", "L+X", "--out-dir", out.string()},
+      {"--aggregation", "sgm", "--sgm-paths", "L+L", "--out-dir", out.string()},
+      {"--aggregation", "median", "--out-dir", out.string()},
   };
   for (const std::vector<std::string>& args : cases) {
     const tooltest::ToolRun r = dse(args);
