@@ -7,7 +7,9 @@
 # its instructions go.
 #
 # Usage: tools/benchmark.sh [-n RUNS] [-p] [CONFIG ...]
-#   CONFIG = SCENE[,WINDOW,DISPARITIES,PARALLEL_UNITS]; SCENE = synthetic640, teddy or a scene folder.
+#   CONFIG = SCENE[,WINDOW,DISPARITIES,PARALLEL_UNITS[,STAGES]]; SCENE = synthetic640, teddy or a scene folder;
+#   STAGES = stereo_bench's matching options, space-separated, e.g.
+#   'synthetic640,3,64,64,--cost census --aggregation sgm' (the SGM reference configuration).
 #   Default: synthetic640 and teddy (when ../shared/middlebury exists) at 9,64,64, then a few other
 #   configurations on synthetic640; with -p, the embedded scene data/scenes/default at 9,64,64.
 # Environment: BENCH_CPU (default 0) = the core every run is pinned to with taskset (when taskset exists; set it
@@ -98,13 +100,18 @@ spread() {
   sort -g | awk 'NR == 1 { lo = $1 } { hi = $1 } END { printf "%.0f-%.0f", lo, hi }'
 }
 
-# Splits CONFIG (SCENE[,WINDOW,DISPARITIES,PARALLEL_UNITS]) into scene, window, disparities, units and a file tag.
+# Splits CONFIG (SCENE[,WINDOW,DISPARITIES,PARALLEL_UNITS[,STAGES]]) into scene, window, disparities, units, the
+# stage options (an array) and a file tag.
 parse_config() {
-  IFS=, read -r scene window disparities units <<<"$1"
+  local extra
+  IFS=, read -r scene window disparities units extra <<<"$1"
   window=${window:-9}
   disparities=${disparities:-64}
   units=${units:-$disparities}
+  read -r -a stages <<<"${extra:-}"
   tag="$(basename "$scene")_w${window}_d${disparities}_p${units}"
+  if ((${#stages[@]})); then tag+="_$(printf '%s' "${stages[*]}" | tr -c 'A-Za-z0-9' '_')"; fi
+  stage_text="${extra:--}"
 }
 
 # Every configuration RUNS times; two Markdown tables of medians across the runs, one row per configuration:
@@ -112,7 +119,8 @@ parse_config() {
 benchmark_table() {
   echo "Runs per configuration: $runs; pinned to core: ${cpu:-none (taskset absent or BENCH_CPU empty)};" \
     "stereo_bench --repeats 5"
-  local config scene window disparities units tag passed i json status first
+  local config scene window disparities units tag passed i json status first stage_text
+  local stages=()
   local wall_rows=() cpu_rows=()
   for config in "${configs[@]}"; do
     parse_config "$config"
@@ -123,7 +131,7 @@ benchmark_table() {
       rm -f "$json"
       status=0
       "${pin[@]}" "$bench" --scene "$scene" --window "$window" --disparities "$disparities" \
-        --parallel-units "$units" --repeats 5 --json "$json" >&2 || status=$?
+        --parallel-units "$units" ${stages[@]+"${stages[@]}"} --repeats 5 --json "$json" >&2 || status=$?
       if ((status == 2)); then
         echo "benchmark: stereo_bench refused configuration '$config'" >&2
         exit 2
@@ -134,23 +142,23 @@ benchmark_table() {
     done
     ((passed == runs)) || all_passed=0
     if ((${#jsons[@]} == 0)); then
-      wall_rows+=("| $scene | - | $window | $disparities | $units | 0/$runs | - | - | - | - | - | - | - |")
-      cpu_rows+=("| $scene | - | $window | $disparities | $units | - | - | - | - | - | - |")
+      wall_rows+=("| $scene | - | $window | $disparities | $units | $stage_text | 0/$runs | - | - | - | - | - | - | - |")
+      cpu_rows+=("| $scene | - | $window | $disparities | $units | $stage_text | - | - | - | - | - | - |")
       continue
     fi
     first="${jsons[0]}"
     local label size
     label="$(basename "$(figure "$first" scene)")"
     size="$(figure "$first" width)x$(figure "$first" height)"
-    wall_rows+=("$(printf '| %s | %s | %s | %s | %s | %d/%d | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.1f |' \
-      "$label" "$size" "$window" "$disparities" "$units" "$passed" "$runs" \
+    wall_rows+=("$(printf '| %s | %s | %s | %s | %s | %s | %d/%d | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.1f |' \
+      "$label" "$size" "$window" "$disparities" "$units" "$stage_text" "$passed" "$runs" \
       "$(figure "$first" simulation.cycles_per_frame)" \
       "$(column simulation.cycles_per_second | median)" "$(column simulation.cycles_per_second | spread)" \
       "$(column simulation.wall_seconds | median)" "$(column golden.median_seconds | median)" \
       "$(column opencv_bm.median_seconds | median)" "$(column ratios.sim_over_golden | median)" \
       "$(column ratios.sim_over_opencv_bm | median)")")
-    cpu_rows+=("$(printf '| %s | %s | %s | %s | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.1f |' \
-      "$label" "$size" "$window" "$disparities" "$units" \
+    cpu_rows+=("$(printf '| %s | %s | %s | %s | %s | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.1f |' \
+      "$label" "$size" "$window" "$disparities" "$units" "$stage_text" \
       "$(column simulation.cycles_per_cpu_second | median)" "$(column simulation.cycles_per_cpu_second | spread)" \
       "$(column simulation.cpu_seconds | median)" "$(column golden.median_cpu_seconds | median)" \
       "$(column opencv_bm.median_cpu_seconds | median)" "$(column ratios.sim_cpu_over_golden_cpu | median)" \
@@ -159,16 +167,16 @@ benchmark_table() {
   echo
   echo "Wall-clock time:"
   echo
-  echo "| scene | size | w | D | P | runs passed | cycles/frame | sim cycles/s (median, min-max) | sim s/frame |" \
-    "golden s | StereoBM s | sim / golden | sim / StereoBM |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| scene | size | w | D | P | stages | runs passed | cycles/frame | sim cycles/s (median, min-max) |" \
+    "sim s/frame | golden s | StereoBM s | sim / golden | sim / StereoBM |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   printf '%s\n' "${wall_rows[@]}"
   echo
   echo "CPU time:"
   echo
-  echo "| scene | size | w | D | P | sim cycles/CPU-s (median, min-max) | sim CPU s | golden CPU s |" \
+  echo "| scene | size | w | D | P | stages | sim cycles/CPU-s (median, min-max) | sim CPU s | golden CPU s |" \
     "StereoBM CPU s | sim / golden | sim / StereoBM |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
   printf '%s\n' "${cpu_rows[@]}"
 }
 
@@ -218,7 +226,8 @@ breakdown() {
 # One stereo_bench run per configuration under callgrind, collecting only inside sc_start (what the simulation's
 # wall-clock timer covers: no elaboration, no baselines).
 profile_table() {
-  local config scene window disparities units tag cg json status
+  local config scene window disparities units tag cg json status stage_text
+  local stages=()
   for config in "${configs[@]}"; do
     parse_config "$config"
     cg="$out/${tag}.callgrind"
@@ -227,14 +236,14 @@ profile_table() {
     status=0
     valgrind --tool=callgrind --toggle-collect='sc_core::sc_start*' --callgrind-out-file="$cg" \
       "$bench" --scene "$scene" --window "$window" --disparities "$disparities" --parallel-units "$units" \
-      --repeats 1 --json "$json" >&2 2>"$out/${tag}.valgrind.log" || status=$?
+      ${stages[@]+"${stages[@]}"} --repeats 1 --json "$json" >&2 2>"$out/${tag}.valgrind.log" || status=$?
     if ((status == 2)); then
       echo "benchmark: stereo_bench refused configuration '$config'" >&2
       exit 2
     fi
     ((status == 0)) || all_passed=0
     [[ -f $json ]] || continue
-    echo "### $(basename "$scene"), w=$window D=$disparities P=$units (callgrind: $cg)"
+    echo "### $(basename "$scene"), w=$window D=$disparities P=$units${stages[*]:+ ${stages[*]}} (callgrind: $cg)"
     echo
     callgrind_annotate --auto=no --threshold=100 "$cg" >"$cg.txt"
     breakdown "$cg.txt" "$(figure "$json" simulation.simulated_cycles)"

@@ -26,6 +26,7 @@
 #include "stereo/output_paths.hpp"
 #include "stereo/errors.hpp"
 #include "stereo/image_io.hpp"
+#include "stereo/matching_options.hpp"
 #include "stereo/scenes.hpp"
 #include "hdl_timing.hpp"
 #include "sc_tool.hpp"
@@ -41,6 +42,7 @@ struct Options {
   int repeats = 5;
   std::string json;
   bool hdl = false;  // also time the Verilated HDL on the same frame (hdl_timing.hpp)
+  stereo::MatchingOptions stages;  // --cost, --census-window, --lr-check, --median, --aggregation, --sgm-*
 };
 
 struct BenchScene {
@@ -99,6 +101,8 @@ int run(const Options& o) {
   config.sad.window = o.window;
   config.sad.disparities = o.disparities;
   config.parallel_units = o.parallel_units == 0 ? o.disparities : o.parallel_units;
+  o.stages.checkGiven(false);
+  o.stages.applyTo(config.sad);
   config.validate();
 
   const BenchScene scene = loadScene(o.scene);
@@ -163,6 +167,7 @@ int run(const Options& o) {
   report["window"] = config.sad.window;
   report["disparities"] = config.sad.disparities;
   report["parallel_units"] = config.parallel_units;
+  report["canonical"] = config.describe();
   report["repeats"] = o.repeats;
   report["simulation"] = {{"passed", sim.passed()},
                           {"simulated_cycles", sim.simulated_cycles},
@@ -186,11 +191,10 @@ int run(const Options& o) {
                       {"sim_cpu_over_golden_cpu", sim_cpu_s / golden_cpu_s},
                       {"sim_cpu_over_opencv_bm_cpu", sim_cpu_s / bm_cpu_s}};
 
-  std::printf("stereo_bench: %s %dx%d w=%d D=%d P=%d: sim %s, %lld cycles in %.3f s = %.0f cycles/s "
+  std::printf("stereo_bench: %s %dx%d %s: sim %s, %lld cycles in %.3f s = %.0f cycles/s "
               "(CPU time %.3f s = %.0f cycles/s); golden %.4f s, StereoBM %.4f s (medians of %d); "
               "sim/golden %.1fx, sim/StereoBM %.1fx\n",
-              scene.name.c_str(), scene.left.cols, scene.left.rows, config.sad.window, config.sad.disparities,
-              config.parallel_units, sim.passed() ? "PASS" : "FAIL", sim.simulated_cycles, sim.wall_seconds,
+              scene.name.c_str(), scene.left.cols, scene.left.rows, config.describe().c_str(), sim.passed() ? "PASS" : "FAIL", sim.simulated_cycles, sim.wall_seconds,
               cycles_per_s, sim_cpu_s, cycles_per_cpu_s, golden_s, bm_s, o.repeats, sim.wall_seconds / golden_s,
               sim.wall_seconds / bm_s);
   if (hdl) {
@@ -230,13 +234,14 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--scene", o.scene, "synthetic640, teddy, or a Middlebury-layout scene folder")
       ->capture_default_str()
       ->group(group::kInput);
-  app.add_option("--window", o.window, "SAD window, odd, 3..31")->capture_default_str()->group(group::kMatching);
+  app.add_option("--window", o.window, "window, odd, 3..31 (1 with --aggregation sgm)")->capture_default_str()->group(group::kMatching);
   app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str()
       ->group(group::kMatching);
   app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities (default: disparities)")
       ->group(group::kHardware);
   app.add_option("--repeats", o.repeats, "runs of each baseline (their median is reported)")->capture_default_str()
       ->group(group::kBenchmark);
+  stereo::addMatchingOptions(app, o.stages);
   app.add_option("--report,--json", o.json, "writes every figure to this JSON file")->group(group::kOutput);
   app.add_flag("--hdl", o.hdl, "also time the Verilated Verilog twin (hdl/) on the same frame (built on first use)")
       ->group(group::kBenchmark);
