@@ -639,6 +639,10 @@ int run(const Options& o, const std::string& command) {
 
   const std::pair<std::size_t, std::size_t> slice =
       shard ? shardSlice(sweep.points().size(), *shard) : std::make_pair(std::size_t{0}, sweep.points().size());
+  if (shard && slice.first == slice.second)
+    warnings.add("empty_shard", "shard " + std::to_string(shard->index) + "/" + std::to_string(shard->count) +
+                                    " holds no point: the sweep has only " + std::to_string(sweep.points().size()) +
+                                    " (its file is written, so --merge still finds every shard)");
   stereo::OutputStage stage(o.out_dir);
   const std::string shard_file = shard ? stage.stage(shardFileName(*shard)) : "";
   const OutputFiles files = shard ? OutputFiles{} : stageOutputs(stage);

@@ -494,3 +494,20 @@ TEST_F(StereoDseCli, RejectsBadInputWithOneLine) {
 }
 
 }  // namespace
+
+namespace {
+// More shards than points: the empty shard still writes its file (so --merge finds them all) and says why it is
+// empty, rather than passing in silence.
+TEST_F(StereoDseCli, AnEmptyShardWarns) {
+  const fs::path out = dir_ / "shards";
+  const tooltest::ToolRun r = dse({"--window", "9", "--disparities", "16", "--sim-points", "0", "--shard", "1/3",
+                                   "--out-dir", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: shard 1/3 holds no point"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out / "shard_1_of_3.json"));
+  const tooltest::ToolRun full = dse({"--window", "9", "--disparities", "16", "--sim-points", "0", "--shard", "3/3",
+                                      "--out-dir", out.string()});
+  ASSERT_EQ(full.status, 0) << full.err;
+  EXPECT_EQ(full.err.find("holds no point"), std::string::npos) << full.err;
+}
+}  // namespace
