@@ -117,6 +117,7 @@ int runTool(const std::string& tool, CLI::App& app, int argc, char** argv, const
 OutputStage::OutputStage(std::string dir) : dir_(std::move(dir)) {
   std::error_code ec;
   if (dir_.empty()) dir_ = ".";
+  created_ = !fs::exists(dir_, ec);
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_)) throw InputError("cannot create output folder '" + dir_ + "'");
   if (::access(dir_.c_str(), W_OK | X_OK) != 0) throw InputError("output folder '" + dir_ + "' is not writable");
@@ -128,6 +129,9 @@ OutputStage::~OutputStage() {
     std::error_code ec;
     fs::remove(e.temp, ec);
   }
+  // A folder this stage created and nothing was committed into: gone again (fs::remove leaves a non-empty one).
+  std::error_code ec;
+  if (created_ && fs::is_empty(dir_, ec) && !ec) fs::remove(dir_, ec);
 }
 
 std::string OutputStage::stage(const std::string& name) {

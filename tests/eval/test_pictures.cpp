@@ -2,6 +2,7 @@
 // line (stereo/progress.hpp): the shared colour scale, the error bins against stereo::evaluate, the legend's room
 // on small images, the page's escaping and structure, and the progress line's modes.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -155,6 +156,34 @@ TEST(Pictures, RunPicturesWritesEachFileItListsAndNoOther) {
   EXPECT_EQ(files[2].file, "error.png");
   EXPECT_EQ(files[3].file, "stereobm.png");
   for (const auto& f : files) EXPECT_FALSE(cv::imread(dir.file(f.file)).empty()) << f.file;
+}
+
+// A stage that is never committed leaves nothing: no staged file, and no folder it created itself (an existing
+// folder, or one holding anything, stays).
+TEST(OutputStage, AnUncommittedStageRemovesTheFolderItCreated) {
+  const stereo_test::TempDir dir;
+  namespace fs = std::filesystem;
+  {
+    stereo::OutputStage stage(dir.file("fresh"));
+    std::FILE* f = std::fopen(stage.stage("a.txt").c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fclose(f);
+    EXPECT_TRUE(fs::is_directory(dir.file("fresh")));
+  }
+  EXPECT_FALSE(fs::exists(dir.file("fresh")));
+  {
+    stereo::OutputStage stage(dir.file("kept"));
+    std::FILE* f = std::fopen(stage.stage("a.txt").c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fclose(f);
+    stage.commit();
+  }
+  EXPECT_TRUE(fs::exists(dir.file("kept/a.txt")));
+  { stereo::OutputStage stage(dir.file("kept")); }  // existed before: stays, with its file
+  EXPECT_TRUE(fs::exists(dir.file("kept/a.txt")));
+  fs::create_directories(dir.file("empty_before"));
+  { stereo::OutputStage stage(dir.file("empty_before")); }
+  EXPECT_TRUE(fs::is_directory(dir.file("empty_before")));
 }
 
 TEST(HtmlPage, EscapesTextAndQuotesTheCommandLine) {

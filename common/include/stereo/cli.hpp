@@ -62,7 +62,9 @@ int runTool(const std::string& tool, CLI::App& app, int argc, char** argv, const
 class OutputStage {
  public:
   explicit OutputStage(std::string dir);
-  ~OutputStage();  // removes staged files that were never committed
+  // Removes staged files that were never committed, and the folder itself when this stage created it and it is
+  // still empty (a run that fails leaves no empty output folder behind).
+  ~OutputStage();
   OutputStage(const OutputStage&) = delete;
   OutputStage& operator=(const OutputStage&) = delete;
 
@@ -79,6 +81,7 @@ class OutputStage {
   std::string dir_;
   std::vector<Entry> entries_;
   bool committed_ = false;
+  bool created_ = false;  // dir did not exist before the constructor
 };
 
 }  // namespace stereo
