@@ -1,4 +1,4 @@
-add_library(stereo_golden_lib STATIC src/sad.cpp src/census.cpp src/consistency.cpp src/opencv_bm.cpp src/bm.cpp)
+add_library(stereo_golden_lib STATIC src/sad.cpp src/census.cpp src/sgm.cpp src/consistency.cpp src/opencv_bm.cpp src/bm.cpp)
 target_include_directories(stereo_golden_lib PUBLIC include)
 target_link_libraries(stereo_golden_lib PUBLIC stereo_eval stereo_opencv)
 

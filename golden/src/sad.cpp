@@ -11,6 +11,7 @@
 
 #include "golden/census.hpp"
 #include "golden/consistency.hpp"
+#include "golden/sgm.hpp"
 #include "stereo/errors.hpp"
 
 namespace golden {
@@ -116,32 +117,42 @@ MatchResult match(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::S
                              std::to_string(left.rows) + " but right image is " + std::to_string(right.cols) +
                              "x" + std::to_string(right.rows));
   config.validateFrame(left.cols, left.rows);
-  if (config.sgm()) throw stereo::ConfigError("aggregation sgm: the golden model has no SGM stage yet");
 
   MatchResult result;
   const cv::Mat1b valid = validRegion(left.size(), config);
   result.region_pixels = cv::countNonZero(valid);
 
-  // The census vectors of both images are computed once; the frame-sized images of a disparity are allocated
-  // once and rewritten for each disparity.
-  CensusImage census_left, census_right;
-  if (config.census()) {
-    census_left = censusTransform(left, config.census_window);
-    census_right = censusTransform(right, config.census_window);
-  }
   Winner winner(left.size());
   std::optional<RightWinner> right_winner;
   if (config.lrCheck()) right_winner.emplace(left.size());
-  cv::Mat1w difference;
-  cv::Mat1i column_sum, window_sum;
-  for (int d = 0; d < config.disparities; ++d) {
-    if (config.census())
-      hammingDistance(census_left, census_right, d, difference);
-    else
-      absoluteDifference(left, right, d, difference);
-    windowSum(difference, config.window, window_sum, column_sum);
-    winnerTakeAll(window_sum, d, winner);
-    if (right_winner) rightWinnerTakeAll(window_sum, d, valid, *right_winner);
+  if (config.sgm()) {
+    // Semi-global matching: the aggregated cost S of each disparity takes the window cost's place (golden/sgm.hpp).
+    const sgm::CostVolume aggregated = sgm::aggregate(sgm::costVolume(left, right, config), config);
+    cv::Mat1i cost;
+    for (int d = 0; d < config.disparities; ++d) {
+      sgm::slice(aggregated, d, cost);
+      winnerTakeAll(cost, d, winner);
+      if (right_winner) rightWinnerTakeAll(cost, d, valid, *right_winner);
+    }
+  } else {
+    // The census vectors of both images are computed once; the frame-sized images of a disparity are allocated
+    // once and rewritten for each disparity.
+    CensusImage census_left, census_right;
+    if (config.census()) {
+      census_left = censusTransform(left, config.census_window);
+      census_right = censusTransform(right, config.census_window);
+    }
+    cv::Mat1w difference;
+    cv::Mat1i column_sum, window_sum;
+    for (int d = 0; d < config.disparities; ++d) {
+      if (config.census())
+        hammingDistance(census_left, census_right, d, difference);
+      else
+        absoluteDifference(left, right, d, difference);
+      windowSum(difference, config.window, window_sum, column_sum);
+      winnerTakeAll(window_sum, d, winner);
+      if (right_winner) rightWinnerTakeAll(window_sum, d, valid, *right_winner);
+    }
   }
 
   stereo::DisparityMap& map = result.map;

@@ -69,6 +69,14 @@ stereo_add_gtest(test_golden_census
   LABELS unit
   TIMEOUT 60)
 
+# The golden semi-global matching: hand-worked frames (each path, the penalties' corners, one-pixel-wide and -high
+# valid regions, the check and the median on S), the bound on L_r, and a memoised recursion on random frames.
+stereo_add_gtest(test_golden_sgm
+  SOURCES sgm_test.cpp
+  LIBS stereo_golden_lib GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+
 # stereo_golden with --cost, --census-window, --lr-check and --median: equal to the library, the JSON keys, bad values.
 stereo_add_gtest(test_golden_matching_cli
   SOURCES matching_cli_test.cpp

@@ -9,6 +9,8 @@
 // then once per frame validRegion(size, config) masks the winner, leftRightCheck(map, right, N) and median3x3(map)
 // (golden/consistency.hpp) follow when enabled. Only one disparity's cost image is alive at a time, so memory
 // does not grow with D; match allocates its per-disparity images once per frame and rewrites them.
+// With aggregation sgm the window costs of all D disparities are kept as a volume instead, aggregated along the
+// paths (golden/sgm.hpp), and S(., d) is what winnerTakeAll and rightWinnerTakeAll fold for each d.
 #pragma once
 
 #include <opencv2/core.hpp>
