@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "golden/census.hpp"
 #include "golden/consistency.hpp"
@@ -127,12 +128,11 @@ MatchResult match(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::S
   if (config.lrCheck()) right_winner.emplace(left.size());
   if (config.sgm()) {
     // Semi-global matching: the aggregated cost S of each disparity takes the window cost's place (golden/sgm.hpp).
-    const sgm::CostVolume aggregated = sgm::aggregate(sgm::costVolume(left, right, config), config);
-    cv::Mat1i cost;
+    const std::vector<cv::Mat1i> cost =
+        sgm::slices(sgm::aggregate(sgm::costVolume(left, right, config), config));
     for (int d = 0; d < config.disparities; ++d) {
-      sgm::slice(aggregated, d, cost);
-      winnerTakeAll(cost, d, winner);
-      if (right_winner) rightWinnerTakeAll(cost, d, valid, *right_winner);
+      winnerTakeAll(cost[d], d, winner);
+      if (right_winner) rightWinnerTakeAll(cost[d], d, valid, *right_winner);
     }
   } else {
     // The census vectors of both images are computed once; the frame-sized images of a disparity are allocated

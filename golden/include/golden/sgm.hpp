@@ -5,7 +5,7 @@
 //   sgm::costVolume(L, R, config)         C(p, d): the window cost of the box matcher at every p of V
 //   sgm::pathCost(C, config, path)        L_r(p, d) for one path bit, in raster order over V
 //   sgm::aggregate(C, config)             S(p, d) = sum of L_r over config.sgm_paths
-// then S, one disparity at a time (sgm::slice), takes the window cost's place in winnerTakeAll and
+// then S, one disparity at a time (sgm::slices), takes the window cost's place in winnerTakeAll and
 // rightWinnerTakeAll (golden/sad.hpp, golden/consistency.hpp), so the ties, the left-right check and the median are
 // the box matcher's.
 #pragma once
@@ -49,7 +49,8 @@ CostVolume pathCost(const CostVolume& cost, const stereo::SadConfig& config, uns
 // Stage 3: S(p, d), the sum of pathCost over the paths of config.sgm_paths.
 CostVolume aggregate(const CostVolume& cost, const stereo::SadConfig& config);
 
-// The frame of one disparity d of a volume, as the winner-take-all stages take a window cost.
-void slice(const CostVolume& volume, int d, cv::Mat1i& out);
+// The frames of a volume, one per disparity d (out[d](y, x) = volume(y, x, d)), as the winner-take-all stages take
+// a window cost.
+std::vector<cv::Mat1i> slices(const CostVolume& volume);
 
 }  // namespace golden::sgm
