@@ -1,7 +1,7 @@
 // stereo_golden: runs a golden model on one rectified pair, writes its disparity map as a Middlebury PFM, and,
 // given ground truth, prints Middlebury metrics (optionally beside cv::StereoBM's). Two models: --mode sad (plain
 // SAD on raw grey, golden/sad.hpp, or with --cost census, --lr-check N and --median 3 the census cost, left-right
-// check and median stages) and --mode opencv-bm (the cv::StereoBM-compatible model, golden/bm.hpp, whose
+// check and median stages, and with --aggregation sgm semi-global matching, golden/sgm.hpp) and --mode opencv-bm (the cv::StereoBM-compatible model, golden/bm.hpp, whose
 // PFM carries the CV_16S code / 16 exactly). Bad input of any kind gives a one-line reason on stderr and exit
 // status 2, and leaves no output file behind.
 #include <cctype>
@@ -86,9 +86,17 @@ void printMetricsRow(const std::string& label, const stereo::Metrics& m) {
 long long validPixels(const stereo::DisparityMap& map) { return cv::countNonZero(map.valid); }
 
 // report.json's config.{cost, census_window, lr_check, median} (the matching stages' keys; -1 = off), as
-// stereo_tb writes them.
+// stereo_tb writes them, and config.{aggregation, sgm_paths, sgm_p1, sgm_p2} (the paths as --sgm-paths spells
+// them; written always, read only with "sgm").
 nlohmann::json matchingConfigJson(const stereo::SadConfig& s) {
-  return {{"cost", s.costName()}, {"census_window", s.census_window}, {"lr_check", s.lr_check}, {"median", s.median}};
+  return {{"cost", s.costName()},
+          {"census_window", s.census_window},
+          {"lr_check", s.lr_check},
+          {"median", s.median},
+          {"aggregation", s.aggregationName()},
+          {"sgm_paths", stereo::sgmPathsName(s.sgm_paths)},
+          {"sgm_p1", s.sgm_p1},
+          {"sgm_p2", s.sgm_p2}};
 }
 
 // The canonical configuration string's matching part (stereo::PipelineConfig::describeMatching()), as stereo_tb
@@ -313,7 +321,8 @@ int run(const Options& given) {
 
 int main(int argc, char** argv) {
   Options opt;
-  CLI::App app{"Golden SAD block matching on a rectified pair; writes DIR/disparity.pfm (+inf = invalid)."};
+  CLI::App app{"Golden block matching on a rectified pair (SAD or census cost, window sum or semi-global "
+               "aggregation); writes DIR/disparity.pfm (+inf = invalid)."};
   stereo::setUpTool(app, kTool, {{"OpenCV", cv::getVersionString()}, {"SystemC", "(not used by this tool)"}});
   golden::addToolOptions(app, opt);
   opt.command_line = stereo::commandLine(argc, argv);

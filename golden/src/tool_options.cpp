@@ -30,7 +30,8 @@ void addToolOptions(CLI::App& app, ToolOptions& opt) {
       ->check(stereo::positiveNumber())
       ->group(group::kInput);
   auto* window = app.add_option("--window", opt.sad.window,
-                                 "window size (odd); default 9, or 21 (StereoBM's blockSize) with --mode opencv-bm")
+                                 "window size (odd; 1 too with --aggregation sgm); default 9, or 21 (StereoBM's "
+                                 "blockSize) with --mode opencv-bm")
                      ->group(group::kMatching);
   app.add_option("--disparities", opt.sad.disparities, "disparities searched: 0 .. N-1")
       ->capture_default_str()

@@ -1,9 +1,11 @@
 // stereo_golden with the matching stages' options (--cost, --census-window, --lr-check, --median), run as a separate
-// process on a small generated pair: its PFM equals golden::match at every pixel for each stage combination, its JSON
-// has config.{cost,census_window,lr_check,median} and accuracy.lr_rejected, and every bad value or misplaced option
+// process on a small generated pair: its PFM equals golden::match at every pixel for each stage combination (the
+// semi-global aggregation's too), its JSON has config.{cost,census_window,lr_check,median}, config.{aggregation,
+// sgm_paths,sgm_p1,sgm_p2} and accuracy.lr_rejected, and every bad value or misplaced option
 // gives exit status 2, one line on stderr and no output file.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -134,6 +136,75 @@ TEST_F(GoldenMatchingCli, EachCombinationEqualsTheLibraryAndReportsItsConfig) {
     EXPECT_EQ(j.at("golden").at("valid_pixels").get<long long>(), want.region_pixels - want.lr_rejected) << what;
   }
   EXPECT_TRUE(some_rejected) << "the occlusion edges should make the check reject pixels";
+}
+
+// --aggregation sgm: the PFM equals golden::match with the same paths and penalties (window 1 and 5, with the check
+// and the median), report.json names the aggregation, paths and penalties, and the box default names its own.
+TEST_F(GoldenMatchingCli, SgmEqualsTheLibraryAndReportsItsPathsAndPenalties) {
+  struct Combo {
+    std::vector<std::string> flags;
+    int window;
+    stereo::Aggregation aggregation;
+    unsigned paths;
+    int p1, p2, lr, median;
+  };
+  const int off = stereo::SadConfig::kOff;
+  const unsigned all = stereo::sgm_path::kAll;
+  const std::vector<Combo> combos = {
+      {{"--aggregation", "sgm"}, 5, stereo::Aggregation::kSgm, all, stereo::SadConfig::kDefaultSgmP1,
+       stereo::SadConfig::kDefaultSgmP2, off, off},
+      {{"--aggregation", "sgm", "--sgm-paths", "t,L", "--sgm-p1", "7", "--sgm-p2", "90",
+        "--lr-check", "1", "--median", "3"},
+       1, stereo::Aggregation::kSgm, stereo::sgm_path::kLeft | stereo::sgm_path::kTop, 7, 90, 1, 3},
+      {{}, 5, stereo::Aggregation::kBox, stereo::SadConfig::kDefaultSgmPaths, stereo::SadConfig::kDefaultSgmP1,
+       stereo::SadConfig::kDefaultSgmP2, off, off},
+  };
+  for (const Combo& combo : combos) {
+    std::string what;
+    for (const std::string& f : combo.flags) what += f + " ";
+    fs::remove_all(out_);
+    std::vector<std::string> args = with(combo.flags);
+    *(std::find(args.begin(), args.end(), "--window") + 1) = std::to_string(combo.window);
+    const ToolRun r = run(args);
+    ASSERT_EQ(r.status, 0) << what << r.err;
+    stereo::SadConfig s;
+    s.window = combo.window;
+    s.disparities = 16;
+    s.aggregation = combo.aggregation;
+    s.sgm_paths = combo.paths;
+    s.sgm_p1 = combo.p1;
+    s.sgm_p2 = combo.p2;
+    s.lr_check = combo.lr;
+    s.median = combo.median;
+    const cv::Mat1f want = golden::match(left_img_, right_img_, s).map.toFloat();
+    const cv::Mat1f got = stereo::readPfm((out_ / "disparity.pfm").string());
+    ASSERT_EQ(got.size(), want.size());
+    long long differ = 0;
+    for (int y = 0; y < got.rows; ++y)
+      for (int x = 0; x < got.cols; ++x)
+        differ += std::isinf(want(y, x)) ? !(std::isinf(got(y, x)) && got(y, x) > 0) : got(y, x) != want(y, x);
+    EXPECT_EQ(differ, 0) << what;
+    const nlohmann::json j = nlohmann::json::parse(tooltest::readText(out_ / "r.json"));
+    const nlohmann::json& config = j.at("config");
+    EXPECT_EQ(config.at("aggregation").get<std::string>(), s.aggregationName()) << what;
+    EXPECT_EQ(config.at("sgm_paths").get<std::string>(), stereo::sgmPathsName(combo.paths)) << what;
+    EXPECT_EQ(config.at("sgm_p1").get<int>(), combo.p1) << what;
+    EXPECT_EQ(config.at("sgm_p2").get<int>(), combo.p2) << what;
+    const std::string canonical = config.at("canonical").get<std::string>();
+    const std::string sgm_part = " sgm " + stereo::sgmPathsName(combo.paths) + " p1 " + std::to_string(combo.p1) +
+                                 " p2 " + std::to_string(combo.p2) + " ";
+    EXPECT_EQ(canonical.find(sgm_part) != std::string::npos, s.sgm()) << what << canonical;
+    // The summary line on stdout carries the same canonical string.
+    EXPECT_NE(r.out.find(canonical), std::string::npos) << what << r.out;
+  }
+  // The box matcher with window 1 is refused with its reason; so is a P2 not above P1.
+  fs::remove_all(out_);
+  std::vector<std::string> box1 = with({});
+  *(std::find(box1.begin(), box1.end(), "--window") + 1) = "1";
+  const ToolRun r = run(box1);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("needs --aggregation sgm"), std::string::npos) << r.err;
+  expectRejected({"--aggregation", "sgm", "--sgm-p1", "9", "--sgm-p2", "9"}, "sgm-p2 must be in (sgm-p1 = 9, 65535]");
 }
 
 TEST_F(GoldenMatchingCli, BadValuesAndMisplacedOptionsExitTwoWithOneLine) {
