@@ -128,8 +128,12 @@ MatchResult match(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::S
   if (config.lrCheck()) right_winner.emplace(left.size());
   if (config.sgm()) {
     // Semi-global matching: the aggregated cost S of each disparity takes the window cost's place (golden/sgm.hpp).
-    const std::vector<cv::Mat1i> cost =
-        sgm::slices(sgm::aggregate(sgm::costVolume(left, right, config), config));
+    // Two statements, so that C is freed before S is sliced: at most two volumes are alive at a time.
+    std::vector<cv::Mat1i> cost;
+    {
+      const sgm::CostVolume aggregated = sgm::aggregate(sgm::costVolume(left, right, config), config);
+      cost = sgm::slices(aggregated);
+    }
     for (int d = 0; d < config.disparities; ++d) {
       winnerTakeAll(cost[d], d, winner);
       if (right_winner) rightWinnerTakeAll(cost[d], d, valid, *right_winner);
