@@ -326,6 +326,8 @@ std::vector<PictureFile> writeRunPictures(OutputStage& stage, const RunPictures&
         errorPicture(*p.map, *p.truth, *p.left, p.map_title + " vs ground truth"));
   }
   if (p.stereobm != nullptr) add("stereobm.png", p.stereobm_title, disparityPicture(*p.stereobm, range, p.stereobm_title));
+  if (p.stereosgbm != nullptr)
+    add("stereosgbm.png", p.stereosgbm_title, disparityPicture(*p.stereosgbm, range, p.stereosgbm_title));
   return files;
 }
 

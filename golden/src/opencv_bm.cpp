@@ -8,23 +8,12 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "golden/opencv_threads.hpp"
 #include "stereo/errors.hpp"
 
 namespace golden {
 
 namespace {
-
-// Restores OpenCV's thread count when the call ends, also when compute() throws.
-class SingleThreadScope {
- public:
-  SingleThreadScope() : previous_(cv::getNumThreads()) { cv::setNumThreads(1); }
-  ~SingleThreadScope() { cv::setNumThreads(previous_); }
-  SingleThreadScope(const SingleThreadScope&) = delete;
-  SingleThreadScope& operator=(const SingleThreadScope&) = delete;
-
- private:
-  int previous_;
-};
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw stereo::ConfigError("cv::StereoBM: " + what);

@@ -18,6 +18,7 @@ std::vector<std::string> writePicturesAndPage(stereo::OutputStage& stage, const 
   p.map_title = "golden model";
   p.truth = in.truth;
   p.stereobm = in.stereobm;
+  p.stereosgbm = in.stereosgbm;
   p.disparities = in.disparities;
   const std::vector<stereo::PictureFile> pictures = stereo::writeRunPictures(stage, p);
 
@@ -33,6 +34,8 @@ std::vector<std::string> writePicturesAndPage(stereo::OutputStage& stage, const 
   };
   std::vector<std::pair<std::string, std::string>> facts = {{"golden model", seconds(in.golden_seconds)}};
   if (in.stereobm) facts.push_back({"cv::StereoBM", seconds(in.stereobm_seconds) + ", " + in.stereobm_params});
+  if (in.stereosgbm)
+    facts.push_back({"cv::StereoSGBM", seconds(in.stereosgbm_seconds) + ", " + in.stereosgbm_params});
   page.facts(facts);
   page.heading("Pictures");
   std::vector<stereo::HtmlPage::Picture> shown;
@@ -43,6 +46,7 @@ std::vector<std::string> writePicturesAndPage(stereo::OutputStage& stage, const 
   if (in.golden_metrics) {
     std::vector<std::pair<std::string, stereo::Metrics>> rows = {{"golden model", *in.golden_metrics}};
     if (in.stereobm_metrics) rows.push_back({"cv::StereoBM", *in.stereobm_metrics});
+    if (in.stereosgbm_metrics) rows.push_back({"cv::StereoSGBM", *in.stereosgbm_metrics});
     page.accuracy(rows);
   } else {
     page.paragraph("no ground truth given (--gt), so no accuracy figures");

@@ -1,5 +1,5 @@
 // stereo_golden: runs a golden model on one rectified pair, writes its disparity map as a Middlebury PFM, and,
-// given ground truth, prints Middlebury metrics (optionally beside cv::StereoBM's). Two models: --mode sad (plain
+// given ground truth, prints Middlebury metrics (optionally beside cv::StereoBM's and cv::StereoSGBM's). Two models: --mode sad (plain
 // SAD on raw grey, golden/sad.hpp, or with --cost census, --lr-check N and --median 3 the census cost, left-right
 // check and median stages) and --mode opencv-bm (the cv::StereoBM-compatible model, golden/bm.hpp, whose
 // PFM carries the CV_16S code / 16 exactly). Bad input of any kind gives a one-line reason on stderr and exit
@@ -20,6 +20,7 @@
 
 #include "golden/bm.hpp"
 #include "golden/opencv_bm.hpp"
+#include "golden/opencv_sgbm.hpp"
 #include "golden/report_page.hpp"
 #include "golden/sad.hpp"
 #include "golden/tool_options.hpp"
@@ -132,6 +133,7 @@ int run(const Options& given) {
   const bool bm_mode = opt.matching.openCv();
   opt.matching.checkGiven();
   opt.stages.checkGiven(bm_mode);
+  opt.sgbm.checkGiven(opt.with_opencv, "--with-opencv");
   stereo::SadConfig sad = opt.sad;  // with --mode sad, the census, check and median settings too
   if (!bm_mode) opt.stages.applyTo(sad);
   stereo::SadConfig bm_sad = opt.sad;
@@ -167,6 +169,8 @@ int run(const Options& given) {
   stereo::checkPairOrder(left, right, matching.disparities, warnings);
   // Beside the BM model, cv::StereoBM runs with exactly its parameters; beside plain SAD, with the nearest legal ones.
   const golden::BmParams bm_params = bm_mode ? golden::toBmParams(bm_config) : golden::BmParams::fromSad(sad);
+  const golden::SgbmParams sgbm_params = opt.sgbm.resolve(matching);
+  if (opt.with_opencv) golden::checkSgbmParams(sgbm_params, left.size());
 
   // Checks the folder before the long part; without --out-dir only a --json needs one (the current folder).
   std::optional<stereo::OutputStage> output;
@@ -187,14 +191,21 @@ int run(const Options& given) {
     bm = golden::runStereoBM(left, right, bm_params);
     progress.finish();
   }
+  std::optional<golden::SgbmResult> sgbm;
+  if (opt.with_opencv) {
+    progress.start("cv::StereoSGBM", 1, "frames");
+    sgbm = golden::runStereoSGBM(left, right, sgbm_params);
+    progress.finish();
+  }
   // In opencv-bm mode the two maps should be equal pixel for pixel (see golden/bm.hpp for OpenCV's bug 1).
   std::optional<long long> bm_mismatches;
   if (bm && bm_mode) bm_mismatches = stereo::DisparityMap::mismatches(golden_map, bm->map);
 
-  std::optional<Scores> golden_scores, bm_scores;
+  std::optional<Scores> golden_scores, bm_scores, sgbm_scores;
   if (truth) {
     golden_scores = score(golden_map, *truth, mask);
     if (bm) bm_scores = score(bm->map, *truth, mask);
+    if (sgbm) sgbm_scores = score(sgbm->map, *truth, mask);
     stereo::checkAccuracy(golden_scores->all, "the golden model", warnings);
   }
 
@@ -206,6 +217,11 @@ int run(const Options& given) {
   if (bm && write_files) {
     bm_pfm_path = (std::filesystem::path(output->dir()) / "disparity_opencv.pfm").string();
     stereo::writeDisparityPfm(output->stage("disparity_opencv.pfm"), bm->map);
+  }
+  std::string sgbm_pfm_path;
+  if (sgbm && write_files) {
+    sgbm_pfm_path = (std::filesystem::path(output->dir()) / "disparity_opencv_sgbm.pfm").string();
+    stereo::writeDisparityPfm(output->stage("disparity_opencv_sgbm.pfm"), sgbm->map);
   }
   // OutputStage's rule: a bare file name lands in the output folder, a path is taken as given.
   const std::string json_path = opt.json.empty() || std::filesystem::path(opt.json).has_parent_path()
@@ -240,6 +256,13 @@ int run(const Options& given) {
       if (bm_mismatches) j["opencv"]["mismatches"] = *bm_mismatches;
       if (bm_scores) j["opencv"]["metrics"] = toJson(*bm_scores);
     }
+    if (sgbm) {
+      j["opencv_sgbm"] = {{"params", sgbm_params.describe()},
+                          {"seconds", sgbm->seconds},
+                          {"valid_pixels", validPixels(sgbm->map)},
+                          {"output", sgbm_pfm_path}};
+      if (sgbm_scores) j["opencv_sgbm"]["metrics"] = toJson(*sgbm_scores);
+    }
     if (scene)
       j["scene"] = {{"folder", opt.scene.dir}, {"set", scene->set}, {"name", scene->name},
                     {"gt_scale", scene->gt_scale}, {"frame_id", scene->frame_id}};
@@ -257,20 +280,28 @@ int run(const Options& given) {
   page.left = &left;
   page.map = &golden_map;
   page.stereobm = bm ? &bm->map : nullptr;
+  page.stereosgbm = sgbm ? &sgbm->map : nullptr;
   page.truth = truth ? &*truth : nullptr;
   page.disparities = matching.disparities;
   if (golden_scores) page.golden_metrics = golden_scores->all;
   if (bm_scores) page.stereobm_metrics = bm_scores->all;
+  if (sgbm_scores) page.stereosgbm_metrics = sgbm_scores->all;
   if (bm) {
     page.stereobm_params = bm_params.describe();
     page.stereobm_seconds = bm->seconds;
+  }
+  if (sgbm) {
+    page.stereosgbm_params = sgbm_params.describe();
+    page.stereosgbm_seconds = sgbm->seconds;
   }
   page.golden_seconds = golden_seconds;
   for (const stereo::Warning& w : warnings.all()) page.warnings.push_back(w.message);
   page.other_files = {"disparity.pfm"};
   if (bm) page.other_files.push_back("disparity_opencv.pfm");
+  if (sgbm) page.other_files.push_back("disparity_opencv_sgbm.pfm");
   if (!opt.json.empty() && !std::filesystem::path(opt.json).has_parent_path()) page.other_files.push_back(opt.json);
-  std::string written = pfm_path + (bm_pfm_path.empty() ? "" : ", " + bm_pfm_path);
+  std::string written = pfm_path + (bm_pfm_path.empty() ? "" : ", " + bm_pfm_path) +
+                        (sgbm_pfm_path.empty() ? "" : ", " + sgbm_pfm_path);
   if (write_files)
     for (const std::string& f : golden::writePicturesAndPage(*output, page))
       written += ", " + (std::filesystem::path(output->dir()) / f).string();
@@ -288,6 +319,9 @@ int run(const Options& given) {
   if (bm)
     std::printf("opencv:   %lld valid pixels (%.1f%%), compute %.4f s, %s\n", validPixels(bm->map),
                 100.0 * validPixels(bm->map) / pixels, bm->seconds, bm_params.describe().c_str());
+  if (sgbm)
+    std::printf("sgbm:     %lld valid pixels (%.1f%%), compute %.4f s, %s\n", validPixels(sgbm->map),
+                100.0 * validPixels(sgbm->map) / pixels, sgbm->seconds, sgbm_params.describe().c_str());
   if (bm_mismatches) {
     std::printf("opencv:   %lld pixels differ from the golden model\n", *bm_mismatches);
     if (bm_config.leftRightCheck() && !bm_config.openCvShortPath())
@@ -297,9 +331,11 @@ int run(const Options& given) {
     printMetricsHeader();
     printMetricsRow("golden, all GT pixels", golden_scores->all);
     if (bm_scores) printMetricsRow("opencv, all GT pixels", bm_scores->all);
+    if (sgbm_scores) printMetricsRow("sgbm, all GT pixels", sgbm_scores->all);
     if (golden_scores->masked) {
       printMetricsRow("golden, mask " + opt.mask_kind, *golden_scores->masked);
       if (bm_scores) printMetricsRow("opencv, mask " + opt.mask_kind, *bm_scores->masked);
+      if (sgbm_scores) printMetricsRow("sgbm, mask " + opt.mask_kind, *sgbm_scores->masked);
     }
   }
   if (written.empty())

@@ -47,14 +47,16 @@ void addToolOptions(CLI::App& app, ToolOptions& opt) {
       ->needs(mask)
       ->group(group::kInput);
   app.add_flag("--with-opencv", opt.with_opencv,
-               "also run cv::StereoBM and write DIR/disparity_opencv.pfm: with --mode opencv-bm, with the same "
-               "parameters (and count the pixels that differ); with --mode sad, window raised to 5 and disparities "
-               "rounded up to 16")
+               "also run cv::StereoBM and cv::StereoSGBM and write DIR/disparity_opencv.pfm and "
+               "DIR/disparity_opencv_sgbm.pfm: StereoBM with --mode opencv-bm's parameters (and count the pixels "
+               "that differ), with --mode sad with the window raised to 5; StereoSGBM with the --sgbm-* options; "
+               "disparities rounded up to 16")
       ->group(group::kOutput);
   app.add_option("--report,--json", opt.json, "write the numbers as JSON (a bare file name goes into --out-dir)")
       ->group(group::kOutput);
   stereo::addModeOptions(app, opt.matching);
   stereo::addMatchingOptions(app, opt.stages);
+  addSgbmOptions(app, opt.sgbm);
   stereo::addProgressOption(app, opt.progress);
   stereo::addSceneOptions(app, opt.scene);
   CLI::Option* scene = app.get_option("--scene");

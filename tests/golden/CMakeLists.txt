@@ -12,6 +12,13 @@ stereo_add_gtest(test_golden_opencv_bm
   LABELS unit
   TIMEOUT 60)
 
+# The cv::StereoSGBM runner: defaults, every parameter reaching OpenCV, the no-output code, refused values.
+stereo_add_gtest(test_golden_opencv_sgbm
+  SOURCES opencv_sgbm_test.cpp
+  LIBS stereo_golden_lib stereo_scenegen GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+
 stereo_add_gtest(test_golden_cli
   SOURCES stereo_golden_cli_test.cpp
   LIBS stereo_golden_lib nlohmann_json::nlohmann_json GTest::gtest_main

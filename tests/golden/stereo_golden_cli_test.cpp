@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "golden/opencv_sgbm.hpp"
 #include "golden/sad.hpp"
 #include "stereo/pfm.hpp"
 #include "test_images.hpp"
@@ -168,6 +169,57 @@ TEST_F(GoldenCli, MetricsAndJsonOnAKnownShift) {
   EXPECT_EQ(bm_all.at("bad1").get<double>(), 0.0);  // StereoBM is within 1 px of a plain shift
 }
 
+// --with-opencv runs cv::StereoSGBM too: its PFM carries OpenCV's codes / 16 (the no-output code as +inf), its
+// numbers sit in report.json's "opencv_sgbm", its picture and table row on the page, and the --sgbm-* options
+// reach it (P1 and P2 follow --sgbm-block-size unless given).
+TEST_F(GoldenCli, StereoSgbmBesideTheModel) {
+  std::vector<std::string> args = basic();
+  args.insert(args.end(), {"--gt", gt_pfm_, "--with-opencv", "--json", "result.json", "--sgbm-mode", "hh4",
+                           "--sgbm-block-size", "3", "--sgbm-p2", "500", "--sgbm-uniqueness-ratio", "5",
+                           "--sgbm-prefilter-cap", "63", "--sgbm-disp12-max-diff", "2"});
+  const ToolRun r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("sgbm, all GT pixels"), std::string::npos) << r.out;
+
+  golden::SgbmParams want_params = golden::SgbmParams::fromSad({5, 16});
+  want_params.mode = golden::SgbmMode::kHH4;
+  want_params.block_size = 3;
+  want_params.p1 = golden::SgbmParams::p1For(3);
+  want_params.p2 = 500;
+  want_params.uniqueness_ratio = 5;
+  want_params.prefilter_cap = 63;
+  want_params.disp12_max_diff = 2;
+  const nlohmann::json j = nlohmann::json::parse(readText(out_ / "result.json"));
+  const nlohmann::json& sgbm = j.at("opencv_sgbm");
+  EXPECT_EQ(sgbm.at("params").get<std::string>(), want_params.describe());
+  EXPECT_GT(sgbm.at("seconds").get<double>(), 0.0);
+  const auto& all = sgbm.at("metrics").at("all");
+  EXPECT_EQ(all.at("region_pixels").get<long long>(), 97 * 41);
+  EXPECT_GT(all.at("evaluated_pixels").get<long long>(), (97 - 16) * 41 * 8 / 10);
+  EXPECT_LT(all.at("bad1").get<double>(), 0.02);  // a plain shift
+
+  const cv::Mat1b left = cv::imread(left_, cv::IMREAD_GRAYSCALE), right = cv::imread(right_, cv::IMREAD_GRAYSCALE);
+  const golden::SgbmResult want = golden::runStereoSGBM(left, right, want_params);
+  const cv::Mat1f got = stereo::readPfm((out_ / "disparity_opencv_sgbm.pfm").string());
+  ASSERT_EQ(got.size(), left.size());
+  long long valid = 0;
+  for (int y = 0; y < got.rows; ++y)
+    for (int x = 0; x < got.cols; ++x) {
+      if (!want.map.valid(y, x)) {
+        ASSERT_TRUE(std::isinf(got(y, x))) << "x=" << x << " y=" << y << " got " << got(y, x);
+      } else {
+        ASSERT_EQ(got(y, x), want.map.value(y, x) / 16.0f) << "x=" << x << " y=" << y;
+        ++valid;
+      }
+    }
+  EXPECT_EQ(sgbm.at("valid_pixels").get<long long>(), valid);
+  EXPECT_TRUE(fs::exists(out_ / "stereosgbm.png"));
+  const std::string page = readText(out_ / "report.html");
+  EXPECT_NE(page.find("<img src=\"stereosgbm.png\""), std::string::npos);
+  EXPECT_NE(page.find("cv::StereoSGBM"), std::string::npos);
+  EXPECT_NE(page.find("disparity_opencv_sgbm.pfm"), std::string::npos);
+}
+
 TEST_F(GoldenCli, MaskAddsMaskedMetrics) {
   // A mask selecting the left half of the image.
   cv::Mat1b mask(41, 97, static_cast<uchar>(0));
@@ -239,6 +291,16 @@ TEST_F(GoldenCli, BadInputsExitTwoWithOneLineAndNoOutput) {
   expectRejected(with({"--gt", gt_pfm_, "--mask", small_}), "mask whose name does not tell its kind, without --mask-kind");
   expectRejected(with({"--gt", gt_pfm_, "--mask", small_, "--mask-kind", "sideways"}), "unknown mask kind");
   expectRejected({"--left", left_}, "no right image");
+  // cv::StereoSGBM's options: values OpenCV refuses or silently changes, and options with no effect.
+  expectRejected(with({"--with-opencv", "--sgbm-block-size", "4"}), "even SGBM block size");
+  expectRejected(with({"--with-opencv", "--sgbm-block-size", "five"}), "non-numeric SGBM block size");
+  expectRejected(with({"--with-opencv", "--sgbm-mode", "MODE_HH"}), "unknown SGBM mode");
+  expectRejected(with({"--with-opencv", "--sgbm-p1", "0"}), "SGBM P1 of 0");
+  expectRejected(with({"--with-opencv", "--sgbm-p2", "200"}), "SGBM P2 not above P1");
+  expectRejected(with({"--with-opencv", "--sgbm-prefilter-cap", "32"}), "even SGBM prefilter cap");
+  expectRejected(with({"--with-opencv", "--sgbm-uniqueness-ratio", "-1"}), "negative SGBM uniqueness ratio");
+  expectRejected(with({"--with-opencv", "--sgbm-disp12-max-diff", "0"}), "SGBM disp12MaxDiff 0 (OpenCV runs 1)");
+  expectRejected(with({"--sgbm-p2", "900"}), "--sgbm-p2 without --with-opencv");
 
   // Out dir below a regular file cannot be created (a chmod-ed folder would not stop root).
   const fs::path blocker = dir_ / "a_file";

@@ -60,8 +60,8 @@ struct PictureFile {
   std::string caption;  // what it shows
 };
 // The pictures of one run, all on pictureRange(truth, disparities): disparity.png (`map`, titled `map_title`),
-// and when given gt.png, error.png (`map` against `truth` over `left`) and stereobm.png (`stereobm`). Each file is
-// staged in `stage` (written at its commit). Returns the files in that order.
+// and when given gt.png, error.png (`map` against `truth` over `left`), stereobm.png (`stereobm`) and
+// stereosgbm.png (`stereosgbm`). Each file is staged in `stage` (written at its commit). Returns the files in that order.
 struct RunPictures {
   const cv::Mat1b* left = nullptr;
   const DisparityMap* map = nullptr;
@@ -69,6 +69,8 @@ struct RunPictures {
   const GroundTruth* truth = nullptr;       // optional
   const DisparityMap* stereobm = nullptr;   // optional: cv::StereoBM's map of the same pair
   std::string stereobm_title = "cv::StereoBM";
+  const DisparityMap* stereosgbm = nullptr; // optional: cv::StereoSGBM's map of the same pair
+  std::string stereosgbm_title = "cv::StereoSGBM";
   int disparities = 64;
 };
 std::vector<PictureFile> writeRunPictures(OutputStage& stage, const RunPictures& pictures);

@@ -24,11 +24,12 @@ struct GoldenPage {
   const cv::Mat1b* left = nullptr;
   const stereo::DisparityMap* map = nullptr;      // the golden model's
   const stereo::DisparityMap* stereobm = nullptr; // cv::StereoBM's (--with-opencv), optional
+  const stereo::DisparityMap* stereosgbm = nullptr; // cv::StereoSGBM's (--with-opencv), optional
   const stereo::GroundTruth* truth = nullptr;     // optional
   int disparities = 64;
-  std::optional<stereo::Metrics> golden_metrics, stereobm_metrics;
-  std::string stereobm_params;
-  double golden_seconds = 0.0, stereobm_seconds = 0.0;
+  std::optional<stereo::Metrics> golden_metrics, stereobm_metrics, stereosgbm_metrics;
+  std::string stereobm_params, stereosgbm_params;
+  double golden_seconds = 0.0, stereobm_seconds = 0.0, stereosgbm_seconds = 0.0;
   std::vector<std::string> other_files;           // the tool's other files in the folder (PFM, JSON)
   std::vector<std::string> warnings;              // the run's sanity warnings (stereo::Warnings messages)
 };

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "golden/sgbm_options.hpp"
 #include "stereo/config.hpp"
 #include "stereo/matching_options.hpp"
 #include "stereo/mode_options.hpp"
@@ -29,6 +30,7 @@ struct ToolOptions {
   std::string mask;
   std::string mask_kind;         // one of nonocc, all, disc, mask0nocc when mask is given
   bool with_opencv = false;
+  SgbmOptions sgbm;              // cv::StereoSGBM's --sgbm-* parameters (with --with-opencv)
   std::string json;
   // Pictures, report.html and progress (docs/report.md): the command line the page shows, --progress.
   std::string command_line;
