@@ -12,6 +12,13 @@ stereo_add_gtest(test_golden_opencv_bm
   LABELS unit
   TIMEOUT 60)
 
+# The cv::StereoSGBM runner: defaults, every parameter reaching OpenCV, the no-output code, refused values.
+stereo_add_gtest(test_golden_opencv_sgbm
+  SOURCES opencv_sgbm_test.cpp
+  LIBS stereo_golden_lib stereo_scenegen GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+
 stereo_add_gtest(test_golden_cli
   SOURCES stereo_golden_cli_test.cpp
   LIBS stereo_golden_lib nlohmann_json::nlohmann_json GTest::gtest_main
@@ -65,6 +72,14 @@ stereo_add_gtest(test_golden_matching_config
 # The golden matching stages (census, left-right check, median) against brute-force references written in the test.
 stereo_add_gtest(test_golden_census
   SOURCES census_lr_median_test.cpp
+  LIBS stereo_golden_lib GTest::gtest_main
+  LABELS unit
+  TIMEOUT 60)
+
+# The golden semi-global matching: hand-worked frames (each path, the penalties' corners, one-pixel-wide and -high
+# valid regions, the check and the median on S), the bound on L_r, and a memoised recursion on random frames.
+stereo_add_gtest(test_golden_sgm
+  SOURCES sgm_test.cpp
   LIBS stereo_golden_lib GTest::gtest_main
   LABELS unit
   TIMEOUT 60)
