@@ -41,7 +41,7 @@ add_library(stereo_sc_tool_main OBJECT sc_tool_main.cpp)
 target_link_libraries(stereo_sc_tool_main PUBLIC stereo_systemc)
 
 add_executable(stereo_tb stereo_tb_main.cpp)
-target_link_libraries(stereo_tb PRIVATE stereo_tb_lib stereo_cli stereo_checks stereo_sc_tool_main)
+target_link_libraries(stereo_tb PRIVATE stereo_tb_lib stereo_sgbm_options stereo_cli stereo_checks stereo_sc_tool_main)
 target_compile_definitions(stereo_tb PRIVATE STEREO_DEFAULT_SCENE_DIR="${CMAKE_SOURCE_DIR}/data/scenes/default")
 
 add_subdirectory(bench)

@@ -1,15 +1,18 @@
 #include "frame_scorer.hpp"
 
+#include <utility>
+
 #include "golden/bm.hpp"
 #include "matching_report.hpp"
 
 namespace tb {
 
 FrameScorer::FrameScorer(const stereo::PipelineConfig& config, GroundTruthFrames& truth, const cv::Mat1b& mask,
-                         bool keep_stereobm)
+                         bool keep_stereobm, std::optional<golden::SgbmParams> sgbm)
     : config_(config),
       bm_config_(config.bmConfig()),
       bm_params_(config.openCvMode() ? golden::toBmParams(bm_config_) : golden::BmParams::fromSad(config.sad)),
+      sgbm_params_(std::move(sgbm)),
       truth_(truth),
       mask_(mask),
       keep_stereobm_(keep_stereobm) {}
@@ -30,6 +33,7 @@ void FrameScorer::operator()(const FrameOutcome& f) {
       out.value.setTo(stereo::BmConfig::kFiltered, speckles);
     }
     std::optional<golden::BmResult> opencv_run;
+    std::optional<golden::SgbmResult> sgbm_run;
     if (config_.openCvMode()) {
       opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params_);
       row.opencv_mismatches = stereo::DisparityMap::mismatches(out, opencv_run->map);
@@ -44,9 +48,16 @@ void FrameScorer::operator()(const FrameOutcome& f) {
       if (!opencv_run) opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params_);
       const stereo::Scores bm_scores = stereo::score(opencv_run->map, gt, mask_);
       row.opencv_bm = bm_scores.all;
+      std::optional<stereo::Scores> sgbm_scores;
+      if (sgbm_params_) {
+        sgbm_run = golden::runStereoSGBM(f.frame->left, f.frame->right, *sgbm_params_);
+        sgbm_scores = stereo::score(sgbm_run->map, gt, mask_);
+        row.opencv_sgbm = sgbm_scores->all;
+      }
       if (!masked_model_ && model_scores.masked) {
         masked_model_ = model_scores.masked;
         masked_bm_ = bm_scores.masked;
+        if (sgbm_scores) masked_sgbm_ = sgbm_scores->masked;
       }
     }
     if (!delivered_) {
@@ -55,6 +66,7 @@ void FrameScorer::operator()(const FrameOutcome& f) {
       delivered_index_ = f.index;
       if (keep_stereobm_ && !opencv_run) opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params_);
       if (opencv_run) delivered_stereobm_ = opencv_run->map;
+      if (sgbm_run) delivered_stereosgbm_ = sgbm_run->map;
       if (!truth_.empty()) golden_accuracy_ = stereo::score(f.frame->expected, truth_.at(f.index)).all;
       delivered_ = std::move(out);
       if (row.model) {
@@ -62,6 +74,11 @@ void FrameScorer::operator()(const FrameOutcome& f) {
         acc_.opencv_bm = row.opencv_bm;
         acc_.opencv_bm_params = bm_params_.describe();
         acc_.opencv_bm_seconds = opencv_run->seconds;
+        if (sgbm_run) {
+          acc_.opencv_sgbm = row.opencv_sgbm;
+          acc_.opencv_sgbm_params = sgbm_params_->describe();
+          acc_.opencv_sgbm_seconds = sgbm_run->seconds;
+        }
         accuracy_ = acc_;
       }
     }
@@ -95,6 +112,7 @@ nlohmann::json FrameScorer::frameTable(const PairSequence& pairs) const {
     if (r.model) j["accuracy"] = {{"bad1", r.model->bad1}, {"bad2", r.model->bad2}, {"avg_err", r.model->avg_err},
                                   {"coverage", r.model->coverage}};
     if (r.opencv_bm) j["accuracy"]["opencv_bm_bad1"] = r.opencv_bm->bad1;
+    if (r.opencv_sgbm) j["accuracy"]["opencv_sgbm_bad1"] = r.opencv_sgbm->bad1;
     table.push_back(j);
   }
   return table;

@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include "golden/opencv_bm.hpp"
+#include "golden/opencv_sgbm.hpp"
 #include "report.hpp"
 #include "run_inputs.hpp"
 #include "stereo/config.hpp"
@@ -25,16 +26,17 @@ namespace tb {
 struct FrameRow {
   FrameOutcome outcome;              // output and frame pointers cleared: they do not outlive the callback
   long long opencv_mismatches = -1;  // OpenCV mode: pixels of the delivered map that differ from cv::StereoBM
-  std::optional<stereo::Metrics> model, opencv_bm;
+  std::optional<stereo::Metrics> model, opencv_bm, opencv_sgbm;
   bool passed = false;
 };
 
 class FrameScorer {
  public:
   // `truth` may be empty (no accuracy); `mask` may be empty (no masked scores). `keep_stereobm`: run cv::StereoBM on
-  // the delivered frame even without ground truth or the OpenCV mode (its picture).
+  // the delivered frame even without ground truth or the OpenCV mode (its picture). `sgbm`: cv::StereoSGBM's
+  // parameters, run on every frame with ground truth and scored beside cv::StereoBM (nullopt: not run).
   FrameScorer(const stereo::PipelineConfig& config, GroundTruthFrames& truth, const cv::Mat1b& mask,
-              bool keep_stereobm);
+              bool keep_stereobm, std::optional<golden::SgbmParams> sgbm = std::nullopt);
 
   // The testbench's frame callback.
   void operator()(const FrameOutcome& f);
@@ -50,12 +52,17 @@ class FrameScorer {
   const stereo::DisparityMap* deliveredStereoBm() const {
     return delivered_stereobm_ ? &*delivered_stereobm_ : nullptr;
   }
+  // cv::StereoSGBM's map of the delivered frame (when it had ground truth and StereoSGBM ran).
+  const stereo::DisparityMap* deliveredStereoSgbm() const {
+    return delivered_stereosgbm_ ? &*delivered_stereosgbm_ : nullptr;
+  }
   // The delivered frame's accuracy (nullopt without ground truth) and the golden map's on the same frame.
   const std::optional<Accuracy>& accuracy() const { return accuracy_; }
   const std::optional<stereo::Metrics>& goldenAccuracy() const { return golden_accuracy_; }
   // The first scored frame's scores over the mask (model, cv::StereoBM).
   const std::optional<stereo::Metrics>& maskedModel() const { return masked_model_; }
   const std::optional<stereo::Metrics>& maskedStereoBm() const { return masked_bm_; }
+  const std::optional<stereo::Metrics>& maskedStereoSgbm() const { return masked_sgbm_; }
   // OpenCV mode: the delivered maps' pixels that differ from cv::StereoBM, of how many compared.
   long long opencvMismatches() const { return opencv_mismatches_; }
   long long opencvCompared() const { return opencv_compared_; }
@@ -69,6 +76,7 @@ class FrameScorer {
   stereo::PipelineConfig config_;
   stereo::BmConfig bm_config_;
   golden::BmParams bm_params_;
+  std::optional<golden::SgbmParams> sgbm_params_;
   GroundTruthFrames& truth_;
   cv::Mat1b mask_;
   bool keep_stereobm_;
@@ -77,12 +85,12 @@ class FrameScorer {
   std::optional<stereo::DisparityMap> delivered_;
   cv::Mat1b delivered_left_;
   std::size_t delivered_index_ = 0;
-  std::optional<stereo::DisparityMap> delivered_stereobm_;
+  std::optional<stereo::DisparityMap> delivered_stereobm_, delivered_stereosgbm_;
   std::optional<stereo::Metrics> golden_accuracy_;
   Accuracy acc_;
   std::optional<Accuracy> accuracy_;
   long long opencv_mismatches_ = 0, opencv_compared_ = 0;
-  std::optional<stereo::Metrics> masked_model_, masked_bm_;
+  std::optional<stereo::Metrics> masked_model_, masked_bm_, masked_sgbm_;
 };
 
 }  // namespace tb

@@ -142,6 +142,11 @@ nlohmann::json buildReport(const RunDescription& run, const SimResult& sim, cons
       j["accuracy"]["opencv_bm"] = stereo::toJson(*accuracy->opencv_bm);
       j["accuracy"]["opencv_bm"]["params"] = accuracy->opencv_bm_params;
     }
+    if (accuracy->opencv_sgbm) {
+      j["accuracy"]["opencv_sgbm"] = stereo::toJson(*accuracy->opencv_sgbm);
+      j["accuracy"]["opencv_sgbm"]["params"] = accuracy->opencv_sgbm_params;
+      j["accuracy"]["opencv_sgbm"]["seconds"] = accuracy->opencv_sgbm_seconds;
+    }
   }
   addMatchingReport(j, c, accuracy);  // the matching stages' config and accuracy keys
   j["simulation"] = {{"simulated_cycles", sim.simulated_cycles},

@@ -31,6 +31,9 @@ struct Accuracy {
   std::optional<stereo::Metrics> opencv_bm; // cv::StereoBM on the same pair, scored the same way
   std::string opencv_bm_params;
   double opencv_bm_seconds = 0.0;
+  std::optional<stereo::Metrics> opencv_sgbm; // cv::StereoSGBM on the same pair (run with ground truth only)
+  std::string opencv_sgbm_params;
+  double opencv_sgbm_seconds = 0.0;
   double golden_seconds = 0.0;
   double lr_rejected = 0.0;  // the left-right check's share: tb::lrRejectedFraction of the same frame
 };

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -127,8 +128,10 @@ std::string reportHtml(const HtmlInputs& in) {
         {"model (" + text(config, "model") + ")", stereo::metricsFromJson(a)}};
     if (a.contains("golden")) rows.push_back({"golden model", stereo::metricsFromJson(a["golden"])});
     if (a.contains("opencv_bm")) rows.push_back({"cv::StereoBM", stereo::metricsFromJson(a["opencv_bm"])});
+    if (a.contains("opencv_sgbm")) rows.push_back({"cv::StereoSGBM", stereo::metricsFromJson(a["opencv_sgbm"])});
     page.accuracy(rows);
     if (a.contains("opencv_bm")) page.paragraph("cv::StereoBM: " + text(a["opencv_bm"], "params"));
+    if (a.contains("opencv_sgbm")) page.paragraph("cv::StereoSGBM: " + text(a["opencv_sgbm"], "params"));
   } else {
     page.paragraph("no ground truth given (--gt), so no accuracy figures");
   }
@@ -204,13 +207,18 @@ std::string reportHtml(const HtmlInputs& in) {
 
   if (r.contains("simulation")) {
     const json& sim = r["simulation"];
+    // cv::StereoSGBM's time sits with its accuracy (it runs with ground truth only).
+    std::optional<double> sgbm_seconds;
+    if (r.contains("accuracy") && r["accuracy"].contains("opencv_sgbm"))
+      sgbm_seconds = r["accuracy"]["opencv_sgbm"].value("seconds", 0.0);
     page.heading("Simulation");
     page.facts({{"cycles simulated", text(sim, "simulated_cycles")},
                 {"wall time", format("%.2f s", sim.value("wall_seconds", 0.0)) +
                                   format(" (%.0f cycles/s)", sim.value("cycles_per_second", 0.0))},
                 {"golden model", format("%.3f s", sim.value("golden_seconds", 0.0))},
                 {"cv::StereoBM", sim.contains("opencv_bm_seconds") ? format("%.4f s", sim.value("opencv_bm_seconds", 0.0))
-                                                                    : std::string("not run")}});
+                                                                    : std::string("not run")},
+                {"cv::StereoSGBM", sgbm_seconds ? format("%.4f s", *sgbm_seconds) : std::string("not run")}});
   }
 
   page.heading("Files");

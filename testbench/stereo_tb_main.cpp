@@ -17,6 +17,7 @@
 
 #include "cyclone2.hpp"
 #include "frame_scorer.hpp"
+#include "golden/sgbm_options.hpp"
 #include "report.hpp"
 #include "report_html.hpp"
 #include "run_inputs.hpp"
@@ -64,6 +65,7 @@ struct Options {
   tb::VcdOptions vcd;     // --vcd, --vcd-start, --vcd-cycles, --vcd-signals (waveform.hpp)
   std::string export_vectors;  // --export-vectors DIR (vector_export.hpp)
   stereo::MatchingOptions stages;  // the matching stages: --cost, --census-window, --lr-check, --median
+  golden::SgbmOptions sgbm;        // cv::StereoSGBM's --sgbm-* parameters (run with ground truth)
   // Pictures and report.html (docs/report.md): the command line the page shows.
   std::string command_line;
   std::string progress = "auto";  // --progress auto|always|never
@@ -158,6 +160,11 @@ void printSummary(const Options& o, const tb::RunDescription& run, const tb::Sim
                   "(cv::StereoBM %s)\n",
                   100 * acc->opencv_bm->bad1, 100 * acc->opencv_bm->bad2, acc->opencv_bm->avg_err,
                   100 * acc->opencv_bm->coverage, acc->opencv_bm_params.c_str());
+    if (acc->opencv_sgbm)
+      std::printf("                 bad>1px %.2f %%, bad>2px %.2f %%, avg err %.2f px, coverage %.1f %% "
+                  "(cv::StereoSGBM %s, %.4f s)\n",
+                  100 * acc->opencv_sgbm->bad1, 100 * acc->opencv_sgbm->bad2, acc->opencv_sgbm->avg_err,
+                  100 * acc->opencv_sgbm->coverage, acc->opencv_sgbm_params.c_str(), acc->opencv_sgbm_seconds);
   }
   if (sim.lockstep.enabled)
     std::printf("  lockstep     : %s — %lld cycles compared on every output port of the SystemC model and the "
@@ -187,18 +194,19 @@ void printWritten(const std::vector<std::string>& files) {
   std::printf("  files        : %s\n", list.c_str());
 }
 
-// The pictures (disparity.png, gt.png, error.png, stereobm.png) and report.html, staged in the output folder.
+// The pictures (disparity.png, gt.png, error.png, stereobm.png, stereosgbm.png) and report.html, staged in the output folder.
 // Returns every file of the folder the run writes, report.json excepted, as paths.
 std::vector<std::string> writePicturesAndPage(stereo::OutputStage& stage, const Options& o, const nlohmann::json& report,
                                               const rtl::Cyclone2Device& device, const stereo::DisparityMap& map,
                                               const cv::Mat1b& left, const stereo::DisparityMap* stereobm,
-                                              const stereo::GroundTruth* truth) {
+                                              const stereo::DisparityMap* stereosgbm, const stereo::GroundTruth* truth) {
   stereo::RunPictures p;
   p.left = &left;
   p.map = &map;
   p.map_title = "model (" + report["config"]["model"].get<std::string>() + ")";
   p.truth = truth;
   p.stereobm = stereobm;
+  p.stereosgbm = stereosgbm;
   p.disparities = report["config"]["disparities"].get<int>();
   tb::HtmlInputs html;
   html.command_line = o.command_line;
@@ -381,6 +389,8 @@ void addAccuracySection(nlohmann::json& report, const tb::FrameScorer& scorer,
     report["accuracy"]["mask"]["kind"] = stereo::maskKindName(mask_file->kind);
     if (scorer.maskedStereoBm() && report["accuracy"].contains("opencv_bm"))
       report["accuracy"]["opencv_bm"]["mask"] = stereo::toJson(*scorer.maskedStereoBm());
+    if (scorer.maskedStereoSgbm() && report["accuracy"].contains("opencv_sgbm"))
+      report["accuracy"]["opencv_sgbm"]["mask"] = stereo::toJson(*scorer.maskedStereoSgbm());
   }
 }
 
@@ -413,7 +423,7 @@ std::vector<std::string> writeOutputs(OutputPlaces& places, const Options& o, co
   if (!places.pfm_tmp.empty()) {
     stereo::writeDisparityPfm(places.pfm_tmp, *scorer.delivered());
     written = writePicturesAndPage(stage, o, report, device, *scorer.delivered(), scorer.deliveredLeft(),
-                                   scorer.deliveredStereoBm(),
+                                   scorer.deliveredStereoBm(), scorer.deliveredStereoSgbm(),
                                    truth.empty() ? nullptr : &truth.at(scorer.deliveredIndex()));
   }
   std::ofstream(places.json_tmp) << report.dump(2) << '\n';
@@ -470,6 +480,13 @@ int run(const Options& o) {
   tb::GroundTruthFrames truth(frames.gt, groundTruthScale(o, in, frames), pairs);
   const std::optional<stereo::SceneMask> mask_file = evaluationMask(o, in.scene, !truth.empty(), warnings);
   const cv::Mat1b mask = checkBeforeRun(in, config, pairs, truth, mask_file, warnings);
+  // cv::StereoSGBM beside cv::StereoBM: scored on every frame with ground truth, so it needs some.
+  o.sgbm.checkGiven(!truth.empty(), "ground truth (--gt, or a --scene that has it)");
+  std::optional<golden::SgbmParams> sgbm_params;
+  if (!truth.empty()) {
+    sgbm_params = o.sgbm.resolve(config.sad);
+    golden::checkSgbmParams(*sgbm_params, pairs.frameSize(0));
+  }
   if (!o.export_vectors.empty()) tb::checkExportDir(o.export_vectors, config);
   OutputPlaces places(o);
   tb::VectorRecorder vectors;
@@ -482,7 +499,7 @@ int run(const Options& o) {
   if (!o.quiet && random_choices)
     std::fprintf(stderr, "stereo_tb: seed %llu\n", static_cast<unsigned long long>(o.seed));
 
-  tb::FrameScorer scorer(config, truth, mask, !o.out_dir.empty());
+  tb::FrameScorer scorer(config, truth, mask, !o.out_dir.empty(), sgbm_params);
   const tb::SimResult sim = tb::runSimulation(run.options, pairs, [&](const tb::FrameOutcome& f) { scorer(f); });
   scorer.finish(pairs.goldenSeconds());
   if (!scorer.delivered())
@@ -544,7 +561,7 @@ int sc_main(int argc, char* argv[]) {
           ->group(group::kInput);
   app.add_option("--out-dir", o.out_dir,
                  "writes report.html, report.json, disparity.pfm and the pictures (disparity.png, gt.png, error.png, "
-                 "stereobm.png)")
+                 "stereobm.png, stereosgbm.png)")
       ->group(group::kOutput);
   app.add_option("--report", o.report, "report.json path (default: <out-dir>/report.json)")->group(group::kOutput);
   tb::addVcdOptions(app, o.vcd, group::kOutput);
@@ -577,6 +594,7 @@ int sc_main(int argc, char* argv[]) {
       ->group(group::kHardware);
   stereo::addModeOptions(app, o.matching);
   stereo::addMatchingOptions(app, o.stages);
+  golden::addSgbmOptions(app, o.sgbm);
   stereo::addProgressOption(app, o.progress);
   o.command_line = stereo::commandLine(argc, argv);
   // --scene, --mask, --require-target/--require-fit (cli11)

@@ -91,7 +91,7 @@ add_dependencies(test_tb_checker_cli tb_fault_run)
 # opened in headless Chromium (report_browser_test.cpp, label browser; skips without chromium).
 stereo_add_gtest(test_tb_report_files
   SOURCES report_files_test.cpp
-  LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
+  LIBS stereo_golden_lib stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
   LABELS sim
   TIMEOUT 120)
 add_dependencies(test_tb_report_files stereo_tb)

@@ -103,7 +103,7 @@ TEST_F(ReportBrowser, RendersWithEveryPictureLoadedAndNoConsoleMessage) {
   const std::string html = tooltest::readText(page_);
   int images = 0;
   for (std::size_t at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1)) ++images;
-  EXPECT_EQ(images, 4) << "disparity, ground truth, error and StereoBM pictures";
+  EXPECT_EQ(images, 5) << "disparity, ground truth, error, StereoBM and StereoSGBM pictures";
   const PageView v = open();
   ASSERT_EQ(v.status, 0);
   EXPECT_EQ(v.render, "ok");
