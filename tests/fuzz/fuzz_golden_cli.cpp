@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "fuzz_target.hpp"
+#include "golden/opencv_sgbm.hpp"
 #include "golden/tool_options.hpp"
 #include "stereo/bm_config.hpp"
 #include "stereo/config.hpp"
@@ -69,6 +70,10 @@ Outcome fuzzOne(const std::uint8_t* data, std::size_t size) {
     } else {
       sad.validate();
     }
+    // cv::StereoSGBM's options: only with --with-opencv, then checked on a frame no block size reaches (the
+    // check against the real frame needs the images).
+    options.sgbm.checkGiven(options.with_opencv, "--with-opencv");
+    if (options.with_opencv) golden::checkSgbmParams(options.sgbm.resolve(sad), cv::Size(1 << 20, 1 << 20));
   } catch (const stereo::ConfigError&) {
     return Outcome::kRejected;
   } catch (const stereo::InputError&) {
@@ -84,6 +89,8 @@ Outcome fuzzOne(const std::uint8_t* data, std::size_t size) {
   require(!options.gt_scale || !options.gt.empty() || from_scene, "a ground-truth scale comes with ground truth");
   require(options.stages.census_window_option->count() == 0 || options.stages.cost == "census",
           "a census window comes with the census cost");
+  for (const CLI::Option* sgbm : options.sgbm.all)
+    require(sgbm->count() == 0 || options.with_opencv, "an --sgbm-* option comes with --with-opencv");
   return Outcome::kAccepted;
 }
 
