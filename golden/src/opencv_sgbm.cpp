@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -44,6 +45,9 @@ void requireSgbm(bool ok, const std::string& what) {
 // 8-bit clipped image (0 .. 2 x cap) overflows.
 constexpr int kMinPrefilterCap = 15;
 constexpr int kMaxPrefilterCap = 127;
+// OpenCV keeps the path costs in 16 bits: a P2 beyond a short wraps (measured on teddy: 32768 leaves no correct
+// pixel in any mode; already from about 32000 the costs overflow and accuracy falls).
+constexpr int kMaxP2 = std::numeric_limits<short>::max();
 
 }  // namespace
 
@@ -87,7 +91,9 @@ void checkSgbmParams(const SgbmParams& p, cv::Size frame) {
           "blockSize " + std::to_string(p.block_size) + " must be smaller than the image's width and height (" +
               std::to_string(frame.width) + "x" + std::to_string(frame.height) + ")");
   requireSgbm(p.p1 >= 1, "P1 must be >= 1 (OpenCV would run it as 2)" + got + std::to_string(p.p1));
-  requireSgbm(p.p2 > p.p1, "P2 must be greater than P1 (" + std::to_string(p.p1) + ")" + got + std::to_string(p.p2));
+  requireSgbm(p.p2 > p.p1 && p.p2 <= kMaxP2, "P2 must be greater than P1 (" + std::to_string(p.p1) + ") and at most " +
+                                               std::to_string(kMaxP2) + " (OpenCV's 16-bit costs)" + got +
+                                               std::to_string(p.p2));
   requireSgbm(p.disp12_max_diff == SgbmParams::kOff || p.disp12_max_diff >= 1,
           "disp12MaxDiff must be -1 (off) or >= 1 (OpenCV runs 0 as 1)" + got + std::to_string(p.disp12_max_diff));
   requireSgbm(p.prefilter_cap % 2 == 1 && p.prefilter_cap >= kMinPrefilterCap && p.prefilter_cap <= kMaxPrefilterCap,

@@ -25,7 +25,7 @@ void addSgbmOptions(CLI::App& app, SgbmOptions& o) {
                                    "cv::StereoSGBM's P1 (>= 1; default " + std::to_string(SgbmParams::kP1PerWindowPixel) +
                                        " x blockSize^2, " + std::to_string(SgbmParams{}.p1) + ")"),
       o.p2_option = app.add_option("--sgbm-p2", o.p2,
-                                   "cv::StereoSGBM's P2 (> P1; default " + std::to_string(SgbmParams::kP2PerWindowPixel) +
+                                   "cv::StereoSGBM's P2 (> P1, <= 32767; default " + std::to_string(SgbmParams::kP2PerWindowPixel) +
                                        " x blockSize^2, " + std::to_string(SgbmParams{}.p2) + ")"),
       app.add_option("--sgbm-uniqueness-ratio", o.uniqueness_ratio, "cv::StereoSGBM's uniquenessRatio (>= 0, percent)")
           ->capture_default_str(),

@@ -153,6 +153,7 @@ TEST(RunStereoSGBM, RefusesWhatOpenCvWouldChangeOrReject) {
       {"blockSize", [](SgbmParams& p) { p.block_size = 31; }},  // not smaller than the 30 rows
       {"P1", [](SgbmParams& p) { p.p1 = 0; }},
       {"P2", [](SgbmParams& p) { p.p2 = p.p1; }},
+      {"P2", [](SgbmParams& p) { p.p2 = 32768; }},  // beyond OpenCV's 16-bit costs
       {"disp12MaxDiff", [](SgbmParams& p) { p.disp12_max_diff = 0; }},
       {"disp12MaxDiff", [](SgbmParams& p) { p.disp12_max_diff = -2; }},
       {"preFilterCap", [](SgbmParams& p) { p.prefilter_cap = 14; }},
@@ -177,7 +178,8 @@ TEST(RunStereoSGBM, RefusesWhatOpenCvWouldChangeOrReject) {
   // The edges of what is accepted.
   for (const auto& apply : std::vector<std::function<void(SgbmParams&)>>{
            [](SgbmParams& p) { p.block_size = 1; }, [](SgbmParams& p) { p.prefilter_cap = 127; },
-           [](SgbmParams& p) { p.p1 = 1; p.p2 = 2; }, [](SgbmParams& p) { p.disp12_max_diff = 1; }}) {
+           [](SgbmParams& p) { p.p1 = 1; p.p2 = 2; }, [](SgbmParams& p) { p.p2 = 32767; },
+           [](SgbmParams& p) { p.disp12_max_diff = 1; }}) {
     SgbmParams p = ok;
     apply(p);
     EXPECT_NO_THROW(golden::runStereoSGBM(a, a, p)) << p.describe();
