@@ -1,6 +1,6 @@
 // Accuracy of the golden model on real Middlebury pairs (../shared/middlebury), against the figures measured for
 // plain SAD on raw grey in docs/stereobm_behaviour.md; cv::StereoBM's figure is recorded beside it. Skips when
-// the shared folder is absent.
+// the shared folder is absent. cv::StereoSGBM's output conventions are checked on a real pair too.
 #include <chrono>
 #include <iostream>
 #include <optional>
@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "golden/opencv_bm.hpp"
+#include "golden/opencv_sgbm.hpp"
 #include "golden/sad.hpp"
 #include "stereo/ground_truth.hpp"
 #include "stereo/image_io.hpp"
@@ -81,6 +82,42 @@ TEST(OpenCvMiddlebury, TeddyStereoBMBeatsRawSad) {
   EXPECT_EQ(cv::countNonZero(bm.map.valid & ~region), 0);
   EXPECT_GT(m.coverage, 0.5);
   EXPECT_LT(m.bad1, raw.bad1);
+}
+
+// cv::StereoSGBM (the runner's defaults) on teddy and cones, every mode: on a real pair the only negative code is
+// the no-output code -16 and it is exactly the invalid pixels; the columns before numDisparities are invalid and
+// nothing else is by position (the first and last rows and the last column carry disparities); and its semi-global
+// smoothing beats raw SAD's bad1 by far (teddy: 11.9 % against 25 %, all ground-truth pixels, MODE_SGBM).
+TEST(OpenCvMiddlebury, StereoSGBMOutputConventionsAndAccuracy) {
+  if (!stereo::findSharedMiddlebury()) GTEST_SKIP() << "no shared Middlebury folder";
+  for (const char* name : {"teddy", "cones"}) {
+    const std::optional<stereo::Scene> scene = stereo::findSharedScene(name);
+    ASSERT_TRUE(scene) << name;
+    const cv::Mat1b left = stereo::loadGray(scene->left), right = stereo::loadGray(scene->right);
+    const stereo::GroundTruth truth = stereo::loadGroundTruth(scene->gt, scene->gt_scale);
+    const stereo::SadConfig config{9, 64};
+    const stereo::Metrics raw = stereo::score(golden::computeSad(left, right, config), truth).all;
+    for (const golden::SgbmMode mode :
+         {golden::SgbmMode::kSgbm, golden::SgbmMode::kHH, golden::SgbmMode::kSgbm3Way, golden::SgbmMode::kHH4}) {
+      golden::SgbmParams params = golden::SgbmParams::fromSad(config);
+      params.mode = mode;
+      const golden::SgbmResult sgbm = golden::runStereoSGBM(left, right, params);
+      const std::string where = std::string(name) + " " + golden::sgbmModeName(mode);
+      const cv::Mat1s& code = sgbm.map.value;
+      EXPECT_EQ(cv::countNonZero(code < 0), cv::countNonZero(code == -16)) << where << ": another negative code";
+      EXPECT_EQ(cv::countNonZero(sgbm.map.valid != (code != -16)), 0) << where;
+      EXPECT_EQ(cv::countNonZero(sgbm.map.valid.colRange(0, params.num_disparities)), 0) << where;
+      for (const cv::Mat1b& edge : {sgbm.map.valid.row(0), sgbm.map.valid.row(left.rows - 1),
+                                    sgbm.map.valid.col(left.cols - 1)})
+        EXPECT_GT(cv::countNonZero(edge), 0) << where << ": an image edge without any disparity";
+      const stereo::Metrics m = stereo::score(sgbm.map, truth).all;
+      std::cout << where << " cv::StereoSGBM " << params.describe() << ": bad1 " << 100.0 * m.bad1
+                << " % (coverage " << 100.0 * m.coverage << " %), raw SAD w9 " << 100.0 * raw.bad1 << " %, compute "
+                << sgbm.seconds << " s\n";
+      EXPECT_GT(m.coverage, 0.75) << where;
+      EXPECT_LT(m.bad1, 0.6 * raw.bad1) << where;
+    }
+  }
 }
 
 }  // namespace
