@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -45,9 +44,6 @@ void requireSgbm(bool ok, const std::string& what) {
 // 8-bit clipped image (0 .. 2 x cap) overflows.
 constexpr int kMinPrefilterCap = 15;
 constexpr int kMaxPrefilterCap = 127;
-// OpenCV keeps the path costs in 16 bits: a P2 beyond a short wraps (measured on teddy: 32768 leaves no correct
-// pixel in any mode; already from about 32000 the costs overflow and accuracy falls).
-constexpr int kMaxP2 = std::numeric_limits<short>::max();
 
 }  // namespace
 
@@ -82,30 +78,31 @@ std::string SgbmParams::describe() const {
 void checkSgbmParams(const SgbmParams& p, cv::Size frame) {
   const std::string got = ", got ";
   requireSgbm(p.num_disparities > 0 && p.num_disparities % 16 == 0,
-          "numDisparities must be a positive multiple of 16" + got + std::to_string(p.num_disparities));
+              "numDisparities must be a positive multiple of 16" + got + std::to_string(p.num_disparities));
   requireSgbm(p.block_size >= 1 && p.block_size % 2 == 1,
-          "blockSize must be odd and >= 1 (OpenCV would run " + std::to_string(p.block_size) + " as " +
-              std::to_string(p.block_size <= 0 ? SgbmParams::kDefaultBlockSize : p.block_size | 1) + ")" + got +
-              std::to_string(p.block_size));
+              "blockSize must be odd and >= 1 (OpenCV would run " + std::to_string(p.block_size) + " as " +
+                  std::to_string(p.block_size <= 0 ? SgbmParams::kDefaultBlockSize : p.block_size | 1) + ")" + got +
+                  std::to_string(p.block_size));
   requireSgbm(p.block_size < std::min(frame.width, frame.height),
-          "blockSize " + std::to_string(p.block_size) + " must be smaller than the image's width and height (" +
-              std::to_string(frame.width) + "x" + std::to_string(frame.height) + ")");
+              "blockSize " + std::to_string(p.block_size) + " must be smaller than the image's width and height (" +
+                  std::to_string(frame.width) + "x" + std::to_string(frame.height) + ")");
   requireSgbm(p.p1 >= 1, "P1 must be >= 1 (OpenCV would run it as 2)" + got + std::to_string(p.p1));
-  requireSgbm(p.p2 > p.p1 && p.p2 <= kMaxP2, "P2 must be greater than P1 (" + std::to_string(p.p1) + ") and at most " +
-                                               std::to_string(kMaxP2) + " (OpenCV's 16-bit costs)" + got +
-                                               std::to_string(p.p2));
+  requireSgbm(p.p2 > p.p1 && p.p2 <= SgbmParams::kMaxP2,
+              "P2 must be greater than P1 (" + std::to_string(p.p1) + ") and at most " +
+                  std::to_string(SgbmParams::kMaxP2) + " (OpenCV's 16-bit costs)" + got + std::to_string(p.p2));
   requireSgbm(p.disp12_max_diff == SgbmParams::kOff || p.disp12_max_diff >= 1,
-          "disp12MaxDiff must be -1 (off) or >= 1 (OpenCV runs 0 as 1)" + got + std::to_string(p.disp12_max_diff));
+              "disp12MaxDiff must be -1 (off) or >= 1 (OpenCV runs 0 as 1)" + got + std::to_string(p.disp12_max_diff));
   requireSgbm(p.prefilter_cap % 2 == 1 && p.prefilter_cap >= kMinPrefilterCap && p.prefilter_cap <= kMaxPrefilterCap,
-          "preFilterCap must be odd and in [" + std::to_string(kMinPrefilterCap) + ", " +
-              std::to_string(kMaxPrefilterCap) + "] (OpenCV runs it as max(cap, 15) | 1)" + got +
-              std::to_string(p.prefilter_cap));
+              "preFilterCap must be odd and in [" + std::to_string(kMinPrefilterCap) + ", " +
+                  std::to_string(kMaxPrefilterCap) + "] (OpenCV runs it as max(cap, 15) | 1)" + got +
+                  std::to_string(p.prefilter_cap));
   requireSgbm(p.uniqueness_ratio >= 0,
-          "uniquenessRatio must be >= 0 (OpenCV would run a negative one as 10)" + got +
-              std::to_string(p.uniqueness_ratio));
-  requireSgbm(p.speckle_window_size >= 0, "speckleWindowSize must be >= 0" + got + std::to_string(p.speckle_window_size));
+              "uniquenessRatio must be >= 0 (OpenCV would run a negative one as 10)" + got +
+                  std::to_string(p.uniqueness_ratio));
+  requireSgbm(p.speckle_window_size >= 0,
+              "speckleWindowSize must be >= 0" + got + std::to_string(p.speckle_window_size));
   requireSgbm(p.speckle_range >= 0, "speckleRange must be >= 0" + got + std::to_string(p.speckle_range));
-  modeName(p.mode);
+  modeName(p.mode);  // throws for a value outside the enum
 }
 
 SgbmResult runStereoSGBM(const cv::Mat1b& left, const cv::Mat1b& right, const SgbmParams& params) {
@@ -116,7 +113,8 @@ SgbmResult runStereoSGBM(const cv::Mat1b& left, const cv::Mat1b& right, const Sg
                              "x" + std::to_string(right.rows));
   checkSgbmParams(params, left.size());
 
-  cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(params.min_disparity, params.num_disparities, params.block_size);
+  cv::Ptr<cv::StereoSGBM> sgbm =
+      cv::StereoSGBM::create(params.min_disparity, params.num_disparities, params.block_size);
   sgbm->setMinDisparity(params.min_disparity);
   sgbm->setNumDisparities(params.num_disparities);
   sgbm->setBlockSize(params.block_size);

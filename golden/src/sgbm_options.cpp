@@ -20,12 +20,15 @@ void addSgbmOptions(CLI::App& app, SgbmOptions& o) {
                      "MODE_SGBM_3WAY, hh4 = MODE_HH4 (4 paths)")
           ->check(CLI::IsMember(modes))
           ->capture_default_str(),
-      app.add_option("--sgbm-block-size", o.block_size, "cv::StereoSGBM's blockSize (odd, >= 1)")->capture_default_str(),
+      app.add_option("--sgbm-block-size", o.block_size, "cv::StereoSGBM's blockSize (odd, >= 1)")
+          ->capture_default_str(),
       o.p1_option = app.add_option("--sgbm-p1", o.p1,
-                                   "cv::StereoSGBM's P1 (>= 1; default " + std::to_string(SgbmParams::kP1PerWindowPixel) +
-                                       " x blockSize^2, " + std::to_string(SgbmParams{}.p1) + ")"),
+                                   "cv::StereoSGBM's P1 (>= 1; default " +
+                                       std::to_string(SgbmParams::kP1PerWindowPixel) + " x blockSize^2, " +
+                                       std::to_string(SgbmParams{}.p1) + ")"),
       o.p2_option = app.add_option("--sgbm-p2", o.p2,
-                                   "cv::StereoSGBM's P2 (> P1, <= 32767; default " + std::to_string(SgbmParams::kP2PerWindowPixel) +
+                                   "cv::StereoSGBM's P2 (> P1, <= " + std::to_string(SgbmParams::kMaxP2) +
+                                       "; default " + std::to_string(SgbmParams::kP2PerWindowPixel) +
                                        " x blockSize^2, " + std::to_string(SgbmParams{}.p2) + ")"),
       app.add_option("--sgbm-uniqueness-ratio", o.uniqueness_ratio, "cv::StereoSGBM's uniquenessRatio (>= 0, percent)")
           ->capture_default_str(),

@@ -42,6 +42,7 @@ TEST(SgbmParams, DefaultsAndDescription) {
   EXPECT_EQ(p.p2, 32 * 25);
   EXPECT_EQ(SgbmParams::p1For(7), 8 * 49);
   EXPECT_EQ(SgbmParams::p2For(7), 32 * 49);
+  EXPECT_EQ(SgbmParams::kMaxP2, 32767);
   EXPECT_EQ(p.openCvDisp12MaxDiff(), 64);  // off: no disparity pair differs by numDisparities
   const std::string text = p.describe();
   for (const char* field : {"numDisparities=64", "blockSize=5", "minDisparity=0", "P1=200", "P2=800",
@@ -61,7 +62,8 @@ TEST(RunStereoSGBM, EveryParameterReachesOpenCv) {
   const SgbmParams base = SgbmParams::fromSad({9, 32});
   const golden::SgbmResult reference = golden::runStereoSGBM(scene.left, scene.right, base);
   // The same parameters give the same map, so a difference below is the parameter's doing.
-  ASSERT_EQ(stereo::DisparityMap::mismatches(reference.map, golden::runStereoSGBM(scene.left, scene.right, base).map), 0);
+  const golden::SgbmResult again = golden::runStereoSGBM(scene.left, scene.right, base);
+  ASSERT_EQ(stereo::DisparityMap::mismatches(reference.map, again.map), 0);
 
   struct Change {
     const char* what;
@@ -153,7 +155,7 @@ TEST(RunStereoSGBM, RefusesWhatOpenCvWouldChangeOrReject) {
       {"blockSize", [](SgbmParams& p) { p.block_size = 31; }},  // not smaller than the 30 rows
       {"P1", [](SgbmParams& p) { p.p1 = 0; }},
       {"P2", [](SgbmParams& p) { p.p2 = p.p1; }},
-      {"P2", [](SgbmParams& p) { p.p2 = 32768; }},  // beyond OpenCV's 16-bit costs
+      {"P2", [](SgbmParams& p) { p.p2 = SgbmParams::kMaxP2 + 1; }},  // beyond OpenCV's 16-bit costs
       {"disp12MaxDiff", [](SgbmParams& p) { p.disp12_max_diff = 0; }},
       {"disp12MaxDiff", [](SgbmParams& p) { p.disp12_max_diff = -2; }},
       {"preFilterCap", [](SgbmParams& p) { p.prefilter_cap = 14; }},
@@ -178,7 +180,7 @@ TEST(RunStereoSGBM, RefusesWhatOpenCvWouldChangeOrReject) {
   // The edges of what is accepted.
   for (const auto& apply : std::vector<std::function<void(SgbmParams&)>>{
            [](SgbmParams& p) { p.block_size = 1; }, [](SgbmParams& p) { p.prefilter_cap = 127; },
-           [](SgbmParams& p) { p.p1 = 1; p.p2 = 2; }, [](SgbmParams& p) { p.p2 = 32767; },
+           [](SgbmParams& p) { p.p1 = 1; p.p2 = 2; }, [](SgbmParams& p) { p.p2 = SgbmParams::kMaxP2; },
            [](SgbmParams& p) { p.disp12_max_diff = 1; }}) {
     SgbmParams p = ok;
     apply(p);

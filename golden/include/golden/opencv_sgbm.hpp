@@ -5,6 +5,7 @@
 // uniquenessRatio, disp12MaxDiff <= 0); checkSgbmParams refuses each of them instead, naming the parameter.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -31,6 +32,9 @@ struct SgbmParams {
   static constexpr int kP2PerWindowPixel = 32;
   static constexpr int kDefaultBlockSize = 5;
   static constexpr int kOff = -1;  // disp12MaxDiff: no left-right check
+  // OpenCV keeps the path costs in 16 bits: a P2 beyond a short wraps (measured on teddy: 32768 leaves no correct
+  // pixel in any mode; already from about 32000 the costs overflow and accuracy falls).
+  static constexpr int kMaxP2 = std::numeric_limits<short>::max();
   static constexpr int p1For(int block_size) { return kP1PerWindowPixel * kChannels * block_size * block_size; }
   static constexpr int p2For(int block_size) { return kP2PerWindowPixel * kChannels * block_size * block_size; }
 
