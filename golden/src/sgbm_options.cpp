@@ -16,8 +16,8 @@ void addSgbmOptions(CLI::App& app, SgbmOptions& o) {
     modes.push_back(sgbmModeName(m));
   o.all = {
       app.add_option("--sgbm-mode", o.mode,
-                     "cv::StereoSGBM's mode: sgbm = MODE_SGBM (5 paths), hh = MODE_HH (8 paths), sgbm3way = "
-                     "MODE_SGBM_3WAY, hh4 = MODE_HH4 (4 paths)")
+                     "cv::StereoSGBM's mode: sgbm = MODE_SGBM (one pass, 5 directions), hh = MODE_HH (two "
+                     "passes, 8 directions), sgbm3way = MODE_SGBM_3WAY, hh4 = MODE_HH4")
           ->check(CLI::IsMember(modes))
           ->capture_default_str(),
       app.add_option("--sgbm-block-size", o.block_size, "cv::StereoSGBM's blockSize (odd, >= 1)")

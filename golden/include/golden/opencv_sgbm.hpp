@@ -16,8 +16,8 @@
 
 namespace golden {
 
-// cv::StereoSGBM's modes: MODE_SGBM (5 paths, one pass), MODE_HH (the full 8 paths, two passes), MODE_SGBM_3WAY
-// (5 paths, three-way parallel), MODE_HH4 (4 paths).
+// cv::StereoSGBM's modes: MODE_SGBM (one pass, 5 directions), MODE_HH (two passes, all 8 directions), and the
+// variants MODE_SGBM_3WAY and MODE_HH4, which OpenCV's header does not describe (each gives its own map).
 enum class SgbmMode { kSgbm, kHH, kSgbm3Way, kHH4 };
 // The option value ("sgbm", "hh", "sgbm3way", "hh4") and OpenCV's name ("MODE_SGBM", ...).
 const char* sgbmModeName(SgbmMode mode);
