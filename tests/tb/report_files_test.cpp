@@ -97,8 +97,12 @@ TEST_F(ReportFiles, TheSummaryEndsWithEveryFileWritten) {
 // per-frame table its bad1; bad --sgbm-* values, or the options without ground truth, exit 2 with one line.
 TEST_F(ReportFiles, StereoSgbmScoredBesideStereoBm) {
   const fs::path json = dir_ / "r.json";
-  const tooltest::ToolRun r = run({"--report", json.string(), "--sgbm-mode", "hh4", "--sgbm-block-size", "3",
-                                   "--sgbm-p2", "500", "--sgbm-disp12-max-diff", "1"});
+  cv::Mat1b mask_image(40, 72, std::uint8_t{0});
+  mask_image.colRange(30, 72).setTo(255);
+  const fs::path mask = dir_ / "nonocc.png";
+  ASSERT_TRUE(cv::imwrite(mask.string(), mask_image));
+  const tooltest::ToolRun r = run({"--report", json.string(), "--mask", mask.string(), "--sgbm-mode", "hh4",
+                                   "--sgbm-block-size", "3", "--sgbm-p2", "500", "--sgbm-disp12-max-diff", "1"});
   ASSERT_EQ(r.status, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("(cv::StereoSGBM numDisparities=16"), std::string::npos) << r.out;
   golden::SgbmParams want = golden::SgbmParams::fromSad({5, 16});
@@ -109,8 +113,11 @@ TEST_F(ReportFiles, StereoSgbmScoredBesideStereoBm) {
   want.disp12_max_diff = 1;
   const golden::SgbmResult sgbm = golden::runStereoSGBM(cv::imread((dir_ / "l.png").string(), cv::IMREAD_GRAYSCALE),
                                                         cv::imread((dir_ / "r.png").string(), cv::IMREAD_GRAYSCALE), want);
-  const stereo::Metrics m = stereo::score(sgbm.map, stereo::loadGroundTruth((dir_ / "gt.pfm").string(), 1.0)).all;
+  const stereo::Scores scores =
+      stereo::score(sgbm.map, stereo::loadGroundTruth((dir_ / "gt.pfm").string(), 1.0), mask_image);
+  const stereo::Metrics& m = scores.all;
   ASSERT_GT(m.evaluated_pixels, 0);
+  ASSERT_TRUE(scores.masked);
 
   const nlohmann::json j = nlohmann::json::parse(tooltest::readText(json));
   const nlohmann::json& a = j.at("accuracy").at("opencv_sgbm");
@@ -119,6 +126,9 @@ TEST_F(ReportFiles, StereoSgbmScoredBesideStereoBm) {
   EXPECT_EQ(a.at("bad1").get<double>(), m.bad1);
   EXPECT_EQ(a.at("evaluated_pixels").get<long long>(), m.evaluated_pixels);
   EXPECT_EQ(a.at("coverage").get<double>(), m.coverage);
+  EXPECT_EQ(a.at("mask").at("region_pixels").get<long long>(), 42 * 40);
+  EXPECT_EQ(a.at("mask").at("evaluated_pixels").get<long long>(), scores.masked->evaluated_pixels);
+  EXPECT_EQ(a.at("mask").at("bad1").get<double>(), scores.masked->bad1);
   EXPECT_EQ(j.at("frames").at(0).at("accuracy").at("opencv_sgbm_bad1").get<double>(), m.bad1);
 
   const auto expectRejected = [&](const std::vector<std::string>& args, const std::string& why) {
