@@ -1,7 +1,7 @@
 // What report.json and report.html say about a run, without a simulation: the canonical configuration string
 // (config.canonical) in both, the model and its lockstep verdict (the first divergence on a failure) on the page,
 // the synthesis figures beside the estimate, and tb::synthesisMismatches naming each field in which a stereo_synth
-// synth.json differs from the run's design.
+// synth.json differs from the run's design, and cv::StereoSGBM's figures (accuracy.opencv_sgbm) in both.
 #include <functional>
 #include <string>
 #include <vector>
@@ -198,6 +198,40 @@ TEST(ReportContent, ThePageShowsTheSynthesisFiguresBesideTheEstimate) {
   EXPECT_TRUE(has(html, "4000 .. 4321 LEs, 1500 registers, 6 M4K blocks, Fmax ~87 MHz")) << html;
   EXPECT_TRUE(has(html, "logic elements (synthesis)"));
   EXPECT_TRUE(has(html, "fits; 1.020 x the estimate"));
+}
+
+TEST(ReportContent, StereoSgbmFiguresOnTheJsonAndThePage) {
+  tb::Accuracy acc;
+  acc.model.bad1 = 0.25;
+  acc.model.region_pixels = 2048;
+  acc.opencv_bm = stereo::Metrics{};
+  acc.opencv_bm_params = "numDisparities=16 (StereoBM)";
+  stereo::Metrics sgbm;
+  sgbm.bad1 = 0.0625;
+  sgbm.region_pixels = 2048;
+  sgbm.evaluated_pixels = 1600;
+  sgbm.coverage = 1600.0 / 2048;
+  acc.opencv_sgbm = sgbm;
+  acc.opencv_sgbm_params = "numDisparities=16 blockSize=5 (StereoSGBM)";
+  acc.opencv_sgbm_seconds = 0.0123;
+  const json r = tb::buildReport(run(smallConfig(), tb::Model::kSystemC), result(), acc);
+  ASSERT_TRUE(r["accuracy"].contains("opencv_sgbm"));
+  EXPECT_EQ(r["accuracy"]["opencv_sgbm"]["bad1"], 0.0625);
+  EXPECT_EQ(r["accuracy"]["opencv_sgbm"]["evaluated_pixels"], 1600);
+  EXPECT_EQ(r["accuracy"]["opencv_sgbm"]["params"], acc.opencv_sgbm_params);
+  EXPECT_EQ(r["accuracy"]["opencv_sgbm"]["seconds"], 0.0123);
+  const std::string html = page(r);
+  EXPECT_TRUE(has(html, "<th>cv::StereoSGBM</th><td>0.00 %</td><td>6.25 %")) << html;  // bad 0.5, bad 1
+  EXPECT_TRUE(has(html, "cv::StereoSGBM: " + acc.opencv_sgbm_params));
+  EXPECT_TRUE(has(html, "<dt>cv::StereoSGBM</dt><dd>0.0123 s</dd>"));
+
+  // Without ground truth StereoSGBM does not run: no key, and the timing line says so.
+  acc.opencv_sgbm.reset();
+  const json without = tb::buildReport(run(smallConfig(), tb::Model::kSystemC), result(), acc);
+  EXPECT_FALSE(without["accuracy"].contains("opencv_sgbm"));
+  const std::string plain = page(tb::buildReport(run(smallConfig(), tb::Model::kSystemC), result(), std::nullopt));
+  EXPECT_FALSE(has(plain, "cv::StereoSGBM: "));
+  EXPECT_TRUE(has(plain, "<dt>cv::StereoSGBM</dt><dd>not run</dd>")) << plain;
 }
 
 }  // namespace
