@@ -5,6 +5,7 @@
 // uniquenessRatio, disp12MaxDiff <= 0); checkSgbmParams refuses each of them instead, naming the parameter.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -15,8 +16,8 @@
 
 namespace golden {
 
-// cv::StereoSGBM's modes: MODE_SGBM (5 paths, one pass), MODE_HH (the full 8 paths, two passes), MODE_SGBM_3WAY
-// (5 paths, three-way parallel), MODE_HH4 (4 paths).
+// cv::StereoSGBM's modes: MODE_SGBM (one pass, 5 directions), MODE_HH (two passes, all 8 directions), and the
+// variants MODE_SGBM_3WAY and MODE_HH4, which OpenCV's header does not describe (each gives its own map).
 enum class SgbmMode { kSgbm, kHH, kSgbm3Way, kHH4 };
 // The option value ("sgbm", "hh", "sgbm3way", "hh4") and OpenCV's name ("MODE_SGBM", ...).
 const char* sgbmModeName(SgbmMode mode);
@@ -31,6 +32,9 @@ struct SgbmParams {
   static constexpr int kP2PerWindowPixel = 32;
   static constexpr int kDefaultBlockSize = 5;
   static constexpr int kOff = -1;  // disp12MaxDiff: no left-right check
+  // OpenCV keeps the path costs in 16 bits: a P2 beyond a short wraps (measured on teddy: 32768 leaves no correct
+  // pixel in any mode; already from about 32000 the costs overflow and accuracy falls).
+  static constexpr int kMaxP2 = std::numeric_limits<short>::max();
   static constexpr int p1For(int block_size) { return kP1PerWindowPixel * kChannels * block_size * block_size; }
   static constexpr int p2For(int block_size) { return kP2PerWindowPixel * kChannels * block_size * block_size; }
 
