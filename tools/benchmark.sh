@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The simulation-speed benchmark: builds the project (tools/setup.sh), runs stereo_bench RUNS times for each
 # configuration, and prints a Markdown table of the medians across the runs (docs/performance.md explains each
-# figure). Every stereo_bench run times the golden model and cv::StereoBM in the same process as the simulation,
-# so the ratios compare runs made under the same machine load. With -p it profiles instead: one stereo_bench run
+# figure). Every stereo_bench run times the golden model, cv::StereoBM and cv::StereoSGBM in the same process as the
+# simulation, so the ratios compare runs made under the same machine load. With -p it profiles instead: one stereo_bench run
 # per configuration under valgrind's callgrind, counting only the simulation (inside sc_start), and prints where
 # its instructions go.
 #
@@ -142,41 +142,43 @@ benchmark_table() {
     done
     ((passed == runs)) || all_passed=0
     if ((${#jsons[@]} == 0)); then
-      wall_rows+=("| $scene | - | $window | $disparities | $units | $stage_text | 0/$runs | - | - | - | - | - | - | - |")
-      cpu_rows+=("| $scene | - | $window | $disparities | $units | $stage_text | - | - | - | - | - | - |")
+      wall_rows+=("| $scene | - | $window | $disparities | $units | $stage_text | 0/$runs | - | - | - | - | - | - | - | - | - |")
+      cpu_rows+=("| $scene | - | $window | $disparities | $units | $stage_text | - | - | - | - | - | - | - | - |")
       continue
     fi
     first="${jsons[0]}"
     local label size
     label="$(basename "$(figure "$first" scene)")"
     size="$(figure "$first" width)x$(figure "$first" height)"
-    wall_rows+=("$(printf '| %s | %s | %s | %s | %s | %s | %d/%d | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.1f |' \
+    wall_rows+=("$(printf '| %s | %s | %s | %s | %s | %s | %d/%d | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.4f | %.1f | %.1f | %.1f |' \
       "$label" "$size" "$window" "$disparities" "$units" "$stage_text" "$passed" "$runs" \
       "$(figure "$first" simulation.cycles_per_frame)" \
       "$(column simulation.cycles_per_second | median)" "$(column simulation.cycles_per_second | spread)" \
       "$(column simulation.wall_seconds | median)" "$(column golden.median_seconds | median)" \
-      "$(column opencv_bm.median_seconds | median)" "$(column ratios.sim_over_golden | median)" \
-      "$(column ratios.sim_over_opencv_bm | median)")")
-    cpu_rows+=("$(printf '| %s | %s | %s | %s | %s | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.1f | %.1f |' \
+      "$(column opencv_bm.median_seconds | median)" "$(column opencv_sgbm.median_seconds | median)" \
+      "$(column ratios.sim_over_golden | median)" "$(column ratios.sim_over_opencv_bm | median)" \
+      "$(column ratios.sim_over_opencv_sgbm | median)")")
+    cpu_rows+=("$(printf '| %s | %s | %s | %s | %s | %s | %.0f (%s) | %.3f | %.4f | %.4f | %.4f | %.1f | %.1f | %.1f |' \
       "$label" "$size" "$window" "$disparities" "$units" "$stage_text" \
       "$(column simulation.cycles_per_cpu_second | median)" "$(column simulation.cycles_per_cpu_second | spread)" \
       "$(column simulation.cpu_seconds | median)" "$(column golden.median_cpu_seconds | median)" \
-      "$(column opencv_bm.median_cpu_seconds | median)" "$(column ratios.sim_cpu_over_golden_cpu | median)" \
-      "$(column ratios.sim_cpu_over_opencv_bm_cpu | median)")")
+      "$(column opencv_bm.median_cpu_seconds | median)" "$(column opencv_sgbm.median_cpu_seconds | median)" \
+      "$(column ratios.sim_cpu_over_golden_cpu | median)" "$(column ratios.sim_cpu_over_opencv_bm_cpu | median)" \
+      "$(column ratios.sim_cpu_over_opencv_sgbm_cpu | median)")")
   done
   echo
   echo "Wall-clock time:"
   echo
   echo "| scene | size | w | D | P | stages | runs passed | cycles/frame | sim cycles/s (median, min-max) |" \
-    "sim s/frame | golden s | StereoBM s | sim / golden | sim / StereoBM |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    "sim s/frame | golden s | StereoBM s | StereoSGBM s | sim / golden | sim / StereoBM | sim / StereoSGBM |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   printf '%s\n' "${wall_rows[@]}"
   echo
   echo "CPU time:"
   echo
   echo "| scene | size | w | D | P | stages | sim cycles/CPU-s (median, min-max) | sim CPU s | golden CPU s |" \
-    "StereoBM CPU s | sim / golden | sim / StereoBM |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+    "StereoBM CPU s | StereoSGBM CPU s | sim / golden | sim / StereoBM | sim / StereoSGBM |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   printf '%s\n' "${cpu_rows[@]}"
 }
 

@@ -1,6 +1,6 @@
-// stereo_bench: the simulation-speed benchmark. In one process it times the golden model and cv::StereoBM on a
-// frame (medians over --repeats runs) and then streams the same frame once through the cycle-accurate SystemC
-// model, so the simulator's speed is reported beside two baselines measured under the same load.
+// stereo_bench: the simulation-speed benchmark. In one process it times the golden model, cv::StereoBM and
+// cv::StereoSGBM on a frame (medians over --repeats runs) and then streams the same frame once through the
+// cycle-accurate SystemC model, so the simulator's speed is reported beside three baselines measured under the same load.
 // Every figure is taken twice: wall-clock time, and the process's CPU time, which leaves out the time other
 // programs held the core (the machine is shared; on a quiet machine the two agree).
 // It asserts nothing about speed: exit 0 when the simulation matched the golden model, 1 when it did not,
@@ -21,6 +21,7 @@
 
 #include "generator/scene_generator.hpp"
 #include "golden/opencv_bm.hpp"
+#include "golden/opencv_sgbm.hpp"
 #include "golden/sad.hpp"
 #include "stereo/cli.hpp"
 #include "stereo/output_paths.hpp"
@@ -121,7 +122,7 @@ int run(const Options& o) {
 
   // Baselines first, each the median of o.repeats runs; the first golden map is the scoreboard's reference.
   // StereoBM's wall time is its own (compute() alone); its CPU time covers the whole runStereoBM call.
-  std::vector<double> golden_runs, bm_runs, golden_cpu_runs, bm_cpu_runs;
+  std::vector<double> golden_runs, bm_runs, golden_cpu_runs, bm_cpu_runs, sgbm_runs, sgbm_cpu_runs;
   stereo::DisparityMap expected;
   for (int i = 0; i < o.repeats; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -138,6 +139,17 @@ int run(const Options& o) {
     bm_cpu_runs.push_back(cpuSeconds() - c0);
     bm_runs.push_back(seconds);
   }
+  // cv::StereoSGBM with the runner's defaults (MODE_SGBM, blockSize 5): the library an SGM configuration is compared
+  // with, timed for every configuration so the SGM rows and the box rows share a baseline.
+  const golden::SgbmParams sgbm = golden::SgbmParams::fromSad(config.sad);
+  for (int i = 0; i < o.repeats; ++i) {
+    const double c0 = cpuSeconds();
+    const double seconds = golden::runStereoSGBM(scene.left, scene.right, sgbm).seconds;
+    sgbm_cpu_runs.push_back(cpuSeconds() - c0);
+    sgbm_runs.push_back(seconds);
+  }
+  const double sgbm_s = median(sgbm_runs);
+  const double sgbm_cpu_s = median(sgbm_cpu_runs);
   const double golden_s = median(golden_runs);
   const double bm_s = median(bm_runs);
   const double golden_cpu_s = median(golden_cpu_runs);
@@ -186,17 +198,24 @@ int run(const Options& o) {
                          {"median_cpu_seconds", bm_cpu_s},
                          {"runs_cpu_seconds", bm_cpu_runs},
                          {"params", bm.describe()}};
+  report["opencv_sgbm"] = {{"median_seconds", sgbm_s},
+                           {"runs_seconds", sgbm_runs},
+                           {"median_cpu_seconds", sgbm_cpu_s},
+                           {"runs_cpu_seconds", sgbm_cpu_runs},
+                           {"params", sgbm.describe()}};
   report["ratios"] = {{"sim_over_golden", sim.wall_seconds / golden_s},
+                      {"sim_over_opencv_sgbm", sim.wall_seconds / sgbm_s},
+                      {"sim_cpu_over_opencv_sgbm_cpu", sim_cpu_s / sgbm_cpu_s},
                       {"sim_over_opencv_bm", sim.wall_seconds / bm_s},
                       {"sim_cpu_over_golden_cpu", sim_cpu_s / golden_cpu_s},
                       {"sim_cpu_over_opencv_bm_cpu", sim_cpu_s / bm_cpu_s}};
 
   std::printf("stereo_bench: %s %dx%d %s: sim %s, %lld cycles in %.3f s = %.0f cycles/s "
-              "(CPU time %.3f s = %.0f cycles/s); golden %.4f s, StereoBM %.4f s (medians of %d); "
-              "sim/golden %.1fx, sim/StereoBM %.1fx\n",
+              "(CPU time %.3f s = %.0f cycles/s); golden %.4f s, StereoBM %.4f s, StereoSGBM %.4f s (medians of %d); "
+              "sim/golden %.1fx, sim/StereoBM %.1fx, sim/StereoSGBM %.1fx\n",
               scene.name.c_str(), scene.left.cols, scene.left.rows, config.describe().c_str(), sim.passed() ? "PASS" : "FAIL", sim.simulated_cycles, sim.wall_seconds,
-              cycles_per_s, sim_cpu_s, cycles_per_cpu_s, golden_s, bm_s, o.repeats, sim.wall_seconds / golden_s,
-              sim.wall_seconds / bm_s);
+              cycles_per_s, sim_cpu_s, cycles_per_cpu_s, golden_s, bm_s, sgbm_s, o.repeats, sim.wall_seconds / golden_s,
+              sim.wall_seconds / bm_s, sim.wall_seconds / sgbm_s);
   if (hdl) {
     const double hdl_rate = hdl->wall_seconds > 0.0 ? hdl->simulated_cycles / hdl->wall_seconds : 0.0;
     const double hdl_cpu_rate = hdl->cpu_seconds > 0.0 ? hdl->simulated_cycles / hdl->cpu_seconds : 0.0;
@@ -227,7 +246,7 @@ int run(const Options& o) {
 
 int sc_main(int argc, char* argv[]) {
   Options o;
-  CLI::App app{"Simulation-speed benchmark: SystemC model vs golden model vs cv::StereoBM on one frame.",
+  CLI::App app{"Simulation-speed benchmark: SystemC model vs golden model vs cv::StereoBM and cv::StereoSGBM on one frame.",
                "stereo_bench"};
   stereo::setUpTool(app, "stereo_bench", tb::toolLibraries());
   namespace group = stereo::cli;
