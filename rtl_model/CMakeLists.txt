@@ -12,6 +12,8 @@ add_library(stereo_rtl STATIC
   sad_array.cpp
   column_costs.cpp
   wta_tree.cpp
+  sgm_path_unit.cpp
+  sgm_aggregation.cpp
   frame_controller.cpp
   disparity_output.cpp
   prefilter_xsobel.cpp

@@ -1,5 +1,7 @@
 #include "frame_controller.hpp"
 
+#include "sgm_path_unit.hpp"
+
 namespace rtl {
 
 FrameController::FrameController(sc_core::sc_module_name name, const stereo::PipelineConfig& config,
@@ -9,6 +11,10 @@ FrameController::FrameController(sc_core::sc_module_name name, const stereo::Pip
       sweeps_(config.sweeps()),
       radius_(config.sad.margin()),
       delayed_(config.sad.lrCheck() || config.sad.medianFilter()),
+      sgm_(config.sad.sgm()),
+      min_sgm_width_(config.sad.sgm() && (config.sad.sgm_paths & ~stereo::sgm_path::kLeft) != 0u
+                         ? SgmPathUnit::minWidth(config)
+                         : 0),
       output_fifo_depth_(output_fifo_depth) {
 }
 
@@ -130,6 +136,26 @@ FrameController::Tag FrameController::delayedTagOf(long long k) const {
   return t;
 }
 
+void FrameController::setSgmFields(Slot& s) const {
+  // The window's centre (x - R, y - R), its column modulo W (a row's first R slots centre on the row before).
+  const int first_column = config_.sad.disparities - 1 + 2 * radius_;  // of a completing pixel with p in V
+  const bool p_in = y_ >= 2 * radius_ && x_ >= first_column;
+  const int centre = x_ >= radius_ ? x_ - radius_ : x_ - radius_ + width_;
+  s.sgm_centre = static_cast<std::uint16_t>(centre);
+  s.sgm_region = centre == width_ - 1 ? kSgmCentreLastColumn : 0u;
+  if (!p_in) return;
+  // q = (xc + dx, yc + dy) in V: the left neighbour needs xc - 1 >= D - 1 + R, the row above yc - 1 >= R, the
+  // right one xc + 1 < W - R (rows below V and columns right of it are never reached).
+  unsigned region = s.sgm_region | kSgmCentreInRegion;
+  for (int i = 0; i < stereo::sgm_path::kCount; ++i) {
+    const int dx = stereo::sgm_path::kDx[i], dy = stereo::sgm_path::kDy[i];
+    const bool column_in = dx < 0 ? x_ - 1 >= first_column : dx > 0 ? x_ + 1 < width_ : true;
+    const bool row_in = dy < 0 ? y_ - 1 >= 2 * radius_ : true;
+    if (column_in && row_in) region |= 1u << i;
+  }
+  s.sgm_region = static_cast<std::uint16_t>(region);
+}
+
 bool FrameController::admitPair() {
   const Beat l = left_fifo_.front();
   const Beat r = right_fifo_.front();
@@ -141,7 +167,7 @@ bool FrameController::admitPair() {
       return false;
     }
     if (l.width < config_.sad.minWidth() || l.width > config_.max_width || l.height < config_.sad.minHeight() ||
-        l.height > stereo::Limits::kMaxHeight) {
+        l.height > stereo::Limits::kMaxHeight || l.width < min_sgm_width_) {
       raise(ProtocolError::kUnsupportedFrameSize);
       return false;
     }
@@ -164,6 +190,7 @@ bool FrameController::admitPair() {
   pixel_tag_ = tagOf(x_, y_);
   pixel_ends_frame_ = last;
   pixel_flush_ = radius_ * width_ + radius_;
+  if (config_.sad.sgm()) setSgmFields(pixel_slot_);
   if (delayed_) {
     pixel_slot_.pixel_valid = y_ >= 2 * radius_ && x_ >= config_.sad.disparities - 1 + 2 * radius_;
     pixel_flush_ += static_cast<int>(extraLag());
@@ -202,6 +229,10 @@ void FrameController::tick() {
   if (!have_work && !flush_alone && !left_fifo_.empty() && !right_fifo_.empty()) have_work = admitPair();
   const bool last_group = have_work && next_group_ == sweeps_ - 1;
   const bool work_emits = last_group && pixel_tag_.emit;
+  // Where the decision to issue an emitting pixel is taken: at its last group, or with SGM at its first, so that
+  // its groups then follow on consecutive slots (SgmAggregation re-serialises a pixel's sums at a fixed latency).
+  // Once the first group is out nothing else can take the credit or start a flush before the last one.
+  const bool gate = sgm_ ? have_work && next_group_ == 0 && pixel_tag_.emit : work_emits;
   const bool credit = in_flight_ < output_fifo_depth_;
 
   Slot s;
@@ -209,7 +240,7 @@ void FrameController::tick() {
   Tag tag;
   if (flush_remaining_ > 0) {
     // Border pixels of the previous frame go first; they ride on slots that emit nothing.
-    issue_work = have_work && !work_emits;
+    issue_work = have_work && !gate;
     if (credit) {
       tag.emit = true;
       tag.invalid = true;
@@ -227,7 +258,7 @@ void FrameController::tick() {
         ++flush_index_;
       }
     }
-  } else if (have_work && (!work_emits || credit)) {
+  } else if (have_work && (!gate || credit)) {
     issue_work = true;
     if (work_emits) tag = pixel_tag_;
   }

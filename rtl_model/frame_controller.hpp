@@ -12,7 +12,8 @@
 //   completing input pixel has y >= 2r and x >= D - 1 + 2r.
 // - Credits: at most fifoDepth output pixels are in flight between here and the sink.
 // - Protocol checks: a frame must start with startofpacket on both inputs, end with endofpacket on both at pixel
-//   W x H, and have a supported size; a violation raises status_error (sticky) with the first error's code.
+//   W x H, and have a supported size (with SGM row paths also W >= SgmPathUnit::minWidth); a violation raises
+//   status_error (sticky) with the first error's code.
 //   Pixels before a valid startofpacket are dropped.
 //
 // Ports: left_*/right_* (Avalon-ST in), cfg_width/cfg_height (sampled with the left startofpacket beat),
@@ -24,6 +25,8 @@
 // in pixel_valid the validity of the pixel its window completes; and a frame's R W + R + E last outputs are
 // flushed on slots of their own (no next-frame work beside them), each carrying one stream position through
 // LrCheck and MedianFilter (emit_from_work set, its column the position's), the next frame waiting meanwhile.
+// SGM: each work slot carries its window's centre column and which path neighbours lie in V (Slot::sgm_region),
+// and an emitting pixel takes its credit before its first group so its D / P slots follow back to back.
 // Latency: 2 cycles (input FIFO register, slot register). Cost: two 2-entry FIFOs, left entries 10 + 32 bits
 // (pixel, sop, eop, and the 16-bit frame size fields sampled with the beat), right entries 10 bits; the frame's
 // width in bitsFor(max_width) bits and height in 14 (up to Limits::kMaxHeight = 8192); a column counter of
@@ -118,6 +121,9 @@ class FrameController : public ClockedBlock {
   const int sweeps_;
   const int radius_;    // the margin R: r, + c / 2 with census
   const bool delayed_;  // left-right check or median on
+  const bool sgm_;      // SGM aggregation: Slot::sgm_centre and sgm_region, and an emitting pixel's slots unbroken
+  const int min_sgm_width_;  // with SGM row paths: SgmPathUnit::minWidth (their read-after-write distance)
+  void setSgmFields(Slot& s) const;  // for the pair at (x_, y_)
   long long extraLag() const;  // E
   const int output_fifo_depth_;
   RegisterFifo<Beat, kInputFifoDepth> left_fifo_, right_fifo_;

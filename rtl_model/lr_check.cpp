@@ -26,13 +26,13 @@ LrCheck::LrCheck(sc_core::sc_module_name name, const stereo::PipelineConfig& con
 long long LrCheck::registerBits() const {
   const long long db = config_.disparityBits();
   const long long d = disparities_;
-  return d * (config_.costBits() + db + 1) + d * (db + 1) + (d - 1) * (db + 1) + align_ * (db + 2) + 32 +
+  return d * (config_.aggregatedCostBits() + db + 1) + d * (db + 1) + (d - 1) * (db + 1) + align_ * (db + 2) + 32 +
          (db + cost::slotControlBits(config_) + 1);
 }
 
 Resources LrCheck::estimate() const {
   using namespace cost;
-  const int cb = config_.costBits();
+  const int cb = config_.aggregatedCostBits();
   const int db = config_.disparityBits();
   const int control = slotControlBits(config_);
   Resources r;

@@ -9,7 +9,6 @@ namespace rtl {
 
 const stereo::PipelineConfig& StereoTop::validated(const stereo::PipelineConfig& config) {
   config.validate();
-  if (config.sad.sgm()) throw stereo::ConfigError("aggregation sgm: the SystemC model has no SGM blocks yet");
   return config;
 }
 
@@ -36,6 +35,8 @@ StereoTop::CensusBlocks::CensusBlocks(const stereo::PipelineConfig& config)
 StereoTop::LrBlocks::LrBlocks(const stereo::PipelineConfig& config)
     : check("lr_check", config, config.sad.lr_check) {}
 
+StereoTop::SgmBlocks::SgmBlocks(const stereo::PipelineConfig& config) : aggregation("sgm", config) {}
+
 StereoTop::MedianBlocks::MedianBlocks(const stereo::PipelineConfig& config) : filter("median", config) {}
 
 StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
@@ -43,6 +44,7 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
       config_(validated(config)),
       opencv(config_.openCvMode() ? std::make_unique<OpenCvBlocks>(config_) : nullptr),
       census(config_.sad.census() ? std::make_unique<CensusBlocks>(config_) : nullptr),
+      sgm(config_.sad.sgm() ? std::make_unique<SgmBlocks>(config_) : nullptr),
       lr(config_.sad.lrCheck() ? std::make_unique<LrBlocks>(config_) : nullptr),
       median(config_.sad.medianFilter() ? std::make_unique<MedianBlocks>(config_) : nullptr),
       controller("controller", config_, Timing::outputFifoDepth(config_)),
@@ -141,9 +143,18 @@ void StereoTop::bindCostsAndWinner() {
 
   wta.clk(clk);
   wta.reset(reset);
-  wta.costs(costs_);
+  wta.costs(matchedCosts());
   wta.winner(winner_);
+  if (!sgm) return;
+  // SGM: the aggregation between the array and the tree, whose bus carries the path sums S.
+  sgm->aggregation.clk(clk);
+  sgm->aggregation.reset(reset);
+  sgm->aggregation.costs(costs_);
+  sgm->aggregation.aggregated(sgm->aggregated);
+  sgm->aggregated.write(idle);
 }
+
+RegisterBus<CostBeat>& StereoTop::matchedCosts() { return sgm ? sgm->aggregated : costs_; }
 
 void StereoTop::bindOpenCvStages() {
   OpenCvBlocks& o = *opencv;
@@ -176,7 +187,7 @@ sc_core::sc_signal_inout_if<WinnerBeat>& StereoTop::bindMatchingStages() {
   if (lr) {
     lr->check.clk(clk);
     lr->check.reset(reset);
-    lr->check.costs(costs_);
+    lr->check.costs(matchedCosts());
     lr->check.winner(winner_);
     lr->check.checked(lr->checked);
     last = &lr->checked;
@@ -218,6 +229,7 @@ std::vector<ClockedBlock*> StereoTop::clockedBlocks() {
                                  &o.subpixel});
   }
   if (census) blocks.insert(blocks.end(), {&census->left_census, &census->right_census});
+  if (sgm) blocks.push_back(&sgm->aggregation);
   if (lr) blocks.push_back(&lr->check);
   if (median) blocks.push_back(&median->filter);
   return blocks;
@@ -230,6 +242,7 @@ std::vector<RegisterBusBase*> StereoTop::registerBuses() {
   if (census)
     buses.insert(buses.end(), {&census->left_vectors, &census->right_vectors, &census->left_columns,
                                &census->right_columns});
+  if (sgm) buses.push_back(&sgm->aggregated);
   if (lr) buses.push_back(&lr->checked);
   if (median) buses.push_back(&median->filtered);
   return buses;
@@ -249,6 +262,7 @@ void StereoTop::tick() {
     opencv->store.tick();
   }
   wta.tick();
+  if (sgm) sgm->aggregation.tick();
   if (opencv) opencv->texture.tick();
   sad_array.tick();
   right_lines.tick();
@@ -280,7 +294,7 @@ Footprint StereoTop::footprint() const {
   f.line_buffers += right_lines.footprint();
   f.sad_units = config_.parallel_units;
   f.comparator_nodes = wta.comparatorNodes();
-  const long long node_bits = config_.costBits() + config_.disparityBits();
+  const long long node_bits = config_.aggregatedCostBits() + config_.disparityBits();
   f.register_bits = sad_array.registerBits() + static_cast<long long>(f.comparator_nodes) * node_bits +
                     static_cast<long long>(output.fifoDepth()) * (outputDataBits() + 3);
   if (opencv) {
@@ -292,6 +306,11 @@ Footprint StereoTop::footprint() const {
   if (census) {
     f.line_buffers += census->left_census.footprint();
     f.line_buffers += census->right_census.footprint();
+  }
+  if (sgm) {
+    // The row paths' memories are block RAM like the line buffers (the M4K count the DSE reads).
+    f.line_buffers += sgm->aggregation.footprint();
+    f.register_bits += sgm->aggregation.registerBits();
   }
   if (lr) f.register_bits += lr->check.registerBits();
   if (median) f.line_buffers += median->filter.footprint();
@@ -330,6 +349,12 @@ ResourceEstimate StereoTop::estimate() const {
     add(census->left_census, census->left_census.estimate());
     add(census->right_census, census->right_census.estimate());
   }
+  if (sgm) {
+    const SgmAggregation& a = sgm->aggregation;
+    add(a, a.estimate());
+    for (const SgmPathUnit& u : a.units())
+      detail(std::string(a.name()) + ".path_" + stereo::sgm_path::kNames[u.path()], u.estimate(), 1);
+  }
   if (lr) add(lr->check, lr->check.estimate());
   if (median) add(median->filter, median->filter.estimate());
   return e;
@@ -364,6 +389,7 @@ void StereoTop::trace(sc_core::sc_trace_file* tf) const {
     census->left_census.trace(tf);
     census->right_census.trace(tf);
   }
+  if (sgm) sgm->aggregation.trace(tf);
   if (lr) lr->check.trace(tf);
   if (median) median->filter.trace(tf);
 }

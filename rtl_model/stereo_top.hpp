@@ -16,6 +16,9 @@
 // DisparityOutput:
 //   FrameController -slot-> CensusTransform (left, right) -census-> LineBuffer -census columns-> SadArray
 //   WtaTree -winner-> LrCheck -checked-> MedianFilter -filtered-> DisparityOutput
+// With aggregation sgm an SgmAggregation (one SgmPathUnit per path) sits between the SadArray and the WtaTree; the
+// tree and the check read its bus of path sums S instead of the window costs:
+//   SadArray -costs-> SgmAggregation -aggregated-> WtaTree (and LrCheck)
 // In SAD mode with none of them the design is the one drawn above.
 //
 // Structural parameters (mode, window, disparities, parallel units, maximum line width) come from one validated
@@ -34,6 +37,7 @@
 #include "median_filter.hpp"
 #include "prefilter_xsobel.hpp"
 #include "register_bus.hpp"
+#include "sgm_aggregation.hpp"
 #include "subpixel_unit.hpp"
 #include "texture_accumulator.hpp"
 #include "uniqueness_checker.hpp"
@@ -102,6 +106,8 @@ class StereoTop : public ClockedBlock {
   sc_core::sc_signal_inout_if<WinnerBeat>& bindMatchingStages();
   void bindOutput(sc_core::sc_signal_inout_if<WinnerBeat>& winner);
   void clockFromOneProcess();  // the blocks and buses, clocked by tick()
+  // The cost bus the tree and the check read: the SadArray's, or with SGM the aggregation's path sums.
+  RegisterBus<CostBeat>& matchedCosts();
   // The design's clocked blocks, which this module clocks from its one process, tick().
   std::vector<ClockedBlock*> clockedBlocks();
   // Every register bus of the elaborated design.
@@ -160,6 +166,13 @@ class StereoTop : public ClockedBlock {
     MedianFilter filter;
     RegisterBus<WinnerBeat> filtered{"median_filtered"};
   };
+  // SGM aggregation: the block and the bus of path sums it drives (to the tree and the check).
+  struct SgmBlocks {
+    explicit SgmBlocks(const stereo::PipelineConfig& config);
+    SgmAggregation aggregation;
+    RegisterBus<CostBeat> aggregated{"sgm_aggregated"};
+  };
+  std::unique_ptr<SgmBlocks> sgm;        // set with aggregation sgm
   std::unique_ptr<LrBlocks> lr;          // set with the left-right check
   std::unique_ptr<MedianBlocks> median;  // set with the median
 

@@ -3,8 +3,10 @@
 namespace rtl {
 
 std::ostream& operator<<(std::ostream& os, const Slot& s) {
-  return os << "{work=" << s.work << " new=" << s.new_column << " x=" << s.column << " g=" << s.group
-            << " emit=" << s.emit << " inv=" << s.out_invalid << "}";
+  os << "{work=" << s.work << " new=" << s.new_column << " x=" << s.column << " g=" << s.group
+     << " emit=" << s.emit << " inv=" << s.out_invalid;
+  if (s.sgm_region != 0u) os << " xc=" << s.sgm_centre << " sgm=0x" << std::hex << s.sgm_region << std::dec;
+  return os << "}";
 }
 std::ostream& operator<<(std::ostream& os, const ColumnBeat& b) { return os << b.slot; }
 std::ostream& operator<<(std::ostream& os, const CostBeat& b) { return os << b.slot << " costs=" << b.cost.size(); }
@@ -32,6 +34,8 @@ void sc_trace(sc_core::sc_trace_file* tf, const Slot& s, const std::string& name
   sc_core::sc_trace(tf, s.group, name + ".group");
   sc_core::sc_trace(tf, s.emit, name + ".emit");
   sc_core::sc_trace(tf, s.out_invalid, name + ".out_invalid");
+  sc_core::sc_trace(tf, s.sgm_centre, name + ".sgm_centre");
+  sc_core::sc_trace(tf, s.sgm_region, name + ".sgm_region");
 }
 void sc_trace(sc_core::sc_trace_file* tf, const ColumnBeat& b, const std::string& name) {
   sc_trace(tf, b.slot, name + ".slot");

@@ -48,13 +48,25 @@ struct Slot {
   // controller sets it for the pixel whose window the slot completes; LrCheck and MedianFilter rewrite it for the
   // pixel they output.
   bool pixel_valid = false;
+  // SGM (PipelineConfig sad.sgm()): the column of the pixel the slot's window centres on (its raster position
+  // R W + R pixels back, so a row's first R slots carry the previous row's last centres), and which neighbours the
+  // aggregation may take: bit i set when q = p - r of path sgm_path::kOrder[i] lies in this frame's valid region V,
+  // bit kSgmCentreInRegion when p itself does, kSgmCentreLastColumn when xc = W - 1. The controller sets both on
+  // every work slot; 0 without SGM.
+  std::uint16_t sgm_centre = 0;
+  std::uint16_t sgm_region = 0;
 
   // Every field, compared as the slot's bytes (the fields leave no padding: see the static_assert below); the
   // kernel compares each bus's old and new beat at every write.
   bool operator==(const Slot& o) const { return std::memcmp(this, &o, sizeof(Slot)) == 0; }
 };
-static_assert(sizeof(Slot) == 8 * sizeof(bool) + 2 * sizeof(std::uint8_t) + 2 * sizeof(std::uint16_t),
+static_assert(sizeof(Slot) == 8 * sizeof(bool) + 2 * sizeof(std::uint8_t) + 4 * sizeof(std::uint16_t),
               "Slot::operator== compares bytes: the fields must leave no padding");
+
+// Slot::sgm_region's bit for the centre pixel p itself (bits 0 .. 3 are the paths' neighbours q), and the bit set
+// when the centre is the row's last column (the row memories' next read wraps to column 0).
+constexpr std::uint16_t kSgmCentreInRegion = 1u << stereo::sgm_path::kCount;
+constexpr std::uint16_t kSgmCentreLastColumn = 1u << (stereo::sgm_path::kCount + 1);
 
 // A slot that carries one pixel of the stream downstream of the WtaTree (LrCheck, MedianFilter): the last group
 // of an input pixel, or a flush slot (which carries no work; with delayed output the controller issues the flush

@@ -8,6 +8,7 @@
 #include "median_filter.hpp"
 #include "prefilter_xsobel.hpp"
 #include "sad_array.hpp"
+#include "sgm_aggregation.hpp"
 #include "subpixel_unit.hpp"
 #include "uniqueness_checker.hpp"
 #include "wta_tree.hpp"
@@ -19,7 +20,8 @@ int Timing::pipelineLatency(const stereo::PipelineConfig& config) {
                          ? PrefilterXSobel::kLatency + UniquenessChecker::kLatency + SubpixelUnit::kLatency
                          : 0;
   const stereo::SadConfig& sad = config.sad;
-  const int matching = (sad.census() ? CensusTransform::kLatency : 0) + (sad.lrCheck() ? LrCheck::kLatency : 0) +
+  const int matching = (sad.census() ? CensusTransform::kLatency : 0) +
+                       (sad.sgm() ? SgmAggregation::latency(config) : 0) + (sad.lrCheck() ? LrCheck::kLatency : 0) +
                        (sad.medianFilter() ? MedianFilter::kLatency : 0);
   return FrameController::kLatency + LineBuffer::kLatency + SadArray::kLatency + WtaTree::latency(config) +
          DisparityOutput::kLatency + opencv + matching;

@@ -19,7 +19,8 @@ namespace rtl {
 struct Timing {
   // Sum of the block latencies along the datapath: FrameController + LineBuffer + SadArray + WtaTree +
   // DisparityOutput (the last one ends at the sink's acceptance edge), and in the OpenCV mode PrefilterXSobel +
-  // UniquenessChecker + SubpixelUnit; + CensusTransform, LrCheck, MedianFilter when on. The latency when P = D.
+  // UniquenessChecker + SubpixelUnit; + CensusTransform, SgmAggregation, LrCheck, MedianFilter when on. The
+  // latency when P = D.
   static int pipelineLatency(const stereo::PipelineConfig& config);
   // pipelineLatency + (input FIFO depth + 1 [+ prefilter FIFO depth - 1]) (D / P - 1).
   static int latencyCycles(const stereo::PipelineConfig& config);

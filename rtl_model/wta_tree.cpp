@@ -34,7 +34,7 @@ WtaTree::WtaTree(sc_core::sc_module_name name, const stereo::PipelineConfig& con
       leaves_(static_cast<std::size_t>(config.parallel_units)),
       config_(config) {
   // wtaMinKey's 32-bit keys (stereo::Limits keeps both far inside).
-  if (config.parallel_units > 256 || config.costBits() > 23)
+  if (config.parallel_units > 256 || config.aggregatedCostBits() > 23)
     throw stereo::ConfigError("WtaTree: at most 256 units and 23-bit costs");
 }
 
@@ -49,7 +49,7 @@ int WtaTree::comparatorNodes() const {
 }
 
 Resources WtaTree::estimate() const {
-  const int cost_bits = config_.costBits();
+  const int cost_bits = config_.aggregatedCostBits();  // the window costs, or with SGM the path sums
   const int index_bits = config_.wtaLevels();  // a candidate's index within the group
   const int control_bits = cost::slotControlBits(config_);
   Resources r;

@@ -13,9 +13,9 @@
 // same choice every node makes). The model computes that minimum once at the input and carries it with the slot
 // down a delay line of ceil(log2 P) registers: the same winners at the same cycles as a level-by-level tree, for
 // a fraction of the work.
-// Latency: ceil(log2 P) + 1 cycles. Cost per node of level l: a costBits comparator and a (costBits + l - 1)-bit
-// 2:1 mux plus its register (the index bits that vary at that level); P - 1 nodes, plus the running-winner
-// register (and its comparator when D / P > 1).
+// Latency: ceil(log2 P) + 1 cycles. Cost per node of level l (costBits: aggregatedCostBits, the path sums with
+// SGM): a costBits comparator and a (costBits + l - 1)-bit 2:1 mux plus its register (the index bits that vary
+// at that level); P - 1 nodes, plus the running-winner register (and its comparator when D / P > 1).
 #pragma once
 
 #include <cstdint>

@@ -2,6 +2,7 @@
 # harness, one simulation per test process.
 stereo_add_gtest(test_rtl_unit
   SOURCES m4k_test.cpp wta_test.cpp config_test.cpp stream_print_test.cpp column_costs_test.cpp
+          sgm_path_unit_test.cpp
   LIBS stereo_rtl stereo_sc_gtest_main
   LABELS unit
   TIMEOUT 60)
@@ -12,7 +13,7 @@ stereo_add_gtest(test_rtl_blocks
   LABELS sim
   TIMEOUT 60)
 stereo_add_gtest(test_rtl_latency
-  SOURCES block_latency_test.cpp matching_blocks_test.cpp
+  SOURCES block_latency_test.cpp matching_blocks_test.cpp sgm_blocks_test.cpp
   LIBS stereo_rtl stereo_sc_gtest_main
   LABELS sim
   TIMEOUT 60)

@@ -1,0 +1,140 @@
+#include "sgm_path_unit.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace rtl {
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void sgmPathCells(const std::uint32_t* cost, const std::uint32_t* prev, std::uint32_t prev_min, std::uint32_t p1,
+                  std::uint32_t p2, int n, std::uint32_t* out) {
+  const std::uint32_t jump = prev_min + p2;
+  for (int d = 0; d < n; ++d) {
+    const std::uint32_t lower = prev[d - 1] + p1, higher = prev[d + 1] + p1;
+    std::uint32_t m = std::min(prev[d], jump);
+    m = std::min(m, std::min(lower, higher));
+    out[d] = cost[d] + (m - prev_min);
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+std::uint32_t sgmMinimum(const std::uint32_t* v, int n) {
+  std::uint32_t m = v[0];
+  for (int d = 1; d < n; ++d) m = std::min(m, v[d]);
+  return m;
+}
+
+int SgmPathUnit::minWidth(const stereo::PipelineConfig& config) {
+  const int groups = config.sweeps();
+  return 1 + (3 + groups - 1) / groups;  // the least W with (W - 1) D / P >= 3
+}
+
+SgmPathUnit::SgmPathUnit(const stereo::PipelineConfig& config, int path)
+    : config_(config),
+      path_(path),
+      disparities_(config.sad.disparities),
+      path_bits_(config.sgmPathBits()),
+      p1_(static_cast<std::uint32_t>(config.sad.sgm_p1)),
+      p2_(static_cast<std::uint32_t>(config.sad.sgm_p2)),
+      m_register_(stereo::sgm_path::kDy[path] == 0 && config.sweeps() >= 2),
+      word_offset_(1 - stereo::sgm_path::kDx[path]),
+      l_(static_cast<std::size_t>(config.sad.disparities) + 2, kSgmFar) {
+  const std::size_t word = static_cast<std::size_t>(disparities_) + 3;
+  store_.assign(word, kSgmFar);
+  if (!rowPath()) return;
+  ram_ = std::make_unique<M4kRam>(config.max_width, static_cast<int>(word * sizeof(std::uint32_t)));
+  words_.assign(static_cast<std::size_t>(word_offset_) + 1, std::vector<std::uint32_t>(word, kSgmFar));
+}
+
+void SgmPathUnit::clear() {
+  std::fill(l_.begin() + 1, l_.end() - 1, 0u);
+  m_ = 0;
+  for (auto& w : words_) std::fill(w.begin(), w.end(), kSgmFar);
+  words_head_ = 0;
+}
+
+void SgmPathUnit::readAhead(int address) {
+  if (ram_) ram_->read(address);
+}
+
+void SgmPathUnit::loadPath(const std::uint32_t* cost, bool q_in) {
+  const std::uint32_t* prev = nullptr;
+  std::uint32_t prev_min = 0;
+  if (ram_) {
+    // The RAM's output (column xc + 1) enters the ring; the word this path takes is word_offset_ pixels old.
+    std::vector<std::uint32_t>& head = words_[static_cast<std::size_t>(words_head_)];
+    std::memcpy(head.data(), ram_->q(), head.size() * sizeof(std::uint32_t));
+    words_head_ = words_head_ == word_offset_ ? 0 : words_head_ + 1;
+    const std::vector<std::uint32_t>& w = words_[static_cast<std::size_t>(words_head_)];
+    prev = w.data() + 1;
+    prev_min = w[static_cast<std::size_t>(disparities_) + 2];
+  } else {
+    prev = l_.data() + 1;
+    prev_min = m_register_ ? m_ : sgmMinimum(prev, disparities_);
+  }
+  std::uint32_t* out = l_.data() + 1;
+  if (!q_in) {
+    std::copy(cost, cost + disparities_, out);
+    return;
+  }
+  // The cells read L_r(q) and write L_r(p): for the L path both are the L register (its old value), so the
+  // cells' results go through a copy of it (the hardware's register reads before it loads).
+  if (!ram_) {
+    std::copy(l_.begin(), l_.end(), store_.begin());
+    sgmPathCells(cost, store_.data() + 1, prev_min, p1_, p2_, disparities_, out);
+    return;
+  }
+  sgmPathCells(cost, prev, prev_min, p1_, p2_, disparities_, out);
+}
+
+void SgmPathUnit::storePath(int centre) {
+  const std::uint32_t m = sgmMinimum(l_.data() + 1, disparities_);
+  if (!ram_) {
+    m_ = m;  // read only with m_register_ (otherwise the min tree feeds the cells directly)
+    return;
+  }
+  std::copy(l_.begin(), l_.end(), store_.begin());  // [kSgmFar, L, kSgmFar]
+  store_[static_cast<std::size_t>(disparities_) + 2] = m;
+  ram_->write(centre, reinterpret_cast<const std::uint8_t*>(store_.data()));
+}
+
+long long SgmPathUnit::registerBits() const {
+  // The L register, the M register (L with D / P >= 2) or the word registers and the write-data register.
+  const long long word = static_cast<long long>(disparities_ + 1) * path_bits_;
+  return static_cast<long long>(disparities_) * path_bits_ + (m_register_ ? path_bits_ : 0) +
+         (rowPath() ? (word_offset_ + 1) * word : 0);
+}
+
+MemoryFootprint SgmPathUnit::footprint() const {
+  return rowPath() ? packIntoM4k(config_.max_width, (disparities_ + 1) * path_bits_) : MemoryFootprint{};
+}
+
+Resources SgmPathUnit::estimate() const {
+  using namespace cost;
+  const int b = path_bits_;
+  Resources r;
+  // Per cell: L(q, d) + P1 (its neighbours' cells share it), the 4-input min (3 comparators, 3 2:1 muxes), the
+  // select of C alone when q lies outside V, - M and + C (registered in the L register).
+  const Resources cell = adder(b, false) + comparator(b) * 3 + mux(2, b, false) * 3 + mux(2, b, false) +
+                         adder(b, false) + adder(b, true);
+  r += cell * disparities_;
+  r += adder(b, false);  // M + P2
+  // The min tree: D - 1 nodes, each a comparator and a 2:1 mux.
+  r += (comparator(b) + mux(2, b, false)) * (disparities_ - 1);
+  if (m_register_) r += cost::registerBits(b);
+  if (rowPath()) {
+    const int word = (disparities_ + 1) * b;
+    r += memory(config_.max_width, word);
+    // The word registers after the RAM's output, the write-data register, the read address (xc + 1, or 0 after
+    // the last column: an incrementer and a clear).
+    r += cost::registerBits(static_cast<long long>(word_offset_ + 1) * word);
+    r += adder(config_.columnBits(), true);
+  }
+  return r;
+}
+
+}  // namespace rtl
