@@ -1,7 +1,5 @@
 #include "frame_controller.hpp"
 
-#include "sgm_path_unit.hpp"
-
 namespace rtl {
 
 FrameController::FrameController(sc_core::sc_module_name name, const stereo::PipelineConfig& config,
@@ -12,9 +10,7 @@ FrameController::FrameController(sc_core::sc_module_name name, const stereo::Pip
       radius_(config.sad.margin()),
       delayed_(config.sad.lrCheck() || config.sad.medianFilter()),
       sgm_(config.sad.sgm()),
-      min_sgm_width_(config.sad.sgm() && (config.sad.sgm_paths & ~stereo::sgm_path::kLeft) != 0u
-                         ? SgmPathUnit::minWidth(config)
-                         : 0),
+      min_sgm_width_(config.sgmMinWidth()),
       output_fifo_depth_(output_fifo_depth) {
 }
 
@@ -119,6 +115,7 @@ FrameController::Tag FrameController::tagOf(int x, int y) const {
   const long long lag = static_cast<long long>(radius_) * width_ + radius_;
   t.emit = k >= lag;
   t.sop = k == lag;
+  t.eop = k - lag == static_cast<long long>(width_) * height_ - 1;  // no flush: lag 0 (window 1, SGM)
   t.invalid = !(y >= 2 * radius_ && x >= config_.sad.disparities - 1 + 2 * radius_);
   return t;
 }
@@ -128,6 +125,7 @@ FrameController::Tag FrameController::delayedTagOf(long long k) const {
   const long long lag = static_cast<long long>(radius_) * width_ + radius_ + extraLag();
   t.emit = k >= lag;
   t.sop = k == lag;
+  t.eop = k - lag == static_cast<long long>(width_) * height_ - 1;  // lag 0: the frame's last pixel ends it
   // The output pixel's own position (the hardware's output counters).
   const long long m = k - lag;
   const long long ym = m / width_, xm = m % width_;

@@ -12,7 +12,7 @@
 //   completing input pixel has y >= 2r and x >= D - 1 + 2r.
 // - Credits: at most fifoDepth output pixels are in flight between here and the sink.
 // - Protocol checks: a frame must start with startofpacket on both inputs, end with endofpacket on both at pixel
-//   W x H, and have a supported size (with SGM row paths also W >= SgmPathUnit::minWidth); a violation raises
+//   W x H, and have a supported size (with SGM row paths also W >= sgmMinWidth()); a violation raises
 //   status_error (sticky) with the first error's code.
 //   Pixels before a valid startofpacket are dropped.
 //
@@ -122,7 +122,7 @@ class FrameController : public ClockedBlock {
   const int radius_;    // the margin R: r, + c / 2 with census
   const bool delayed_;  // left-right check or median on
   const bool sgm_;      // SGM aggregation: Slot::sgm_centre and sgm_region, and an emitting pixel's slots unbroken
-  const int min_sgm_width_;  // with SGM row paths: SgmPathUnit::minWidth (their read-after-write distance)
+  const int min_sgm_width_;  // PipelineConfig::sgmMinWidth(): with row paths, their memories' write-to-read distance
   void setSgmFields(Slot& s) const;  // for the pair at (x_, y_)
   long long extraLag() const;  // E
   const int output_fifo_depth_;

@@ -19,13 +19,15 @@
 // Alignment: the costs reach this block WtaTree::latency cycles before the winner of the same slot; the final
 // right disparity of each cost slot waits in a delay line of that many registers (db + 2 bits).
 //
-// Ports: costs (SadArray's bus), winner (WtaTree), checked (the winner beat of pixel p: disparity, and
-// slot.pixel_valid cleared when rejected or invalid; the slot's other fields are the winner beat's).
+// Ports: costs (SadArray's bus, or SgmAggregation's with SGM), winner (WtaTree), checked (the winner beat of
+// pixel p: disparity, and slot.pixel_valid cleared when rejected or invalid; the slot's other fields are the
+// winner beat's).
 // Latency: 1 cycle (the check into the output register), plus D - 1 pixels of lag.
 // Cost (costBits: aggregatedCostBits, the path sums with SGM): D running winners of (costBits + disparityBits
 // + 1) bits (a 3:1 choice per bit: shift, hold, load) with P comparators and, with D / P > 1, a D / P : 1 select
-// of the P compared entries; D final right disparities and D - 1 left winners of (disparityBits + 1) bits; the alignment delay line; a D:1 select, a subtractor and a comparator for the check;
-// a 32-bit rejection counter; the output register (estimate()).
+// of the P compared entries; D final right disparities and D - 1 left winners of (disparityBits + 1) bits; the
+// alignment delay line; a D:1 select, a subtractor and a comparator for the check; a 32-bit rejection counter;
+// the output register (estimate()).
 #pragma once
 
 #include <cstdint>

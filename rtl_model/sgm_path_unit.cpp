@@ -28,11 +28,6 @@ std::uint32_t sgmMinimum(const std::uint32_t* v, int n) {
   return m;
 }
 
-int SgmPathUnit::minWidth(const stereo::PipelineConfig& config) {
-  const int groups = config.sweeps();
-  return 1 + (3 + groups - 1) / groups;  // the least W with (W - 1) D / P >= 3
-}
-
 SgmPathUnit::SgmPathUnit(const stereo::PipelineConfig& config, int path)
     : config_(config),
       path_(path),

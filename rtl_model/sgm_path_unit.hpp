@@ -17,8 +17,8 @@
 //   T one register, TL two. A read never meets a word this row has already overwritten: column a is read by
 //   centre a - 1, before centre a of the same row writes it, and after centre a of the row above did: that write
 //   happened W - 1 pixels earlier, at least (W - 1) D / P edges, which is more than the two edges from the
-//   writer's last group to its write as long as (W - 1) D / P >= 3 (minWidth(); the controller refuses
-//   narrower frames with row paths).
+//   writer's last group to its write as long as (W - 1) D / P >= 3 (PipelineConfig::sgmMinWidth(); the
+//   controller refuses narrower frames with row paths, as PipelineConfig::validateFrame does).
 // Latency: part of SgmAggregation's (the L register loads the edge after the pixel's last group).
 // Cost per path: D cells, each an adder L(q, d) + P1 (shared by the neighbours' cells), a 4-input min as 3
 // comparators and 3 2:1 muxes, the q-outside-V select, a subtractor (- M) and an adder (+ C) into the L register;
@@ -49,8 +49,6 @@ class SgmPathUnit {
  public:
   // path: the bit index i of stereo::sgm_path::kOrder.
   SgmPathUnit(const stereo::PipelineConfig& config, int path);
-  // Smallest frame width the row paths' read-after-write distance allows at this D / P: (W - 1) D / P >= 3.
-  static int minWidth(const stereo::PipelineConfig& config);
 
   int path() const { return path_; }
   bool rowPath() const { return stereo::sgm_path::kDy[path_] != 0; }

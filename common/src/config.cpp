@@ -115,6 +115,9 @@ void PipelineConfig::validateFrame(int width, int height) const {
     sad.validateFrame(width, height);
   if (width > max_width)
     throw ConfigError("image width " + str(width) + " exceeds the line buffers' maximum width " + str(max_width));
+  if (width < sgmMinWidth())
+    throw ConfigError("image width " + str(width) + " is below " + str(sgmMinWidth()) +
+                      ", the narrowest frame the SGM row paths' memories take at D / P = " + str(sweeps()));
 }
 
 std::string PipelineConfig::describeMatching() const {

@@ -58,10 +58,15 @@ TEST(SgmPathUnit, LeftPathOneRowOneCycleLoop) { runLeftRow(3); }
 TEST(SgmPathUnit, LeftPathOneRowWithTheMRegister) { runLeftRow(1); }
 
 TEST(SgmPathUnit, RowPathsNeedThreeEdgesFromWriteToRead) {
-  // (W - 1) D / P >= 3: W >= 4 at one group, 3 at two, 2 from three groups on.
-  EXPECT_EQ(rtl::SgmPathUnit::minWidth(sgmConfig(4, 4, stereo::sgm_path::kTop, 2, 5)), 4);
-  EXPECT_EQ(rtl::SgmPathUnit::minWidth(sgmConfig(4, 2, stereo::sgm_path::kTop, 2, 5)), 3);
-  EXPECT_EQ(rtl::SgmPathUnit::minWidth(sgmConfig(3, 1, stereo::sgm_path::kTop, 2, 5)), 2);
+  // (W - 1) D / P >= 3: W >= 4 at one group, 3 at two, 2 from three groups on; no limit with the L path alone.
+  EXPECT_EQ(sgmConfig(1, 1, stereo::sgm_path::kTop, 2, 5).sgmMinWidth(), 4);
+  EXPECT_EQ(sgmConfig(2, 1, stereo::sgm_path::kTopLeft, 2, 5).sgmMinWidth(), 3);
+  EXPECT_EQ(sgmConfig(3, 1, stereo::sgm_path::kTopRight, 2, 5).sgmMinWidth(), 2);
+  EXPECT_EQ(sgmConfig(1, 1, stereo::sgm_path::kLeft, 2, 5).sgmMinWidth(), 0);
+  const stereo::PipelineConfig narrow = sgmConfig(1, 1, stereo::sgm_path::kTop, 2, 5);
+  EXPECT_THROW(narrow.validateFrame(3, 8), stereo::ConfigError);
+  EXPECT_NO_THROW(narrow.validateFrame(4, 8));
+  EXPECT_NO_THROW(sgmConfig(1, 1, stereo::sgm_path::kLeft, 2, 5).validateFrame(2, 8));
 }
 
 }  // namespace

@@ -26,6 +26,12 @@ stereo_add_gtest(test_tb_matching
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+# SGM aggregation against the golden model, with its timing formulas.
+stereo_add_gtest(test_tb_sgm
+  SOURCES sgm_sim_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 120)
 stereo_add_gtest(test_tb_matching_cli
   SOURCES matching_tb_cli_test.cpp
   LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main

@@ -53,6 +53,13 @@ struct PipelineConfig {
   // tree compares (paths x that); without SGM aggregatedCostBits() is costBits() and sgmPathBits() 0.
   int sgmPathBits() const { return sad.sgm() ? bitsFor(sad.maxPathCost()) : 0; }
   int aggregatedCostBits() const { return sad.sgm() ? bitsFor(sad.maxAggregatedCost()) : costBits(); }
+  // SGM with a row path (TL, T or TR): the narrowest frame the pipeline's row memories take, the least W with
+  // (W - 1) D / P >= 3 (a column's word is written two edges after its pixel's last slot and read back by the
+  // pixel W - 1 places later: docs/architecture.md); 0 otherwise. validateFrame() checks it.
+  int sgmMinWidth() const {
+    if ((sad.sgm() ? sad.sgm_paths & ~sgm_path::kLeft : 0u) == 0u) return 0;
+    return 1 + (3 + sweeps() - 1) / sweeps();
+  }
   int disparityBits() const { return bitsFor(static_cast<std::uint32_t>(sad.disparities - 1)); }
   int columnBits() const { return bitsFor(static_cast<std::uint32_t>(max_width - 1)); }
   // Register levels of the winner-take-all comparator tree over P costs: ceil(log2 P) (none for one unit).
