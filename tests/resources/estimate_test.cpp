@@ -313,3 +313,34 @@ TEST(Cyclone2Fit, ReferenceDesignFlipsWhereTheArithmeticSays) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(TopEstimate, SgmRowMemoriesPackIntoM4kAndShowInTheTotal) {
+  // SAD w 3, D 16, P 16, 128 pixels wide, P2 = 128: L_r <= 9 x 255 + 128 = 2423, 12 bits; a row path's word is
+  // D + 1 = 17 of them, 204 bits: 128 x 36 blocks, 1 x 6 = 6 per row path (128 x 32: 7; 256 x 18: 12). The line
+  // buffers (128 x 16 each) take one block each.
+  stereo::PipelineConfig c = testcfg::pipeline(3, 16, 16, 128);
+  const rtl::ResourceEstimate box = estimateOf(c);
+  c.sad.aggregation = stereo::Aggregation::kSgm;
+  ASSERT_EQ(c.sgmPathBits(), 12);
+  rtl::StereoTop top("sgm_estimate_top", c);
+  const rtl::ResourceEstimate e = top.estimate();
+  EXPECT_EQ(box.total.m4k_blocks, 2);
+  EXPECT_EQ(block(e, "sgm").resources.m4k_blocks, 3 * 6);
+  EXPECT_EQ(block(e, "sgm").resources.memory_bits, 3LL * 128 * 17 * 12);
+  EXPECT_EQ(block(e, "sgm.path_T").resources.m4k_blocks, 6);
+  EXPECT_EQ(block(e, "sgm.path_L").resources.m4k_blocks, 0);
+  EXPECT_EQ(e.total.m4k_blocks, 2 + 18);
+  // The footprint the reports and the DSE read counts the same memories.
+  EXPECT_EQ(top.footprint().line_buffers.m4k_blocks, e.total.m4k_blocks);
+  // The aggregation's line is its own logic plus its path units (the detail lines).
+  rtl::Resources parts = top.sgm->aggregation.estimateOwn();
+  for (const char* path : {"sgm.path_L", "sgm.path_TL", "sgm.path_T", "sgm.path_TR"}) parts += block(e, path).resources;
+  EXPECT_EQ(parts, block(e, "sgm").resources);
+  // The tree compares S (4 x 2423: 14 bits) instead of the 12-bit window costs: it grows.
+  EXPECT_GT(block(e, "wta").resources.logic_elements, block(box, "wta").resources.logic_elements);
+  EXPECT_GT(e.total.logic_elements, box.total.logic_elements + block(e, "sgm").resources.logic_elements - 1);
+}
+
+}  // namespace
