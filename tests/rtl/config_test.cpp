@@ -71,6 +71,17 @@ TEST(Timing, FormulasFollowTheBlockLatencies) {
   // With P < D in the OpenCV mode a pixel also waits in the prefilter's FIFO (3 of its 4 places): (2 + 1 + 3) x 3.
   bm.parallel_units = 16;
   EXPECT_EQ(rtl::Timing::latencyCycles(bm), 26 + 6 * 3);
+  // SGM adds SgmAggregation's D / P + 3 (collect, cells, sum, output register, and the pixel's later groups):
+  // census c 5, w 3, D 64: 2 + 2 + 3 + 3 (CensusTransform) + 4 + 7 + 1 = 22 at P = 64; at P = 16, 4 + 3 = 7 and a
+  // 4-level tree (5): 23, + 3 x 3 queued; the cycles per frame keep D / P slots per pixel.
+  stereo::PipelineConfig sgm = pipeline(3, 64, 64);
+  sgm.sad.cost = stereo::CostFunction::kCensus;
+  sgm.sad.aggregation = stereo::Aggregation::kSgm;
+  EXPECT_EQ(rtl::Timing::pipelineLatency(sgm), 22);
+  EXPECT_EQ(rtl::Timing::steadyStateCyclesPerFrame(sgm, 640, 480), 640LL * 480);
+  sgm.parallel_units = 16;
+  EXPECT_EQ(rtl::Timing::pipelineLatency(sgm), 23);
+  EXPECT_EQ(rtl::Timing::latencyCycles(sgm), 23 + 3 * 3);
 }
 
 }  // namespace

@@ -80,7 +80,11 @@ TEST(SgmSim, TopLeftAloneSadTimeMultiplexed) { runTimed(configOf(3, 8, 2, Sgm{kT
 
 TEST(SgmSim, TopAloneWindowOneMarginZero) { runTimed(configOf(1, 4, 4, Sgm{kTop}), 21, 9, 3); }
 
-TEST(SgmSim, TopRightAloneOneDisparity) { runTimed(configOf(1, 1, 1, Sgm{kTopRight}), 13, 9, 4); }
+TEST(SgmSim, TopRightAloneLeftSadTimeMultiplexed) { runTimed(configOf(3, 8, 4, Sgm{kTopRight}), 29, 13, 8); }
+
+// D = 1 at margin 0: V is the whole frame, so column 0 takes T from the row above (the row memory's read after a
+// row's last column wraps to column 0).
+TEST(SgmSim, TopAndTopRightOneDisparityMarginZero) { runTimed(configOf(1, 1, 1, Sgm{kTop | kTopRight}), 13, 9, 4); }
 
 TEST(SgmSim, AllPathsCensusCheckMedianFullyParallel) {
   runTimed(configOf(3, 16, 16, Sgm{stereo::sgm_path::kAll, true, 5, 1, true, 16, 128}), 45, 21, 5);
