@@ -87,11 +87,12 @@ void SgmPathUnit::loadPath(const std::uint32_t* cost, bool q_in) {
 }
 
 void SgmPathUnit::storePath(int centre) {
-  const std::uint32_t m = sgmMinimum(l_.data() + 1, disparities_);
   if (!ram_) {
-    m_ = m;  // read only with m_register_ (otherwise the min tree feeds the cells directly)
+    // The M register (without it, at D / P = 1, the min tree feeds the cells directly).
+    if (m_register_) m_ = sgmMinimum(l_.data() + 1, disparities_);
     return;
   }
+  const std::uint32_t m = sgmMinimum(l_.data() + 1, disparities_);
   std::copy(l_.begin(), l_.end(), store_.begin());  // [kSgmFar, L, kSgmFar]
   store_[static_cast<std::size_t>(disparities_) + 2] = m;
   ram_->write(centre, reinterpret_cast<const std::uint8_t*>(store_.data()));
