@@ -37,16 +37,19 @@ SgmPathUnit::SgmPathUnit(const stereo::PipelineConfig& config, int path)
       p2_(static_cast<std::uint32_t>(config.sad.sgm_p2)),
       m_register_(stereo::sgm_path::kDy[path] == 0 && config.sweeps() >= 2),
       word_offset_(1 - stereo::sgm_path::kDx[path]),
-      l_(static_cast<std::size_t>(config.sad.disparities) + 2, kSgmFar) {
+      l_(static_cast<std::size_t>(config.sad.disparities) + 3, kSgmFar) {
   const std::size_t word = static_cast<std::size_t>(disparities_) + 3;
-  store_.assign(word, kSgmFar);
-  if (!rowPath()) return;
+  if (!rowPath()) {
+    store_.assign(word, kSgmFar);
+    return;
+  }
   ram_ = std::make_unique<M4kRam>(config.max_width, static_cast<int>(word * sizeof(std::uint32_t)));
   words_.assign(static_cast<std::size_t>(word_offset_) + 1, std::vector<std::uint32_t>(word, kSgmFar));
 }
 
 void SgmPathUnit::clear() {
-  std::fill(l_.begin() + 1, l_.end() - 1, 0u);
+  std::fill(l_.begin() + 1, l_.begin() + 1 + disparities_, 0u);
+  l_[static_cast<std::size_t>(disparities_) + 2] = 0;
   m_ = 0;
   for (auto& w : words_) std::fill(w.begin(), w.end(), kSgmFar);
   words_head_ = 0;
@@ -92,10 +95,9 @@ void SgmPathUnit::storePath(int centre) {
     if (m_register_) m_ = sgmMinimum(l_.data() + 1, disparities_);
     return;
   }
-  const std::uint32_t m = sgmMinimum(l_.data() + 1, disparities_);
-  std::copy(l_.begin(), l_.end(), store_.begin());  // [kSgmFar, L, kSgmFar]
-  store_[static_cast<std::size_t>(disparities_) + 2] = m;
-  ram_->write(centre, reinterpret_cast<const std::uint8_t*>(store_.data()));
+  // The L register with M_r beside it is the word: [kSgmFar, L, kSgmFar, M].
+  l_[static_cast<std::size_t>(disparities_) + 2] = sgmMinimum(l_.data() + 1, disparities_);
+  ram_->write(centre, reinterpret_cast<const std::uint8_t*>(l_.data()));
 }
 
 long long SgmPathUnit::registerBits() const {

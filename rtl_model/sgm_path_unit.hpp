@@ -75,12 +75,12 @@ class SgmPathUnit {
   const std::uint32_t p1_, p2_;
   const bool m_register_;  // L path with D / P >= 2
   const int word_offset_;  // row paths: 0 (TR: the RAM's output), 1 (T) or 2 (TL) word registers back
-  std::vector<std::uint32_t> l_;  // the L register, [kSgmFar, L(0 .. D - 1), kSgmFar]
+  std::vector<std::uint32_t> l_;  // the L register, [kSgmFar, L(0 .. D - 1), kSgmFar, M] (M: row paths' word)
   std::uint32_t m_ = 0;           // the M register
   std::unique_ptr<M4kRam> ram_;   // row paths: words [kSgmFar, L(0 .. D - 1), kSgmFar, M] (the pads are the model's)
   std::vector<std::vector<std::uint32_t>> words_;  // the RAM's output and the word registers, a ring
   int words_head_ = 0;
-  std::vector<std::uint32_t> store_;  // row paths: the word being written; L: the old L the cells read
+  std::vector<std::uint32_t> store_;  // L: the old L the cells read
 };
 
 }  // namespace rtl
