@@ -61,6 +61,8 @@ std::vector<Beat> frame(int width, int height, long long eop_at, bool with_sop =
 // Runs the script through a StereoTop (both inputs carry the same beats, but for right_eop_flipped) and returns
 // status_code at the end.
 // The OpenCV mode (window 5, 16 disparities) puts the prefilters in front of the controller.
+int statusWith(const stereo::PipelineConfig& config, const std::vector<Beat>& script, bool* error);
+
 int statusAfter(const std::vector<Beat>& script, bool* error, bool opencv = false) {
   stereo::PipelineConfig config;
   config.sad.window = opencv ? 5 : 3;
@@ -68,6 +70,23 @@ int statusAfter(const std::vector<Beat>& script, bool* error, bool opencv = fals
   config.parallel_units = 4;
   config.max_width = 64;
   if (opencv) config.mode = stereo::Mode::kOpenCvBm;
+  return statusWith(config, script, error);
+}
+
+// SGM with the T path at window 1, D = P = 1: the narrowest frame the row memory takes is 4 wide
+// (PipelineConfig::sgmMinWidth), narrower than the definition's 2.
+stereo::PipelineConfig sgmTopConfig() {
+  stereo::PipelineConfig config;
+  config.sad.window = 1;
+  config.sad.disparities = 1;
+  config.parallel_units = 1;
+  config.max_width = 64;
+  config.sad.aggregation = stereo::Aggregation::kSgm;
+  config.sad.sgm_paths = stereo::sgm_path::kTop;
+  return config;
+}
+
+int statusWith(const stereo::PipelineConfig& config, const std::vector<Beat>& script, bool* error) {
   sc_core::sc_clock clk("clk", harness::period());
   sc_core::sc_signal<bool> reset("reset"), status_error("status_error");
   rtl::StreamWires<std::uint8_t> left("left_"), right("right_");
@@ -143,6 +162,20 @@ TEST(FrameControllerProtocol, UnsupportedFrameSize) {
   // Narrower than disparities + window = 7.
   EXPECT_EQ(statusAfter(frame(6, 5, 29), &error), static_cast<int>(rtl::ProtocolError::kUnsupportedFrameSize));
   EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, SgmRowPathFrameNarrowerThanItsMemoryTakes) {
+  bool error = false;
+  ASSERT_EQ(sgmTopConfig().sgmMinWidth(), 4);
+  EXPECT_EQ(statusWith(sgmTopConfig(), frame(3, 4, 11), &error),
+            static_cast<int>(rtl::ProtocolError::kUnsupportedFrameSize));
+  EXPECT_TRUE(error);
+}
+
+TEST(FrameControllerProtocol, SgmRowPathNarrowestFrameRaisesNothing) {
+  bool error = true;
+  EXPECT_EQ(statusWith(sgmTopConfig(), frame(4, 4, 15), &error), 0);
+  EXPECT_FALSE(error);
 }
 
 TEST(FrameControllerProtocol, StartOfPacketInsideAFrame) {
