@@ -85,6 +85,14 @@ Resources FrameController::estimate() const {
     r += counter(x_bits) + counter(row_bits) + comparator(x_bits) * 2 + comparator(row_bits) * 2;
     r += counter(x_bits) + adder(lag_bits, false) + registerBits(1);
   }
+  if (sgm_) {
+    // SGM's slot fields: the centre column x - R, or x - R + W in a row's first R slots (two adders and a 2:1
+    // mux), the neighbours' region bits against constants and W (x - 1 >= D - 1 + 2R, x + 1 < W, y - 1 >= 2R)
+    // and the last-column flag, all loaded with the pair into the slot register beside its other fields.
+    r += adder(x_bits, false) * 2 + mux(2, x_bits, false);
+    r += comparator(x_bits) * 2 + comparator(row_bits) + equality(x_bits, false);
+    r += mux(2, x_bits + stereo::sgm_path::kCount + 2, true);
+  }
   return r;
 }
 
@@ -188,7 +196,7 @@ bool FrameController::admitPair() {
   pixel_tag_ = tagOf(x_, y_);
   pixel_ends_frame_ = last;
   pixel_flush_ = radius_ * width_ + radius_;
-  if (config_.sad.sgm()) setSgmFields(pixel_slot_);
+  if (sgm_) setSgmFields(pixel_slot_);
   if (delayed_) {
     pixel_slot_.pixel_valid = y_ >= 2 * radius_ && x_ >= config_.sad.disparities - 1 + 2 * radius_;
     pixel_flush_ += static_cast<int>(extraLag());
