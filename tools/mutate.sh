@@ -48,6 +48,7 @@ declare -A sets=(
   [tbcli]='^FailingRunExitsOne\.'
   [common]='^(DisparityMap|ImageIo|Pfm|GroundTruth|Masks|DerivedOcclusion|Metrics|PipelineConfig|Cases/PfmMalformed|LoaderBadInput|GoldenCli)\.|^Cases/PfmMalformed'
   [matching]='^MatchingBlocks\.|^MatchingSim\.'
+  [sgm]='^SgmSim\.|^SgmBlocks\.|^SgmPath'
   [browser]='^ReportBrowser\.'
   [eval]='^(Pictures|Progress)\.'
   # The Verilog twin's mutants: lockstep against the SystemC model (the RTL's assertions on) in the configuration with
@@ -74,6 +75,7 @@ declare -A targets=(
   [tbcli]='test_tb_checker_cli tb_fault_run'
   [common]='test_eval_unit test_rtl_unit test_golden_cli stereo_golden'
   [matching]='test_rtl_latency test_tb_matching'
+  [sgm]='test_tb_sgm test_rtl_latency test_rtl_unit'
   [browser]='test_tb_report_browser stereo_tb'
   [eval]='test_eval_unit'
   [hdl]='test_hdl_lockstep'

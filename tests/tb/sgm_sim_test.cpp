@@ -3,8 +3,9 @@
 // measured (the latency includes SgmAggregation::latency). Covered: each path alone, all four, two pairs; P = D and
 // P < D; SAD and census; windows 1 (margin 0, every pixel in V) and 3; D = 1; odd sizes; with the left-right check
 // and the median; frames of different sizes back to back (a wider frame after a narrower one meets the narrower
-// frame's words in the row memories); input gaps, output stalls and a mid-frame reset; and the scoreboard seen
-// failing on a model whose penalty differs from the reference's. One simulation per test process; small frames.
+// frame's words in the row memories); input gaps, output stalls (also a sink slower than the pipeline) and a
+// mid-frame reset; and the scoreboard seen failing on a model whose penalty differs from the reference's. One
+// simulation per test process; small frames.
 #include <gtest/gtest.h>
 
 #include "golden/sad.hpp"
@@ -122,6 +123,19 @@ TEST(SgmSim, GapsStallsAndResetAllPaths) {
   simtest::expectVerified(r);
   EXPECT_GE(r.abandonedFrames(), 1);
   EXPECT_LT(r.firstCompleteFrame(), frames.size());
+}
+
+TEST(SgmSim, SinkSlowerThanThePipelineKeepsEachPixelsGroupsTogether) {
+  // The sink takes a beat on 15 % of the cycles, the pipeline offers one per D / P = 4: the credits run out, and an
+  // emitting pixel must wait before its first group (not between its groups, where its sums would leave early).
+  tb::SimOptions options;
+  options.config = configOf(3, 8, 2, Sgm{stereo::sgm_path::kAll, false, 3, 1, false});
+  options.output_stall_probability = 0.85;
+  options.seed = 11;
+  const std::vector<tb::Frame> frames = framesOf(options.config.sad, {{24, 10}, {24, 10}}, 60);
+  const tb::SimResult r = tb::runSimulation(options, frames);
+  simtest::expectVerified(r);
+  EXPECT_EQ(r.compared_pixels, 2LL * 24 * 10);
 }
 
 TEST(SgmSim, ScoreboardSeesADifferentPenalty) {
