@@ -323,6 +323,9 @@ TEST(TopEstimate, SgmRowMemoriesPackIntoM4kAndShowInTheTotal) {
   stereo::PipelineConfig c = testcfg::pipeline(3, 16, 16, 128);
   const rtl::ResourceEstimate box = estimateOf(c);
   c.sad.aggregation = stereo::Aggregation::kSgm;
+  c.sad.sgm_paths = stereo::sgm_path::kAll;
+  c.sad.sgm_p1 = 16;
+  c.sad.sgm_p2 = 128;
   ASSERT_EQ(c.sgmPathBits(), 12);
   rtl::StereoTop top("sgm_estimate_top", c);
   const rtl::ResourceEstimate e = top.estimate();

@@ -77,6 +77,7 @@ TEST(Timing, FormulasFollowTheBlockLatencies) {
   stereo::PipelineConfig sgm = pipeline(3, 64, 64);
   sgm.sad.cost = stereo::CostFunction::kCensus;
   sgm.sad.aggregation = stereo::Aggregation::kSgm;
+  sgm.sad.sgm_paths = stereo::sgm_path::kAll;
   EXPECT_EQ(rtl::Timing::pipelineLatency(sgm), 22);
   EXPECT_EQ(rtl::Timing::steadyStateCyclesPerFrame(sgm, 640, 480), 640LL * 480);
   sgm.parallel_units = 16;
