@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Accuracy on the Middlebury scenes: builds the project (tools/setup.sh), runs stereo_golden on every scene of
-# scenes.tsv in ten configurations, and prints a Markdown table of bad1, bad2 and coverage over the scene's
+# scenes.tsv in sixteen configurations, and prints a Markdown table of bad1, bad2 and coverage over the scene's
 # occlusion mask and over all ground-truth pixels, the share the left-right check rejected, and the count of
 # pixels where the golden model and cv::StereoBM differ (opencv-bm rows); then the means over the scenes and the
 # issue-10 accuracy targets. docs/accuracy.md explains the figures.
@@ -10,6 +10,10 @@
 #   bm w21      --mode opencv-bm                 (cv::StereoBM's defaults: XSOBEL, blockSize 21, texture 10,
 #                                                 uniqueness 15)
 #   bm w9       --mode opencv-bm --window 9      (the same, with the SAD mode's window)
+#   sgm ...     --aggregation sgm on census c5 w3: the default paths (L,T) and penalties without and with
+#               --lr-check 2, and with the check all four, L,TL,T and L,T,TR with theirs (docs/accuracy.md)
+#   opencv sgbm b5   cv::StereoSGBM as stereo_golden --with-opencv runs it (MODE_SGBM, blockSize 5, P1 200, P2 800,
+#                    preFilterCap 31, uniquenessRatio 10, speckle and disp12MaxDiff off)
 # Each run uses the scene's suggested disparity count and its published mask (nonocc.png, or mask0nocc.png for
 # the 2014 scenes; none for the 2005/2006 scenes, whose mask columns stay empty).
 #
@@ -31,6 +35,16 @@ for cost in "sad w9|--mode sad --window 9" "census c5 w9|--mode sad --cost censu
             "${cost%%|*} lr1 med3|${cost#*|} --lr-check 1 --median 3")
 done
 configs+=("bm w21|--mode opencv-bm" "bm w9|--mode opencv-bm --window 9")
+# Semi-global matching with the defaults of SadConfig (paths L,T, P1, P2), without and with the check, and the other
+# path subsets with their own tuned penalties (docs/accuracy.md, "Semi-global matching"); then cv::StereoSGBM
+# (MODE_SGBM, blockSize 5, P1 8 x 25, P2 32 x 25, preFilterCap 31, uniquenessRatio 10, speckle and disp12MaxDiff
+# off): a leading @opencv_sgbm scores the run's opencv_sgbm map instead of the golden one.
+sgm="--mode sad --cost census --census-window 5 --window 3 --aggregation sgm --lr-check 2"
+configs+=("sgm L,T c5 w3|${sgm% --lr-check 2}" "sgm L,T c5 w3 lr2|$sgm"
+          "sgm all c5 w3 lr2|$sgm --sgm-paths L,TL,T,TR --sgm-p1 72 --sgm-p2 216"
+          "sgm L,TL,T c5 w3 lr2|$sgm --sgm-paths L,TL,T --sgm-p1 54 --sgm-p2 288"
+          "sgm L,T,TR c5 w3 lr2|$sgm --sgm-paths L,T,TR --sgm-p1 54 --sgm-p2 216")
+configs+=("opencv sgbm b5|@opencv_sgbm --mode sad --window 5")
 given=()
 while getopts "c:h" opt; do
   case $opt in
@@ -159,6 +173,11 @@ while IFS=$'\t' read -r -a f; do
   for k in "${!configs[@]}"; do
     label=${configs[k]%%|*}
     read -r -a mode_args <<< "${configs[k]#*|}"
+    scored=golden  # the JSON object whose metrics the row shows
+    if [[ ${mode_args[0]} == @opencv_sgbm ]]; then
+      scored=opencv_sgbm
+      mode_args=("${mode_args[@]:1}")
+    fi
     run="$out/$scene/${label// /_}"
     mkdir -p "$run"
     echo "accuracy: $scene, $label" >&2
@@ -171,12 +190,12 @@ while IFS=$'\t' read -r -a f; do
       continue
     fi
     flatten_json "$run/result.json" > "$run/result.tsv"
-    all_bad1=$(field "$run/result.tsv" golden.metrics.all.bad1)
-    all_bad2=$(field "$run/result.tsv" golden.metrics.all.bad2)
-    all_cov=$(field "$run/result.tsv" golden.metrics.all.coverage)
-    mask_bad1=$(field "$run/result.tsv" golden.metrics.mask.bad1)
-    mask_bad2=$(field "$run/result.tsv" golden.metrics.mask.bad2)
-    mask_cov=$(field "$run/result.tsv" golden.metrics.mask.coverage)
+    all_bad1=$(field "$run/result.tsv" "$scored.metrics.all.bad1")
+    all_bad2=$(field "$run/result.tsv" "$scored.metrics.all.bad2")
+    all_cov=$(field "$run/result.tsv" "$scored.metrics.all.coverage")
+    mask_bad1=$(field "$run/result.tsv" "$scored.metrics.mask.bad1")
+    mask_bad2=$(field "$run/result.tsv" "$scored.metrics.mask.bad2")
+    mask_cov=$(field "$run/result.tsv" "$scored.metrics.mask.coverage")
     lr_rejected=$(field "$run/result.tsv" accuracy.lr_rejected)
     [[ -n $lr_rejected ]] || lr_rejected=0
     lr_cell=—  # only runs with --lr-check have a rejected share

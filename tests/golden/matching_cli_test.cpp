@@ -149,10 +149,11 @@ TEST_F(GoldenMatchingCli, SgmEqualsTheLibraryAndReportsItsPathsAndPenalties) {
     int p1, p2, lr, median;
   };
   const int off = stereo::SadConfig::kOff;
-  const unsigned all = stereo::sgm_path::kAll;
   const std::vector<Combo> combos = {
-      {{"--aggregation", "sgm"}, 5, stereo::Aggregation::kSgm, all, stereo::SadConfig::kDefaultSgmP1,
-       stereo::SadConfig::kDefaultSgmP2, off, off},
+      {{"--aggregation", "sgm"}, 5, stereo::Aggregation::kSgm, stereo::SadConfig::kDefaultSgmPaths,
+       stereo::SadConfig::kDefaultSgmP1, stereo::SadConfig::kDefaultSgmP2, off, off},
+      {{"--aggregation", "sgm", "--sgm-paths", "all"}, 5, stereo::Aggregation::kSgm, stereo::sgm_path::kAll,
+       stereo::SadConfig::kDefaultSgmP1, stereo::SadConfig::kDefaultSgmP2, off, off},
       {{"--aggregation", "sgm", "--sgm-paths", "t,L", "--sgm-p1", "7", "--sgm-p2", "90",
         "--lr-check", "1", "--median", "3"},
        1, stereo::Aggregation::kSgm, stereo::sgm_path::kLeft | stereo::sgm_path::kTop, 7, 90, 1, 3},

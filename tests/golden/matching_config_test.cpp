@@ -292,6 +292,7 @@ TEST(SgmConfig, WidthsFollowTheBoundOnLr) {
   EXPECT_EQ(p.aggregatedCostBits(), p.costBits());
   EXPECT_EQ(p.sgmPathBits(), 0);
   p.sad.aggregation = stereo::Aggregation::kSgm;
+  p.sad.sgm_paths = stereo::sgm_path::kAll;
   p.sad.sgm_p2 = 128;  // L_r <= 344: 9 bits; S over 4 paths <= 1376: 11 bits
   EXPECT_EQ(p.sad.maxPathCost(), 344u);
   EXPECT_EQ(p.sgmPathBits(), 9);
@@ -304,7 +305,8 @@ TEST(SgmConfig, WidthsFollowTheBoundOnLr) {
   p.sad.sgm_p2 = 296;
   EXPECT_EQ(p.sgmPathBits(), 10);
   EXPECT_TRUE(p.sad.extended());
-  EXPECT_EQ(p.describeMatching(), "sad w3 D64 cost census c5 sgm L,T p1 16 p2 296 lr off median off");
+  EXPECT_EQ(p.describeMatching(), "sad w3 D64 cost census c5 sgm L,T p1 " + std::to_string(SadConfig::kDefaultSgmP1) +
+                                     " p2 296 lr off median off");
 }
 
 TEST(SgmConfig, OptionsFillTheConfig) {
@@ -315,7 +317,7 @@ TEST(SgmConfig, OptionsFillTheConfig) {
   EXPECT_EQ(p.sad.sgm_p1, 4);
   EXPECT_EQ(p.sad.sgm_p2, 40);
   p = parse({"--aggregation", "sgm"});
-  EXPECT_EQ(p.sad.sgm_paths, stereo::sgm_path::kAll);
+  EXPECT_EQ(p.sad.sgm_paths, SadConfig::kDefaultSgmPaths);
   EXPECT_EQ(p.sad.sgm_p1, SadConfig::kDefaultSgmP1);
   EXPECT_FALSE(parse({}).sad.sgm());
   EXPECT_EQ(parse({"--sgm-p1", "4"}).error, "--sgm-p1 has no effect without --aggregation sgm");

@@ -65,7 +65,7 @@ struct PipelineConfig {
   // config.canonical; docs/report.md): the matching (every field that changes the output map) and then the hardware
   // that computes it (P, max width), in a fixed order.
   //   sad w9 D64 cost census c5 lr 1 median 3 P64 mw1024       (cost sad; lr off and median off when not run)
-  //   sad w3 D64 cost census c5 sgm L,TL,T,TR p1 16 p2 128 lr 1 median 3 P32 mw1024   (aggregation sgm)
+  //   sad w3 D64 cost census c5 sgm L,T p1 72 p2 288 lr 2 median off P32 mw1024   (aggregation sgm)
   //   opencv-bm w21 D64 prefilter xsobel cap 31 texture 10 uniqueness 15 lr off speckle off P16 mw1024
   // (prefilter normalized 9: the normalized response of size 9; lr N: disp12MaxDiff; speckle 100/2: window 100,
   // range 2). describeMatching() is the part before " P": what a software model (stereo_golden) computes.

@@ -92,10 +92,13 @@ struct SadConfig {
   static constexpr int kMedianSize = 3;        // the only median size the design has
   static constexpr int kMinSgmWindow = 1;      // with aggregation sgm the window may be a single pixel
   static constexpr int kMaxSgmP2 = 65535;      // P1 < P2 <= this (16-bit penalty registers)
-  // SGM defaults: all four paths; the penalties chosen on the census cost (docs/accuracy.md states how).
-  static constexpr unsigned kDefaultSgmPaths = sgm_path::kAll;
-  static constexpr int kDefaultSgmP1 = 16;
-  static constexpr int kDefaultSgmP2 = 128;
+  // SGM defaults, chosen on the Middlebury tuning scenes for census c5, window 3 with --lr-check 2 (the best mean
+  // bad1 at the reference's coverage; docs/accuracy.md, "Semi-global matching", states how): the left and top
+  // paths only (one row of path costs to store), P1 = 72 and P2 = 288 (8 and 32 per window pixel). The penalties
+  // are window costs: another window or cost function wants them scaled (about window^2 for census).
+  static constexpr unsigned kDefaultSgmPaths = sgm_path::kLeft | sgm_path::kTop;
+  static constexpr int kDefaultSgmP1 = 72;
+  static constexpr int kDefaultSgmP2 = 288;
 
   int window = 9;
   int disparities = 64;
