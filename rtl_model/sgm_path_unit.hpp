@@ -52,12 +52,12 @@ class SgmPathUnit {
 
   int path() const { return path_; }
   bool rowPath() const { return stereo::sgm_path::kDy[path_] != 0; }
-  // The pixel's last group (edge 1 of the aggregation): the row paths read the word of column `address`.
+  // The pixel's last group (SgmAggregation's stage 0): the row paths read the word of column `address`.
   void readAhead(int address);
-  // Edge 2: the cells load L_r(p) from the pixel's costs (D values) and, with q_in, L_r(q); the row paths' word
+  // Stage 1: the cells load L_r(p) from the pixel's costs (D values) and, with q_in, L_r(q); the row paths' word
   // registers shift.
   void loadPath(const std::uint32_t* cost, bool q_in);
-  // Edge 3: the M register loads min L (L path, D / P >= 2), or the memory takes L_r(p), M_r(p) at column `centre`.
+  // Stage 2: the M register loads min L (L path, D / P >= 2), or the memory takes L_r(p), M_r(p) at column `centre`.
   void storePath(int centre);
   // The path register: L_r(p, 0 .. D - 1).
   const std::uint32_t* costs() const { return l_.data() + 1; }
