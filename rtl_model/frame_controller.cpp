@@ -9,6 +9,8 @@ FrameController::FrameController(sc_core::sc_module_name name, const stereo::Pip
       sweeps_(config.sweeps()),
       radius_(config.sad.margin()),
       delayed_(config.sad.lrCheck() || config.sad.medianFilter()),
+      sgm_(config.sad.sgm()),
+      min_sgm_width_(config.sgmMinWidth()),
       output_fifo_depth_(output_fifo_depth) {
 }
 
@@ -83,6 +85,14 @@ Resources FrameController::estimate() const {
     r += counter(x_bits) + counter(row_bits) + comparator(x_bits) * 2 + comparator(row_bits) * 2;
     r += counter(x_bits) + adder(lag_bits, false) + registerBits(1);
   }
+  if (sgm_) {
+    // SGM's slot fields: the centre column x - R, or x - R + W in a row's first R slots (two adders and a 2:1
+    // mux), the neighbours' region bits against constants and W (x - 1 >= D - 1 + 2R, x + 1 < W, y - 1 >= 2R)
+    // and the last-column flag, all loaded with the pair into the slot register beside its other fields.
+    r += adder(x_bits, false) * 2 + mux(2, x_bits, false);
+    r += comparator(x_bits) * 2 + comparator(row_bits) + equality(x_bits, false);
+    r += mux(2, x_bits + stereo::sgm_path::kCount + 2, true);
+  }
   return r;
 }
 
@@ -113,6 +123,7 @@ FrameController::Tag FrameController::tagOf(int x, int y) const {
   const long long lag = static_cast<long long>(radius_) * width_ + radius_;
   t.emit = k >= lag;
   t.sop = k == lag;
+  t.eop = k - lag == static_cast<long long>(width_) * height_ - 1;  // no flush: lag 0 (window 1, SGM)
   t.invalid = !(y >= 2 * radius_ && x >= config_.sad.disparities - 1 + 2 * radius_);
   return t;
 }
@@ -122,12 +133,33 @@ FrameController::Tag FrameController::delayedTagOf(long long k) const {
   const long long lag = static_cast<long long>(radius_) * width_ + radius_ + extraLag();
   t.emit = k >= lag;
   t.sop = k == lag;
+  t.eop = k - lag == static_cast<long long>(width_) * height_ - 1;  // lag 0: the frame's last pixel ends it
   // The output pixel's own position (the hardware's output counters).
   const long long m = k - lag;
   const long long ym = m / width_, xm = m % width_;
   t.invalid = !(ym >= radius_ && ym < height_ - radius_ && xm >= config_.sad.disparities - 1 + radius_ &&
                 xm < width_ - radius_);
   return t;
+}
+
+void FrameController::setSgmFields(Slot& s) const {
+  // The window's centre (x - R, y - R), its column modulo W (a row's first R slots centre on the row before).
+  const int first_column = config_.sad.disparities - 1 + 2 * radius_;  // of a completing pixel with p in V
+  const bool p_in = y_ >= 2 * radius_ && x_ >= first_column;
+  const int centre = x_ >= radius_ ? x_ - radius_ : x_ - radius_ + width_;
+  s.sgm_centre = static_cast<std::uint16_t>(centre);
+  s.sgm_region = centre == width_ - 1 ? kSgmCentreLastColumn : 0u;
+  if (!p_in) return;
+  // q = (xc + dx, yc + dy) in V: the left neighbour needs xc - 1 >= D - 1 + R, the row above yc - 1 >= R, the
+  // right one xc + 1 < W - R (rows below V and columns right of it are never reached).
+  unsigned region = s.sgm_region | kSgmCentreInRegion;
+  for (int i = 0; i < stereo::sgm_path::kCount; ++i) {
+    const int dx = stereo::sgm_path::kDx[i], dy = stereo::sgm_path::kDy[i];
+    const bool column_in = dx < 0 ? x_ - 1 >= first_column : dx > 0 ? x_ + 1 < width_ : true;
+    const bool row_in = dy < 0 ? y_ - 1 >= 2 * radius_ : true;
+    if (column_in && row_in) region |= 1u << i;
+  }
+  s.sgm_region = static_cast<std::uint16_t>(region);
 }
 
 bool FrameController::admitPair() {
@@ -141,7 +173,7 @@ bool FrameController::admitPair() {
       return false;
     }
     if (l.width < config_.sad.minWidth() || l.width > config_.max_width || l.height < config_.sad.minHeight() ||
-        l.height > stereo::Limits::kMaxHeight) {
+        l.height > stereo::Limits::kMaxHeight || l.width < min_sgm_width_) {
       raise(ProtocolError::kUnsupportedFrameSize);
       return false;
     }
@@ -164,6 +196,7 @@ bool FrameController::admitPair() {
   pixel_tag_ = tagOf(x_, y_);
   pixel_ends_frame_ = last;
   pixel_flush_ = radius_ * width_ + radius_;
+  if (sgm_) setSgmFields(pixel_slot_);
   if (delayed_) {
     pixel_slot_.pixel_valid = y_ >= 2 * radius_ && x_ >= config_.sad.disparities - 1 + 2 * radius_;
     pixel_flush_ += static_cast<int>(extraLag());
@@ -202,6 +235,10 @@ void FrameController::tick() {
   if (!have_work && !flush_alone && !left_fifo_.empty() && !right_fifo_.empty()) have_work = admitPair();
   const bool last_group = have_work && next_group_ == sweeps_ - 1;
   const bool work_emits = last_group && pixel_tag_.emit;
+  // Where the decision to issue an emitting pixel is taken: at its last group, or with SGM at its first, so that
+  // its groups then follow on consecutive slots (SgmAggregation re-serialises a pixel's sums at a fixed latency).
+  // Once the first group is out nothing else can take the credit or start a flush before the last one.
+  const bool gate = sgm_ ? have_work && next_group_ == 0 && pixel_tag_.emit : work_emits;
   const bool credit = in_flight_ < output_fifo_depth_;
 
   Slot s;
@@ -209,7 +246,7 @@ void FrameController::tick() {
   Tag tag;
   if (flush_remaining_ > 0) {
     // Border pixels of the previous frame go first; they ride on slots that emit nothing.
-    issue_work = have_work && !work_emits;
+    issue_work = have_work && !gate;
     if (credit) {
       tag.emit = true;
       tag.invalid = true;
@@ -227,7 +264,7 @@ void FrameController::tick() {
         ++flush_index_;
       }
     }
-  } else if (have_work && (!work_emits || credit)) {
+  } else if (have_work && (!gate || credit)) {
     issue_work = true;
     if (work_emits) tag = pixel_tag_;
   }

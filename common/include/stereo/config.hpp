@@ -53,6 +53,13 @@ struct PipelineConfig {
   // tree compares (paths x that); without SGM aggregatedCostBits() is costBits() and sgmPathBits() 0.
   int sgmPathBits() const { return sad.sgm() ? bitsFor(sad.maxPathCost()) : 0; }
   int aggregatedCostBits() const { return sad.sgm() ? bitsFor(sad.maxAggregatedCost()) : costBits(); }
+  // SGM with a row path (TL, T or TR): the narrowest frame the pipeline's row memories take, the least W with
+  // (W - 1) D / P >= 3 (a column's word is written two edges after its pixel's last slot and read back by the
+  // pixel W - 1 places later: docs/architecture.md); 0 otherwise. validateFrame() checks it.
+  int sgmMinWidth() const {
+    if ((sad.sgm() ? sad.sgm_paths & ~sgm_path::kLeft : 0u) == 0u) return 0;
+    return 1 + (3 + sweeps() - 1) / sweeps();
+  }
   int disparityBits() const { return bitsFor(static_cast<std::uint32_t>(sad.disparities - 1)); }
   int columnBits() const { return bitsFor(static_cast<std::uint32_t>(max_width - 1)); }
   // Register levels of the winner-take-all comparator tree over P costs: ceil(log2 P) (none for one unit).
@@ -65,7 +72,7 @@ struct PipelineConfig {
   // config.canonical; docs/report.md): the matching (every field that changes the output map) and then the hardware
   // that computes it (P, max width), in a fixed order.
   //   sad w9 D64 cost census c5 lr 1 median 3 P64 mw1024       (cost sad; lr off and median off when not run)
-  //   sad w3 D64 cost census c5 sgm L,TL,T,TR p1 16 p2 128 lr 1 median 3 P32 mw1024   (aggregation sgm)
+  //   sad w3 D64 cost census c5 sgm L,T p1 72 p2 288 lr 2 median off P32 mw1024   (aggregation sgm)
   //   opencv-bm w21 D64 prefilter xsobel cap 31 texture 10 uniqueness 15 lr off speckle off P16 mw1024
   // (prefilter normalized 9: the normalized response of size 9; lr N: disp12MaxDiff; speckle 100/2: window 100,
   // range 2). describeMatching() is the part before " P": what a software model (stereo_golden) computes.
