@@ -44,15 +44,16 @@ void checkGroundTruthRange(const GroundTruth& truth, int disparities, int width,
                                         std::to_string(width) + " px: check --gt-scale or left/right order");
     return;
   }
-  // The matcher searches 0 .. D-1.
-  const cv::Mat1b beyond = (truth.disparity > disparities - 1 + 1e-3) & truth.known;
+  // The matcher searches 0 .. D-1, so a truth up to D is still found within bad1's 1 px (Middlebury 2014's
+  // fractional disparities reach 63.04 for ndisp 64); only what lies beyond D is out of its reach.
+  const cv::Mat1b beyond = (truth.disparity > static_cast<double>(disparities)) & truth.known;
   const long long count = cv::countNonZero(beyond);
   if (count == 0) return;
   const int needed = 16 * static_cast<int>(std::ceil((std::floor(largest) + 1.0) / 16.0));
   warnings.add("gt_beyond_disparities",
                percent(static_cast<double>(count) / known) + " of the ground-truth pixels lie beyond " +
-                   std::to_string(disparities) + " disparities (up to " + pixels(largest) +
-                   "), which the matcher cannot find: --disparities " + std::to_string(needed) + " covers them");
+                   std::to_string(disparities) + " px (up to " + pixels(largest) +
+                   "), more than 1 px past the largest disparity searched: --disparities " + std::to_string(needed) + " covers them");
 }
 
 void checkScaleForPfm(const std::string& gt_path, std::optional<double> given_scale, Warnings& warnings) {

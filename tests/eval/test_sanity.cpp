@@ -62,6 +62,11 @@ TEST(Sanity, GroundTruthBeyondTheDisparitiesOrTheImage) {
   ASSERT_TRUE(w.has("gt_beyond_disparities"));
   EXPECT_NE(w.all()[0].message.find("30.0 %"), std::string::npos) << w.all()[0].message;
   EXPECT_NE(w.all()[0].message.find("--disparities 80"), std::string::npos) << w.all()[0].message;
+  // A truth within 1 px of D - 1 (Middlebury 2014's 63.04 at ndisp 64) is still found at bad1: no warning.
+  stereo::GroundTruth near{cv::Mat1f(10, 100, 63.04f), cv::Mat1b(10, 100, uchar{255})};
+  stereo::Warnings quiet("t", nullptr);
+  stereo::checkGroundTruthRange(near, 64, 100, quiet);
+  EXPECT_TRUE(quiet.empty()) << quiet.all()[0].message;
   truth.disparity(5, 5) = 150.0f;  // beyond the width: the scale is wrong
   stereo::Warnings wide("t", nullptr);
   stereo::checkGroundTruthRange(truth, 64, 100, wide);
