@@ -52,8 +52,9 @@ void checkGroundTruthRange(const GroundTruth& truth, int disparities, int width,
   const int needed = 16 * static_cast<int>(std::ceil((std::floor(largest) + 1.0) / 16.0));
   warnings.add("gt_beyond_disparities",
                percent(static_cast<double>(count) / known) + " of the ground-truth pixels lie beyond " +
-                   std::to_string(disparities) + " px (up to " + pixels(largest) +
-                   "), more than 1 px past the largest disparity searched: --disparities " + std::to_string(needed) + " covers them");
+                   std::to_string(disparities) + " disparities (up to " + pixels(largest) +
+                   "), more than 1 px past the largest searched, " + std::to_string(disparities - 1) +
+                   ": --disparities " + std::to_string(needed) + " covers them");
 }
 
 void checkScaleForPfm(const std::string& gt_path, std::optional<double> given_scale, Warnings& warnings) {
