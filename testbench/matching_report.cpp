@@ -23,6 +23,11 @@ void addMatchingReport(nlohmann::json& report, const stereo::PipelineConfig& con
   report["config"]["census_window"] = sad.census_window;
   report["config"]["lr_check"] = sad.lr_check;
   report["config"]["median"] = sad.median;
+  // Aggregation: written always (as stereo_golden does), the sgm_* keys read only with "sgm".
+  report["config"]["aggregation"] = sad.aggregationName();
+  report["config"]["sgm_paths"] = stereo::sgmPathsName(sad.sgm_paths);
+  report["config"]["sgm_p1"] = sad.sgm_p1;
+  report["config"]["sgm_p2"] = sad.sgm_p2;
   if (accuracy && report.contains("accuracy")) report["accuracy"]["lr_rejected"] = accuracy->lr_rejected;
 }
 

@@ -184,6 +184,9 @@ std::vector<std::string> synthesisMismatches(const nlohmann::json& synth, const 
       compare("census window", field("census_window"), std::to_string(config.sad.census_window));
     compare("lr-check", stage("lr_check"), onOff(config.sad.lr_check));
     compare("median", stage("median"), onOff(config.sad.median));
+    // A netlist without the key is of the box matcher (the Verilog twin has no other aggregation yet).
+    const std::string aggregation = c.is_object() && c.contains("aggregation") ? text(c["aggregation"]) : "box";
+    compare("aggregation", aggregation, config.sad.aggregationName());
   }
   compare("window", field("window"), std::to_string(config.sad.window));
   compare("disparities", field("disparities"), std::to_string(config.sad.disparities));

@@ -76,6 +76,25 @@ TEST(ReportContent, ConfigCanonicalIsTheConfigsStringOnTheJsonAndThePage) {
   EXPECT_TRUE(has(page(r), "sad w5 D16 cost census c5 lr 1 median 3 P4 mw512"));
 }
 
+// The aggregation's keys beside the other stages' (stereo_golden writes the same), and its part of the canonical string.
+TEST(ReportContent, SgmKeysOnTheJson) {
+  stereo::PipelineConfig c = smallConfig();
+  c.sad.cost = stereo::CostFunction::kCensus;
+  c.sad.window = 3;
+  c.sad.aggregation = stereo::Aggregation::kSgm;
+  c.sad.sgm_paths = stereo::sgm_path::kLeft | stereo::sgm_path::kTopRight;
+  c.sad.sgm_p1 = 9;
+  c.sad.sgm_p2 = 99;
+  const json r = tb::buildReport(run(c, tb::Model::kSystemC), result(), std::nullopt);
+  EXPECT_EQ(r["config"]["aggregation"], "sgm");
+  EXPECT_EQ(r["config"]["sgm_paths"], "L,TR");
+  EXPECT_EQ(r["config"]["sgm_p1"], 9);
+  EXPECT_EQ(r["config"]["sgm_p2"], 99);
+  EXPECT_EQ(r["config"]["canonical"], "sad w3 D16 cost census c5 sgm L,TR p1 9 p2 99 lr off median off P4 mw512");
+  const json box = tb::buildReport(run(smallConfig(), tb::Model::kSystemC), result(), std::nullopt);
+  EXPECT_EQ(box["config"]["aggregation"], "box");
+}
+
 TEST(ReportContent, ThePageNamesTheModel) {
   EXPECT_TRUE(has(page(tb::buildReport(run(smallConfig(), tb::Model::kSystemC), result(), std::nullopt)),
                   "systemc: the SystemC model"));
@@ -154,6 +173,9 @@ TEST(ReportContent, EachDifferingFieldIsNamed) {
       {[](stereo::PipelineConfig& c) { c.parallel_units = 8; }, "EP2C35", "parallel units 4 (this run: 8)"},
       {[](stereo::PipelineConfig& c) { c.max_width = 1024; }, "EP2C35", "max width 512 (this run: 1024)"},
       {[](stereo::PipelineConfig&) {}, "EP2C70", "device EP2C35 (this run: EP2C70)"},
+      // A netlist never has SGM (the Verilog twin has none), so an SGM run is another design.
+      {[](stereo::PipelineConfig& c) { c.sad.aggregation = stereo::Aggregation::kSgm; }, "EP2C35",
+       "aggregation box (this run: sgm)"},
   };
   const json synth = synthJson(smallConfig(), "EP2C35");
   for (const Row& row : rows) {
