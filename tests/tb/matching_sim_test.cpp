@@ -29,15 +29,7 @@ stereo::PipelineConfig configOf(int w, int d, int p, const Stages& s, int max_wi
   return c;
 }
 
-std::vector<tb::Frame> framesOf(const stereo::SadConfig& sad, const std::vector<std::pair<int, int>>& sizes,
-                                std::uint32_t seed, simtest::SceneKind kind = simtest::SceneKind::kSynthetic) {
-  std::vector<tb::Frame> frames;
-  for (auto [w, h] : sizes) {
-    auto [l, r] = simtest::makePair(kind, w, h, seed++, sad.disparities);
-    frames.push_back(tb::Frame{l, r, golden::computeSad(l, r, sad)});
-  }
-  return frames;
-}
+using simtest::framesOf;
 
 // Back to back, no gaps or stalls: bit-exact and every timing formula measured.
 void runTimed(const stereo::PipelineConfig& c, int width, int height, std::uint32_t seed) {

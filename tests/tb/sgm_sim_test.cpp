@@ -38,15 +38,7 @@ stereo::PipelineConfig configOf(int w, int d, int p, const Sgm& s) {
   return c;
 }
 
-std::vector<tb::Frame> framesOf(const stereo::SadConfig& sad, const std::vector<std::pair<int, int>>& sizes,
-                                std::uint32_t seed) {
-  std::vector<tb::Frame> frames;
-  for (auto [w, h] : sizes) {
-    auto [l, r] = simtest::makePair(simtest::SceneKind::kSynthetic, w, h, seed++, sad.disparities);
-    frames.push_back(tb::Frame{l, r, golden::computeSad(l, r, sad)});
-  }
-  return frames;
-}
+using simtest::framesOf;
 
 // Two frames back to back, no gaps or stalls: bit-exact, every timing formula measured, and the aggregation seen
 // changing the map (so the run did not pass through a path set that adds nothing).

@@ -62,6 +62,14 @@ inline tb::Frame makeFrame(SceneKind kind, int width, int height, std::uint32_t 
   return tb::Frame{l, r, golden::computeSad(l, r, sad)};
 }
 
+// One frame per (width, height) of `sizes`, seeds seed, seed + 1, ..., each with its golden map.
+inline std::vector<tb::Frame> framesOf(const stereo::SadConfig& sad, const std::vector<std::pair<int, int>>& sizes,
+                                       std::uint32_t seed, SceneKind kind = SceneKind::kSynthetic) {
+  std::vector<tb::Frame> frames;
+  for (auto [w, h] : sizes) frames.push_back(makeFrame(kind, w, h, seed++, sad));
+  return frames;
+}
+
 // Bit-exact, clean, and every output pixel seen once.
 inline void expectVerified(const tb::SimResult& r) {
   EXPECT_GT(r.compared_pixels, 0);
