@@ -90,16 +90,34 @@ void SadArray::accumulate(int group) {
   address = address + 1 == config_.sad.window ? 0 : address + 1;
 }
 
-void SadArray::computeHammingColumnCosts(int first_disparity) {
-  // Each unit: the sum over the w rows of popcount(left vector ^ right vector).
-  const int w = config_.sad.window;
-  const CensusVector* left = window.leftCensus();
-  for (int u = 0; u < parallel_units_; ++u) {
-    const CensusVector* right = window.rightCensus(first_disparity + u);
+namespace {
+
+// The census column costs of p units: unit u's sum over the w rows of popcount(left ^ right), its right column
+// w vectors below unit u - 1's (WindowRegisters::rightCensus: disparities d and d + 1 lie one column apart, falling).
+// Built twice where the compiler supports it, for CPUs with the POPCNT instruction and for any x86-64, chosen when
+// the program loads: without it each 64-bit popcount is a libgcc call, which took a quarter of a census run's
+// samples in a profile. The result is the same.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+[[gnu::target_clones("popcnt", "default")]]
+#endif
+void hammingColumnCosts(const CensusVector* __restrict left, const CensusVector* first_right, int w, int p,
+                        std::uint32_t* __restrict out) {
+  for (int u = 0; u < p; ++u) {
+    const CensusVector* right = first_right - static_cast<std::ptrdiff_t>(u) * w;
     std::uint32_t sum = 0;
-    for (int i = 0; i < w; ++i) sum += static_cast<std::uint32_t>(hammingDistance(left[i], right[i]));
-    column_cost_[static_cast<std::size_t>(u)] = sum;
+    for (int i = 0; i < w; ++i)
+      sum += static_cast<std::uint32_t>(__builtin_popcountll(left[i].lo ^ right[i].lo) +
+                                        __builtin_popcountll(left[i].hi ^ right[i].hi));
+    out[u] = sum;
   }
+}
+
+}  // namespace
+
+void SadArray::computeHammingColumnCosts(int first_disparity) {
+  // Each unit: the sum over the w rows of popcount(left vector ^ right vector) (stream.hpp's hammingDistance).
+  hammingColumnCosts(window.leftCensus(), window.rightCensus(first_disparity), config_.sad.window, parallel_units_,
+                     column_cost_.data());
 }
 
 void SadArray::tickCensus() {
