@@ -37,7 +37,6 @@ M4kRam::M4kRam(int depth, int word_bytes)
       word_bytes_(word_bytes),
       mem_(static_cast<std::size_t>(depth) * word_bytes, 0),
       q_(static_cast<std::size_t>(std::max(word_bytes, 1)), 0),
-      read_word_(q_.size(), 0),
       write_word_(q_.size(), 0),
       now_(&sc_core::sc_time_stamp()) {}
 
@@ -48,14 +47,20 @@ void M4kRam::outOfRange(int address, const char* port) const {
 }
 
 void M4kRam::copyWord(std::uint8_t* to, const std::uint8_t* from) const {
+  if (word_bytes_ >= kLibraryCopyBytes) {
+    std::memcpy(to, from, static_cast<std::size_t>(word_bytes_));
+    return;
+  }
   int i = 0;
   for (; i + 8 <= word_bytes_; i += 8) std::memcpy(to + i, from + i, 8);
   for (; i < word_bytes_; ++i) to[i] = from[i];
 }
 
 void M4kRam::settlePending(const sc_core::sc_time& now) const {
+  // The read first: a write of the read's own edge is still pending, so the read sees the memory as it was before
+  // that edge (old-data read); writes of earlier edges landed before the read was registered (read() settles).
   if (read_pending_ && read_time_ < now) {
-    q_.swap(read_word_);
+    copyWord(q_.data(), mem_.data() + static_cast<std::size_t>(read_address_) * word_bytes_);
     read_pending_ = false;
   }
   if (write_pending_ && write_time_ < now) {
@@ -71,9 +76,7 @@ void M4kRam::read(int address) {
   if (read_pending_) SC_REPORT_ERROR("rtl::M4kRam", "two reads at one clock edge (one read port)");
   read_address_ = address;
   read_time_ = now;
-  read_pending_ = true;
-  // The memory as it was before this edge: a write of this edge is still in write_word_ (old-data read).
-  copyWord(read_word_.data(), mem_.data() + static_cast<std::size_t>(address) * word_bytes_);
+  read_pending_ = true;  // the word is copied to q when the next edge settles it (settlePending)
 }
 
 void M4kRam::write(int address, const std::uint8_t* word) {

@@ -73,18 +73,19 @@ class M4kRam {
     if (read_pending_ || write_pending_) settlePending(now);
   }
   void settlePending(const sc_core::sc_time& now) const;
-  // Copies one word (word_bytes_ bytes) without a library call for the few bytes a word has.
+  // Copies one word (word_bytes_ bytes): a loop of 8-byte pieces for the few bytes most words have, memcpy for
+  // words of kLibraryCopyBytes or more (an SGM row path's D + 3 costs), where the library's vector copy wins.
+  static constexpr int kLibraryCopyBytes = 64;
   void copyWord(std::uint8_t* to, const std::uint8_t* from) const;
 
   int depth_;
   int word_bytes_;
   mutable std::vector<std::uint8_t> mem_;
   mutable std::vector<std::uint8_t> q_;          // the output register
-  mutable std::vector<std::uint8_t> read_word_;  // read at read_time_, on q from the next edge
   mutable std::vector<std::uint8_t> write_word_; // written at write_time_, in the memory from the next edge
   mutable bool read_pending_ = false;
   mutable bool write_pending_ = false;
-  sc_core::sc_time read_time_;
+  sc_core::sc_time read_time_;  // a pending read's word is still in mem_: nothing can change it before it settles
   sc_core::sc_time write_time_;
   int read_address_ = 0;
   int write_address_ = 0;
