@@ -94,6 +94,23 @@ namespace {
 
 // The census column costs of p units: unit u's sum over the w rows of popcount(left ^ right), its right column
 // w vectors below unit u - 1's (WindowRegisters::rightCensus: disparities d and d + 1 lie one column apart, falling).
+// Rows is w where it is known when compiling (the common census windows), 0 for any w: with the row loop unrolled
+// the left column stays in registers and no loop test runs per row.
+template <int Rows>
+[[gnu::always_inline]] inline void hammingColumnCostsOf(const CensusVector* __restrict left,
+                                                         const CensusVector* first_right, int w, int p,
+                                                         std::uint32_t* __restrict out) {
+  const int rows = Rows > 0 ? Rows : w;
+  for (int u = 0; u < p; ++u) {
+    const CensusVector* right = first_right - static_cast<std::ptrdiff_t>(u) * rows;
+    std::uint32_t sum = 0;
+    for (int i = 0; i < rows; ++i)
+      sum += static_cast<std::uint32_t>(__builtin_popcountll(left[i].lo ^ right[i].lo) +
+                                        __builtin_popcountll(left[i].hi ^ right[i].hi));
+    out[u] = sum;
+  }
+}
+
 // Built twice where the compiler supports it, for CPUs with the POPCNT instruction and for any x86-64, chosen when
 // the program loads: without it each 64-bit popcount is a libgcc call, which took a quarter of a census run's
 // samples in a profile. The result is the same.
@@ -102,13 +119,13 @@ namespace {
 #endif
 void hammingColumnCosts(const CensusVector* __restrict left, const CensusVector* first_right, int w, int p,
                         std::uint32_t* __restrict out) {
-  for (int u = 0; u < p; ++u) {
-    const CensusVector* right = first_right - static_cast<std::ptrdiff_t>(u) * w;
-    std::uint32_t sum = 0;
-    for (int i = 0; i < w; ++i)
-      sum += static_cast<std::uint32_t>(__builtin_popcountll(left[i].lo ^ right[i].lo) +
-                                        __builtin_popcountll(left[i].hi ^ right[i].hi));
-    out[u] = sum;
+  switch (w) {
+    case 1: hammingColumnCostsOf<1>(left, first_right, w, p, out); return;
+    case 3: hammingColumnCostsOf<3>(left, first_right, w, p, out); return;
+    case 5: hammingColumnCostsOf<5>(left, first_right, w, p, out); return;
+    case 7: hammingColumnCostsOf<7>(left, first_right, w, p, out); return;
+    case 9: hammingColumnCostsOf<9>(left, first_right, w, p, out); return;
+    default: hammingColumnCostsOf<0>(left, first_right, w, p, out); return;
   }
 }
 
