@@ -6,6 +6,20 @@
 
 namespace rtl {
 
+namespace {
+
+// One path's L_r added into the sums, d by d. The two arrays never overlap (a path register, the S register):
+// said so, the compiler vectorises the loop, and builds it twice, for AVX2 and any x86-64, chosen when the
+// program loads.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void addPathCosts(const std::uint32_t* __restrict l, int n, std::uint32_t* __restrict sum) {
+  for (int d = 0; d < n; ++d) sum[d] += l[d];
+}
+
+}  // namespace
+
 SgmAggregation::SgmAggregation(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
     : ClockedBlock(name, clk),
       config_(config),
@@ -50,10 +64,7 @@ void SgmAggregation::tick() {
   if (pathed_.work) {
     const std::uint32_t* first = units_[0].costs();
     std::copy(first, first + disparities_, sum_.begin());
-    for (std::size_t i = 1; i < units_.size(); ++i) {
-      const std::uint32_t* l = units_[i].costs();
-      for (int d = 0; d < disparities_; ++d) sum_[static_cast<std::size_t>(d)] += l[d];
-    }
+    for (std::size_t i = 1; i < units_.size(); ++i) addPathCosts(units_[i].costs(), disparities_, sum_.data());
     for (SgmPathUnit& u : units_) u.storePath(pathed_.sgm_centre);
   }
   // Stage 1: the path cells, on the complete collect register.
