@@ -49,12 +49,12 @@ CensusVector CensusTransform::transform() const {
   for (int j = 0; j < c_; ++j)
     for (int i = 0; i < c_; ++i) {
       if (i == k && j == k) continue;
-      if (window_[static_cast<std::size_t>(i * c_ + j)] < centre) {
-        if (n < 64)
-          v.lo |= std::uint64_t{1} << n;
-        else
-          v.hi |= std::uint64_t{1} << (n - 64);
-      }
+      // The comparator's output as a bit, not a branch: on a real image it is as often 1 as 0.
+      const std::uint64_t bit = window_[static_cast<std::size_t>(i * c_ + j)] < centre ? 1u : 0u;
+      if (n < 64)
+        v.lo |= bit << n;
+      else
+        v.hi |= bit << (n - 64);
       ++n;
     }
   return v;
