@@ -84,6 +84,16 @@ TEST(MatchingSim, CensusWindowNineUsesAllEightyBits) {
   runTimed(configOf(3, 8, 8, Stages{true, 9, 1, false}), 41, 27, 7);
 }
 
+// The SAD array's census column costs take windows 1, 3, 5, 7 and 9 through code built for each, any other
+// window through a general loop: one of each kind that the tests above leave out.
+TEST(MatchingSim, CensusWindowSevenFullyParallel) {
+  runTimed(configOf(7, 8, 8, Stages{true, 3}), 30, 13, 8);
+}
+
+TEST(MatchingSim, CensusWindowElevenTimeMultiplexed) {
+  runTimed(configOf(11, 8, 4, Stages{true, 3}), 34, 17, 9);
+}
+
 TEST(MatchingSim, FramesOfDifferentSizesWithCheckAndMedian) {
   // The flush of each frame runs alone, then the next (narrower or wider) frame starts: the median's line buffer
   // and the check's registers carry the previous frame's last pixels, which must never reach a valid output.
