@@ -9,9 +9,11 @@
 # Usage: tools/benchmark.sh [-n RUNS] [-p] [CONFIG ...]
 #   CONFIG = SCENE[,WINDOW,DISPARITIES,PARALLEL_UNITS[,STAGES]]; SCENE = synthetic640, teddy or a scene folder;
 #   STAGES = stereo_bench's matching options, space-separated, e.g.
-#   'synthetic640,3,64,64,--cost census --aggregation sgm' (the SGM reference configuration).
+#   'synthetic640,3,64,64,--cost census --aggregation sgm --sgm-paths all --sgm-p1 16 --sgm-p2 128' (the SGM
+#   reference configuration).
 #   Default: synthetic640 and teddy (when ../shared/middlebury exists) at 9,64,64, then a few other
-#   configurations on synthetic640; with -p, the embedded scene data/scenes/default at 9,64,64.
+#   configurations on synthetic640, the SGM reference configuration last; with -p, the embedded scene
+#   data/scenes/default at 9,64,64.
 # Environment: BENCH_CPU (default 0) = the core every run is pinned to with taskset (when taskset exists; set it
 #   to "" to leave runs unpinned); BENCH_OUT = folder for each run's JSON and profile (default
 #   $STEREO_BUILD/bench); STEREO_BUILD = build folder (default build/).
@@ -55,7 +57,8 @@ elif ((${#configs[@]} == 0)); then
   else
     echo "benchmark: ../shared/middlebury not found: teddy skipped" >&2
   fi
-  configs+=("synthetic640,9,64,32" "synthetic640,9,64,16" "synthetic640,9,64,8" "synthetic640,5,16,16")
+  configs+=("synthetic640,9,64,32" "synthetic640,9,64,16" "synthetic640,9,64,8" "synthetic640,5,16,16"
+    "synthetic640,3,64,64,--cost census --aggregation sgm --sgm-paths all --sgm-p1 16 --sgm-p2 128")
 fi
 
 pin=()
