@@ -235,7 +235,9 @@ TEST_P(MiddleburyFolder2001, PicksThePairTheTruthTheScaleAndTheMasks) {
   EXPECT_EQ(s.mask_kind, c.masks ? "2003" : "");
   const std::optional<stereo::SceneMask> mask = stereo::publishedMask(s);
   EXPECT_EQ(mask.has_value(), c.masks);
-  if (mask) EXPECT_EQ(mask->kind, stereo::MaskKind::kNonOccluded);
+  if (mask) {
+    EXPECT_EQ(mask->kind, stereo::MaskKind::kNonOccluded);
+  }
 }
 
 const std::vector<const char*> kNineViews = {"im0.ppm", "im1.ppm", "im2.ppm", "im3.ppm", "im4.ppm",

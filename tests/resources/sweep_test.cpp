@@ -165,7 +165,9 @@ TEST(Sweep, RanksByDenseBad1AndHonoursTheCoverageFloor) {
   EXPECT_DOUBLE_EQ(*sweep.accuracy(sweep.points()[*sweep.chosen()]), 1.0 - 0.9 * 0.9);
   sweep.markParetoFront();
   for (const dse::Point& p : sweep.points())
-    if (p.config.sad.window == 9) EXPECT_FALSE(p.pareto) << p.label();  // dominated on LEs and dense bad1
+    if (p.config.sad.window == 9) {
+      EXPECT_FALSE(p.pareto) << p.label();  // dominated on LEs and dense bad1
+    }
 
   g.rank = dse::Rank::kBad1;  // the old rule picks the thrower
   dse::Sweep by_bad1(g, rtl::Cyclone2::find("EP2C70"));
@@ -180,7 +182,9 @@ TEST(Sweep, RanksByDenseBad1AndHonoursTheCoverageFloor) {
   for (const dse::Point& p : floored.points()) {
     EXPECT_EQ(floored.belowMinCoverage(p), p.config.sad.window == 9) << p.label();
     EXPECT_EQ(floored.candidate(p), floored.eligible(p) && p.config.sad.window != 9) << p.label();
-    if (floored.belowMinCoverage(p)) EXPECT_FALSE(p.pareto) << p.label();
+    if (floored.belowMinCoverage(p)) {
+      EXPECT_FALSE(p.pareto) << p.label();
+    }
   }
   // --max-bad1 bounds the ranked measure: 0.15 of dense bad1 leaves nothing (the best is 0.19).
   g.rank = dse::Rank::kDense;
