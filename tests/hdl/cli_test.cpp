@@ -143,6 +143,20 @@ TEST_F(HdlCli, OpenCvModeIsNotInTheHdlYet) {
                  "not in the HDL yet");
 }
 
+// SGM runs in the SystemC model only: --model hdl/lockstep and --export-vectors refuse it before any build.
+TEST_F(HdlCli, SgmIsNotInTheHdlYet) {
+  for (const char* model : {"hdl", "lockstep"})
+    expectRejected(tooltest::runTool(binary_, small({"--model", model, "--aggregation", "sgm", "--out-dir",
+                                                     (dir_ / "out").string()}),
+                                     dir_),
+                   "the Verilog twin has no SGM aggregation");
+  expectRejected(tooltest::runTool(binary_, small({"--aggregation", "sgm", "--export-vectors", (dir_ / "vectors").string(),
+                                                   "--out-dir", (dir_ / "out").string()}),
+                                   dir_),
+                 "the Verilog twin has no SGM aggregation");
+  EXPECT_FALSE(fs::exists(dir_ / "vectors"));
+}
+
 // --export-vectors from the Verilated twin alone: the folder holds the bench, its vectors and the design, and its
 // run_icarus.sh passes (same configuration as LockstepReportAndVcd: no extra Verilator build).
 TEST_F(HdlCli, ExportedVectorsOfTheHdlPassUnderIcarus) {
