@@ -545,7 +545,9 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--gt-scale", o.gt_scale, "ground-truth value / scale = disparity (PFM: 1)")
       ->check(stereo::positiveNumber())
       ->group(group::kInput);
-  CLI::Option* window = app.add_option("--window", o.window, "SAD window, odd, 3..31 (opencv-bm: 5..31, default 21)")
+  CLI::Option* window = app.add_option("--window", o.window,
+                                       "matching window, odd, 3..31 (1..31 with --aggregation sgm; opencv-bm: 5..31, "
+                                       "default 21)")
                             ->capture_default_str()
                             ->group(group::kMatching);
   app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str()->group(group::kMatching);

@@ -253,7 +253,7 @@ int sc_main(int argc, char* argv[]) {
   app.add_option("--scene", o.scene, "synthetic640, teddy, or a Middlebury-layout scene folder")
       ->capture_default_str()
       ->group(group::kInput);
-  app.add_option("--window", o.window, "window, odd, 3..31 (1 with --aggregation sgm)")->capture_default_str()->group(group::kMatching);
+  app.add_option("--window", o.window, "matching window, odd, 3..31 (1..31 with --aggregation sgm)")->capture_default_str()->group(group::kMatching);
   app.add_option("--disparities", o.disparities, "disparity levels, 1..256")->capture_default_str()
       ->group(group::kMatching);
   app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides disparities (default: disparities)")
