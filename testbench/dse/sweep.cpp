@@ -67,6 +67,8 @@ Sweep::Sweep(const Grid& grid, const rtl::Cyclone2Device& device) : grid_(grid),
 
 void Sweep::addPoint(stereo::Mode mode, int variant, int variants, int w, int d, int p) {
   stereo::PipelineConfig config;
+  // The SAD mode's variant brings every matching stage; the point's window and disparities replace its own.
+  if (mode != stereo::Mode::kOpenCvBm) config.sad = grid_.sad_variants[static_cast<std::size_t>(variant)];
   config.sad.window = w;
   config.sad.disparities = d;
   config.parallel_units = p;
@@ -75,16 +77,6 @@ void Sweep::addPoint(stereo::Mode mode, int variant, int variants, int w, int d,
     config.mode = mode;
     config.bm = grid_.bm_variants[static_cast<std::size_t>(variant)];
     config.bm.sad = config.sad;
-  } else {
-    const stereo::SadConfig& stages = grid_.sad_variants[static_cast<std::size_t>(variant)];
-    config.sad.cost = stages.cost;
-    config.sad.census_window = stages.census_window;
-    config.sad.lr_check = stages.lr_check;
-    config.sad.median = stages.median;
-    config.sad.aggregation = stages.aggregation;
-    config.sad.sgm_paths = stages.sgm_paths;
-    config.sad.sgm_p1 = stages.sgm_p1;
-    config.sad.sgm_p2 = stages.sgm_p2;
   }
   Point pt;
   pt.config = config;

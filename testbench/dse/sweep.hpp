@@ -33,8 +33,8 @@ struct Grid {
   // The OpenCV mode's option combinations (their sad member is not read): one point per variant and window,
   // disparities and P in that mode.
   std::vector<stereo::BmConfig> bm_variants{stereo::BmConfig{}};
-  // The SAD mode's matching stages: one point per variant; only cost, census_window, lr_check, median and the
-  // aggregation fields (aggregation, sgm_paths, sgm_p1, sgm_p2) are read.
+  // The SAD mode's matching stages: one point per variant; every field but window and disparities (which the
+  // point's own replace) is the point's.
   std::vector<stereo::SadConfig> sad_variants{stereo::SadConfig{}};
   int width = 640;       // frame size the cycle budget is computed for
   int height = 480;
