@@ -95,6 +95,24 @@ double cpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// One baseline's runs: the wall time each run reports, and the process's CPU time around the whole run.
+struct Baseline {
+  std::vector<double> wall, cpu;
+};
+
+// `repeats` runs of run(i), which returns the wall seconds to record for run i.
+template <typename Run>
+Baseline timeRuns(int repeats, Run run) {
+  Baseline b;
+  for (int i = 0; i < repeats; ++i) {
+    const double c0 = cpuSeconds();
+    const double wall = run(i);
+    b.cpu.push_back(cpuSeconds() - c0);
+    b.wall.push_back(wall);
+  }
+  return b;
+}
+
 int run(const Options& o) {
   stereo::checkOutputPaths({{"--report", o.json, stereo::OutputPath::Kind::kFile}});
   if (o.repeats < 1) throw stereo::ConfigError("--repeats must be at least 1");
@@ -122,38 +140,25 @@ int run(const Options& o) {
 
   // Baselines first, each the median of o.repeats runs; the first golden map is the scoreboard's reference.
   // StereoBM's wall time is its own (compute() alone); its CPU time covers the whole runStereoBM call.
-  std::vector<double> golden_runs, bm_runs, golden_cpu_runs, bm_cpu_runs, sgbm_runs, sgbm_cpu_runs;
   stereo::DisparityMap expected;
-  for (int i = 0; i < o.repeats; ++i) {
+  const Baseline golden_runs = timeRuns(o.repeats, [&](int i) {
     const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpuSeconds();
     stereo::DisparityMap map = golden::computeSad(scene.left, scene.right, config.sad);
-    golden_cpu_runs.push_back(cpuSeconds() - c0);
-    golden_runs.push_back(secondsSince(t0));
+    const double seconds = secondsSince(t0);
     if (i == 0) expected = std::move(map);
-  }
+    return seconds;
+  });
   const golden::BmParams bm = golden::BmParams::fromSad(config.sad);
-  for (int i = 0; i < o.repeats; ++i) {
-    const double c0 = cpuSeconds();
-    const double seconds = golden::runStereoBM(scene.left, scene.right, bm).seconds;
-    bm_cpu_runs.push_back(cpuSeconds() - c0);
-    bm_runs.push_back(seconds);
-  }
+  const Baseline bm_runs =
+      timeRuns(o.repeats, [&](int) { return golden::runStereoBM(scene.left, scene.right, bm).seconds; });
   // cv::StereoSGBM with the runner's defaults (MODE_SGBM, blockSize 5): the library an SGM configuration is compared
   // with, timed for every configuration so the SGM rows and the box rows share a baseline.
   const golden::SgbmParams sgbm = golden::SgbmParams::fromSad(config.sad);
-  for (int i = 0; i < o.repeats; ++i) {
-    const double c0 = cpuSeconds();
-    const double seconds = golden::runStereoSGBM(scene.left, scene.right, sgbm).seconds;
-    sgbm_cpu_runs.push_back(cpuSeconds() - c0);
-    sgbm_runs.push_back(seconds);
-  }
-  const double sgbm_s = median(sgbm_runs);
-  const double sgbm_cpu_s = median(sgbm_cpu_runs);
-  const double golden_s = median(golden_runs);
-  const double bm_s = median(bm_runs);
-  const double golden_cpu_s = median(golden_cpu_runs);
-  const double bm_cpu_s = median(bm_cpu_runs);
+  const Baseline sgbm_runs =
+      timeRuns(o.repeats, [&](int) { return golden::runStereoSGBM(scene.left, scene.right, sgbm).seconds; });
+  const double golden_s = median(golden_runs.wall), golden_cpu_s = median(golden_runs.cpu);
+  const double bm_s = median(bm_runs.wall), bm_cpu_s = median(bm_runs.cpu);
+  const double sgbm_s = median(sgbm_runs.wall), sgbm_cpu_s = median(sgbm_runs.cpu);
 
   // --hdl: the Verilated HDL on the same frame, in a child process, before this process elaborates anything.
   std::optional<bench::HdlTiming> hdl;
@@ -190,18 +195,18 @@ int run(const Options& o) {
                           {"cpu_seconds", sim_cpu_s},
                           {"cycles_per_cpu_second", cycles_per_cpu_s}};
   report["golden"] = {{"median_seconds", golden_s},
-                      {"runs_seconds", golden_runs},
+                      {"runs_seconds", golden_runs.wall},
                       {"median_cpu_seconds", golden_cpu_s},
-                      {"runs_cpu_seconds", golden_cpu_runs}};
+                      {"runs_cpu_seconds", golden_runs.cpu}};
   report["opencv_bm"] = {{"median_seconds", bm_s},
-                         {"runs_seconds", bm_runs},
+                         {"runs_seconds", bm_runs.wall},
                          {"median_cpu_seconds", bm_cpu_s},
-                         {"runs_cpu_seconds", bm_cpu_runs},
+                         {"runs_cpu_seconds", bm_runs.cpu},
                          {"params", bm.describe()}};
   report["opencv_sgbm"] = {{"median_seconds", sgbm_s},
-                           {"runs_seconds", sgbm_runs},
+                           {"runs_seconds", sgbm_runs.wall},
                            {"median_cpu_seconds", sgbm_cpu_s},
-                           {"runs_cpu_seconds", sgbm_cpu_runs},
+                           {"runs_cpu_seconds", sgbm_runs.cpu},
                            {"params", sgbm.describe()}};
   report["ratios"] = {{"sim_over_golden", sim.wall_seconds / golden_s},
                       {"sim_over_opencv_sgbm", sim.wall_seconds / sgbm_s},
