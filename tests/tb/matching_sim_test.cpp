@@ -33,13 +33,8 @@ using simtest::framesOf;
 
 // Back to back, no gaps or stalls: bit-exact and every timing formula measured.
 void runTimed(const stereo::PipelineConfig& c, int width, int height, std::uint32_t seed) {
-  tb::SimOptions options;
-  options.config = c;
-  const std::vector<tb::Frame> frames = framesOf(c.sad, {{width, height}, {width, height}}, seed);
-  const tb::SimResult r = tb::runSimulation(options, frames);
-  simtest::expectVerified(r);
-  simtest::expectTimingFormulas(r, c, width, height);
-  EXPECT_EQ(r.compared_pixels, 2LL * width * height);
+  tb::SimResult r;
+  const std::vector<tb::Frame> frames = simtest::expectBackToBackFrames(c, width, height, seed, &r);
   // The check and the median change the map: the run must not have passed trivially through plain SAD.
   if (c.sad.lrCheck()) {
     const golden::MatchResult g = golden::match(frames[0].left, frames[0].right, c.sad);

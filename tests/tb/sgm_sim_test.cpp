@@ -43,13 +43,7 @@ using simtest::framesOf;
 // Two frames back to back, no gaps or stalls: bit-exact, every timing formula measured, and the aggregation seen
 // changing the map (so the run did not pass through a path set that adds nothing).
 void runTimed(const stereo::PipelineConfig& c, int width, int height, std::uint32_t seed) {
-  tb::SimOptions options;
-  options.config = c;
-  const std::vector<tb::Frame> frames = framesOf(c.sad, {{width, height}, {width, height}}, seed);
-  const tb::SimResult r = tb::runSimulation(options, frames);
-  simtest::expectVerified(r);
-  simtest::expectTimingFormulas(r, c, width, height);
-  EXPECT_EQ(r.compared_pixels, 2LL * width * height);
+  const std::vector<tb::Frame> frames = simtest::expectBackToBackFrames(c, width, height, seed);
   if (c.sad.disparities > 1) {
     stereo::SadConfig box = c.sad;
     box.aggregation = stereo::Aggregation::kBox;

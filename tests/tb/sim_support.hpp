@@ -102,6 +102,21 @@ inline void expectTimingFormulas(const tb::SimResult& r, const stereo::PipelineC
   }
 }
 
+// Two width x height frames back to back, no gaps or stalls: bit-exact, clean, every pixel compared and every
+// timing formula measured. Returns the frames (with their golden maps) for further checks.
+inline std::vector<tb::Frame> expectBackToBackFrames(const stereo::PipelineConfig& c, int width, int height,
+                                                     std::uint32_t seed, tb::SimResult* result = nullptr) {
+  tb::SimOptions options;
+  options.config = c;
+  std::vector<tb::Frame> frames = framesOf(c.sad, {{width, height}, {width, height}}, seed);
+  const tb::SimResult r = tb::runSimulation(options, frames);
+  expectVerified(r);
+  expectTimingFormulas(r, c, width, height);
+  EXPECT_EQ(r.compared_pixels, 2LL * width * height);
+  if (result != nullptr) *result = r;
+  return frames;
+}
+
 using testcfg::pipeline;
 
 }  // namespace simtest
