@@ -3,7 +3,7 @@
 #include "golden/opencv_bm.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <utility>
 #include <sstream>
 
 #include <opencv2/calib3d.hpp>
@@ -84,21 +84,8 @@ BmResult runStereoBM(const cv::Mat1b& left, const cv::Mat1b& right, const BmPara
   bm->setROI1(cv::Rect());     // empty ROIs: the valid region is computed from the whole image
   bm->setROI2(cv::Rect());
 
-  cv::Mat disparity;
-  BmResult result;
-  {
-    const SingleThreadScope single_thread;
-    const auto start = std::chrono::steady_clock::now();
-    bm->compute(left, right, disparity);
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-  CV_Assert(disparity.type() == CV_16SC1 && disparity.size() == left.size());
-
-  const short filtered = static_cast<short>(16 * (params.min_disparity - 1));
-  result.map.frac_bits = 4;
-  result.map.value = disparity;
-  result.map.valid = disparity != filtered;
-  return result;
+  MatcherRun run = computeCodes(*bm, left, right, params.min_disparity);
+  return BmResult{std::move(run.map), run.seconds};
 }
 
 }  // namespace golden

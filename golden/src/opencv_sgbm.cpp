@@ -3,7 +3,7 @@
 #include "golden/opencv_sgbm.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -127,21 +127,8 @@ SgbmResult runStereoSGBM(const cv::Mat1b& left, const cv::Mat1b& right, const Sg
   sgbm->setSpeckleRange(params.speckle_range);
   sgbm->setMode(modeName(params.mode).value);
 
-  cv::Mat disparity;
-  SgbmResult result;
-  {
-    const SingleThreadScope single_thread;
-    const auto start = std::chrono::steady_clock::now();
-    sgbm->compute(left, right, disparity);
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-  CV_Assert(disparity.type() == CV_16SC1 && disparity.size() == left.size());
-
-  const short no_output = static_cast<short>(16 * (params.min_disparity - 1));
-  result.map.frac_bits = 4;
-  result.map.value = disparity;
-  result.map.valid = disparity != no_output;
-  return result;
+  MatcherRun run = computeCodes(*sgbm, left, right, params.min_disparity);
+  return SgbmResult{std::move(run.map), run.seconds};
 }
 
 }  // namespace golden
