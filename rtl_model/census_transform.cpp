@@ -24,13 +24,13 @@ MemoryFootprint CensusTransform::footprint() const { return packIntoM4k(ram_.dep
 Resources CensusTransform::estimate() const {
   const int bits = vectorBits();
   Resources r = cost::memory(ram_.depth(), (c_ - 1) * 8);
-  // Stage 1: slot control bits, the write-back address and the pixel (the RAM's address register is the M4K's).
-  r += cost::registerBits(slot_control_bits_ + column_bits_ + 8);
-  // Stage 2: the c x c window (the new column from the RAM word and the pixel) and the slot.
-  r += cost::registerBits(8LL * c_ * c_ + slot_control_bits_);
+  // The slot (its control bits and its column, which is also stage 1's write-back address) through the three
+  // stages (the RAM's read-address register is the M4K's own).
+  r += cost::registerBits(3LL * (slot_control_bits_ + column_bits_));
+  // Stage 1: the pixel. Stage 2: the c x c window (the new column from the RAM word and the pixel).
+  r += cost::registerBits(8 + 8LL * c_ * c_);
   // Stage 3: c^2 - 1 comparators against the centre, each answer registered in its last LE: the vector register.
   r += cost::comparator(8, true) * bits;
-  r += cost::registerBits(slot_control_bits_);
   return r;
 }
 

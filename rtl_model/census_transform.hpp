@@ -15,7 +15,7 @@
 // Latency: 3 cycles (address/pixel register with the registered M4K read; the column into the window register;
 // the comparators into the vector register). A slot without a new pixel passes through, the vector held.
 // Cost: max_width x (c - 1) x 8 bits of block RAM; c^2 x 8 window register bits; c^2 - 1 8-bit comparators
-// registered into the c^2 - 1 bit vector register; a 3-deep slot pipeline (estimate()).
+// registered into the c^2 - 1 bit vector register; a 3-deep slot pipeline, column included (estimate()).
 #pragma once
 
 #include <cstdint>

@@ -37,6 +37,12 @@ Resources FrameController::estimate() const {
   const int height_bits = row_bits + 1;  // up to kMaxHeight
   const int x_bits = config_.columnBits();
   const int lag_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(radius_) * (config_.max_width + 1u));
+  // Delayed output: the lag r W + r + E, E = D - 1 with the check, + W + 1 with the median.
+  const long long max_extra = (config_.sad.lrCheck() ? config_.sad.disparities - 1 : 0) +
+                              (config_.sad.medianFilter() ? config_.max_width + 1 : 0);
+  const int flush_bits = delayed_ ? PipelineConfig::bitsFor(static_cast<std::uint32_t>(
+                                        radius_ * (config_.max_width + 1LL) + max_extra))
+                                  : lag_bits;
   const int group_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(sweeps_));  // counts 0 .. D / P
   const int credit_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(output_fifo_depth_));
   const int left_beat = 8 + 2 + 2 * field_bits;  // pixel, sop, eop, the frame size fields
@@ -68,9 +74,9 @@ Resources FrameController::estimate() const {
   r += registerBits(16 + x_bits + 4);
   r += counter(group_bits) + equality(group_bits, true) * 2;
   // Flush counter: loaded with the lag r W + r (a constant product: one adder per set bit of r, the last one
-  // adding r) or decremented per flushed pixel; zero and one detected.
-  r += adder(lag_bits, false) * radius_terms + counter(lag_bits) + mux(2, lag_bits, false);
-  r += equality(lag_bits, true) * 2;
+  // adding r; with delayed output the lag's longer count) or decremented per flushed pixel; zero and one detected.
+  r += adder(lag_bits, false) * radius_terms + counter(flush_bits) + mux(2, flush_bits, false);
+  r += equality(flush_bits, true) * 2;
   // Credits: in flight - returned + emitted into the register, compared with the output FIFO's depth.
   r += adder(credit_bits, false) + adder(credit_bits, true) + comparator(credit_bits);
   // The slot register, loaded from the swept or the admitted pixel, or cleared: one LUT per bit.
@@ -80,10 +86,21 @@ Resources FrameController::estimate() const {
   // Issue, emit, error priority and handshake decisions: an allowance (a guess, not derived).
   r += glue(kControlAllowanceLuts);
   if (delayed_) {
-    // Delayed output: the emitted pixel's own column and row counters (it trails the input by the lag) with their
-    // region comparisons, the flush's stream column, and the lag's extra term (D - 1, + W + 1: one more adder).
-    r += counter(x_bits) + counter(row_bits) + comparator(x_bits) * 2 + comparator(row_bits) * 2;
-    r += counter(x_bits) + adder(lag_bits, false) + registerBits(1);
+    // Delayed output. The emitted pixel's own column and row (it trails the input by the lag), and the flush's
+    // stream column: three counters (the row counts to H, one bit more than the input's).
+    r += counter(x_bits) * 2 + counter(height_bits);
+    // Each column wraps at W: x + 1 compared with W on an adder of its own (one bit wider than the column, so
+    // W itself is reachable), the wrapped value cleared (a LUT per bit); the row steps when the column wraps.
+    r += (adder(x_bits + 1, false) + equality(x_bits + 1, false) + glue(x_bits)) * 2 + equality(x_bits, true);
+    // The output's region rows [r, H - r), columns [D - 1 + r, W - r): y >= r and x >= D - 1 + r against
+    // constants, y + r < H and x + r < W as an adder and a comparison each, ANDed into the validity.
+    r += comparator(height_bits) + adder(height_bits + 1, false) + comparator(height_bits + 1);
+    r += comparator(x_bits) + adder(x_bits + 1, false) + comparator(x_bits + 1) + glue(1);
+    // The lag's extra terms: + E (a constant) and, with the median, + W.
+    r += adder(flush_bits, false) * (config_.sad.medianFilter() ? 2 : 1);
+    // The slot's column chooses among three sources (the swept pixel, the flushed column, zero): a LUT more per
+    // bit than the 2:1 load counted above; the flushed output's validity register.
+    r += glue(x_bits) + registerBits(1);
   }
   if (sgm_) {
     // SGM's slot fields: the centre column x - R, or x - R + W in a row's first R slots (two adders and a 2:1

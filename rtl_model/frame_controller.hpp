@@ -32,7 +32,8 @@
 // width in bitsFor(max_width) bits and height in 14 (up to Limits::kMaxHeight = 8192); a column counter of
 // columnBits() = bitsFor(max_width - 1) bits and a 13-bit row counter; the flush counter (loaded with r W + r, a
 // constant product: no multiplier), a credit counter, the sweep counter, the frame-size and tag comparators;
-// with SGM the centre column's adders and the region comparators (estimate() in frame_controller.cpp).
+// with delayed output the output's column, row and flush-column counters, their wraps at W and the region
+// comparisons; with SGM the centre column's adders and the region comparators (estimate() in frame_controller.cpp).
 #pragma once
 
 #include <array>

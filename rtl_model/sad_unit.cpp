@@ -16,6 +16,25 @@ long long SadUnit::registerBits(const stereo::PipelineConfig& config) const {
   return config.columnCostBits() + config.sweeps() * per_group;
 }
 
+namespace {
+
+// The G:1 select of n right-vector bits and the XOR of each with the left bit, as LUTs (cost::mux's select: a 2:1
+// in one LUT, a 4:1 in two, larger ones a tree of those). Without a select the XOR is a LUT of its own. When the
+// select's last stage is a 2:1 (G = 2, 8, 32, any G not a power of 4) its LUT has three inputs and takes the left
+// bit as its fourth: the XOR is free. When it is a 4:1 (G = 4, 16, 64) the two-LUT form uses all eight inputs;
+// behind the XOR the mapper builds that stage instead as the candidates gated by their decoded group in three
+// LUTs, ORed and XORed with the left bit in a fourth: two LUTs a bit more than the select alone (the netlist at
+// G = 4: four LUTs a bit; at G = 2 one, at G = 8 five, as the select alone).
+Resources censusSelectAndXor(int groups, int n) {
+  if (groups == 1) return cost::glue(n);
+  int last_stage = groups;
+  while (last_stage > 4 && last_stage % 4 == 0) last_stage /= 4;
+  const bool xor_folds = last_stage != 4;
+  return cost::mux(groups, n, false) + cost::glue(xor_folds ? 0 : 2LL * n);
+}
+
+}  // namespace
+
 Resources SadUnit::estimate() const {
   const int groups = config_.sweeps();
   const int w = config_.sad.window;
@@ -23,10 +42,11 @@ Resources SadUnit::estimate() const {
   const int pixel_bits = stereo::PipelineConfig::bitsFor(config_.maxPixel());  // 8, fewer when prefiltered
   Resources r;
   if (cost_.census) {
-    // The right column's select (w vectors), w Hamming lanes and the adder tree of their counts.
+    // The right column's select (w vectors) and w Hamming lanes: per bit the XOR of the left bit with the
+    // selected right bit, then each lane's popcount tree; the adder tree of the w counts.
     const int bits = cost_.elementBits();
-    r += cost::mux(groups, bits * w, false);
-    r += cost::hammingDistance(bits) * w;
+    r += censusSelectAndXor(groups, bits * w);
+    r += cost::adderTree(bits, 1, false) * w;
     r += cost::adderTree(w, stereo::PipelineConfig::bitsFor(static_cast<std::uint32_t>(bits)), true);
   } else {
     // With D / P groups the unit reads right column x - (g P + u): a G:1 select of w pixels (none when G = 1).

@@ -16,7 +16,7 @@
 // lanes, each an XOR of two (c^2 - 1)-bit vectors and its popcount (an adder tree of c^2 - 1 one-bit inputs), i.e.
 //   C_d(x) = sum over the w rows of popcount(CL(x, row) ^ CR(x - d, row));
 // the rest of the unit (adder tree, window sum, history) is the same, at the census widths of costBits and
-// columnCostBits.
+// columnCostBits. The XOR shares the LUT of a 2:1 group select (estimate() in sad_unit.cpp).
 #pragma once
 
 #include <cstdint>

@@ -425,15 +425,16 @@ namespace {
 
 TEST(MatchingBlocks, EstimatesAgainstHandCounts) {
   // Census c = 5 at max_width 32, one group (7 slot control bits), 5 column-address bits:
-  //   RAM 32 x 4 x 8 = 1,024 bits (one M4K); stage 1: 7 + 5 + 8 = 20 register LEs; stage 2: 25 x 8 + 7 = 207;
-  //   24 registered 8-bit comparators of 9 LEs each (216, 24 registers); stage 3's slot: 7. 450 LEs, 258 registers.
+  //   RAM 32 x 4 x 8 = 1,024 bits (one M4K); the slot's 7 + 5 bits in each of the three stages (36 register LEs);
+  //   the pixel (8) and the 25 x 8 window (200); 24 registered 8-bit comparators of 9 LEs each (216, 24
+  //   registers). 460 LEs, 268 registers.
   const stereo::PipelineConfig config = testcfg::pipeline(3, 4, 4, 32);
   rtl::CensusTransform ct("ct", config, 5, rtl::Image::kLeft);
   const rtl::Resources c = ct.estimate();
   EXPECT_EQ(c.memory_bits, 1024);
   EXPECT_EQ(c.m4k_blocks, 1);
-  EXPECT_EQ(c.logic_elements, 450);
-  EXPECT_EQ(c.registers, 258);
+  EXPECT_EQ(c.logic_elements, 460);
+  EXPECT_EQ(c.registers, 268);
   // A Hamming lane of 24 bits: 24 XOR LUTs and a popcount tree of 12 x 2 + 6 x 3 + 3 x 4 + 5 + 5 = 64 adder LEs.
   EXPECT_EQ(rtl::cost::hammingDistance(24).logic_elements, 88);
   // The SAD unit with census lanes (w = 3, c = 5, one group): 3 lanes (264), the 3-input tree of 5-bit counts
@@ -445,6 +446,18 @@ TEST(MatchingBlocks, EstimatesAgainstHandCounts) {
   rtl::SadUnit unit("unit", census, 0);
   EXPECT_EQ(census.costBits(), 8);
   EXPECT_EQ(unit.estimate().logic_elements, 314);
+  // With groups the XOR sits behind the G:1 select of the right bits (3 x 24 = 72 of them). Two groups (D = 8):
+  // the 2:1 select's LUT takes the left bit too, 72 LUTs and no XOR LUT; the lanes' popcounts (192), the tree
+  // (13), the window-sum adders (16), the history of 7 + 2 x (8 + 21) bits less the 15 in adder LEs (50): 343.
+  // Four groups (D = 16): the 4:1 select behind the XOR is four LUTs a bit (288); 7 + 4 x 29 - 15 = 108 history
+  // bits: 617. Eight (D = 32): the 8:1 select's five LUTs a bit take the XOR (360); 7 + 8 x 29 - 15 = 224: 805.
+  stereo::PipelineConfig groups = census;
+  groups.sad.disparities = 8;
+  EXPECT_EQ(rtl::SadUnit("unit_g2", groups, 0).estimate().logic_elements, 343);
+  groups.sad.disparities = 16;
+  EXPECT_EQ(rtl::SadUnit("unit_g4", groups, 0).estimate().logic_elements, 617);
+  groups.sad.disparities = 32;
+  EXPECT_EQ(rtl::SadUnit("unit_g8", groups, 0).estimate().logic_elements, 805);
   // The check and the median hold at least the registers their headers list and grow with D.
   stereo::PipelineConfig small = testcfg::pipeline(3, 8, 4, 32), large = testcfg::pipeline(3, 32, 4, 32);
   rtl::LrCheck lr_small("lr_small", small, 1), lr_large("lr_large", large, 1);
