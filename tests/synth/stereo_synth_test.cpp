@@ -121,6 +121,24 @@ std::vector<std::string> hdlSources() { return synth::hdlDesignFiles((synthtest:
 constexpr double kBlockTolerance = 0.10;
 constexpr double kTotalTolerance = 0.05;
 
+// Every module of a stereo_synth report that has an estimate, and the total, against the tolerances (LEs, the
+// upper end of the netlist's bracket against the estimate, as synth.json's ratio); returns how many it checked.
+int expectEstimateWithinTolerance(const json& s, const std::string& configuration) {
+  int checked = 0;
+  for (auto m = s["modules"].begin(); m != s["modules"].end(); ++m) {
+    if (m.value()["estimate"].is_null() || m.key() == "stereo_top") continue;
+    const double ratio = m.value()["ratio"]["logic_elements"];
+    EXPECT_NEAR(ratio, 1.0, kBlockTolerance) << configuration << ", " << m.key() << ": synthesis "
+                                             << m.value()["logic_elements"] << " LEs, estimate "
+                                             << m.value()["estimate"]["logic_elements"];
+    ++checked;
+  }
+  const double total_ratio = s["estimate"]["ratio"]["logic_elements"];
+  EXPECT_NEAR(total_ratio, 1.0, kTotalTolerance) << configuration << ": synthesis " << s["total"]["logic_elements"]
+                                                 << " LEs, estimate " << s["estimate"]["logic_elements"];
+  return checked + 1;
+}
+
 // One stereo_synth run of a small configuration, shared by the checks below (one test, so one synthesis): w 5,
 // D 16, P 4 (four groups: the time-multiplexed form), lines of the default width (no --max-width: stereo_tb's
 // default too, so that the same flags name the same design).
@@ -203,16 +221,7 @@ void SmallSynthesis::checkFlipFlopsAgreeWithAnIndependentYosysRun() {
 
 void SmallSynthesis::checkEstimatorIsWithinItsTolerance() {
   SCOPED_TRACE("EstimatorIsWithinItsTolerance");
-  const json& s = *report_;
-  for (auto m = s["modules"].begin(); m != s["modules"].end(); ++m) {
-    if (m.value()["estimate"].is_null() || m.key() == "stereo_top") continue;
-    const double ratio = m.value()["ratio"]["logic_elements"];
-    EXPECT_NEAR(ratio, 1.0, kBlockTolerance) << m.key() << ": synthesis " << m.value()["logic_elements"]
-                                             << " LEs, estimate " << m.value()["estimate"]["logic_elements"];
-  }
-  const double total_ratio = s["estimate"]["ratio"]["logic_elements"];
-  EXPECT_NEAR(total_ratio, 1.0, kTotalTolerance) << "synthesis " << s["total"]["logic_elements"] << " LEs, estimate "
-                                                 << s["estimate"]["logic_elements"];
+  EXPECT_GT(expectEstimateWithinTolerance(*report_, "sad w5 D16 P4"), 1);
 }
 
 void SmallSynthesis::checkStereoTbReportsItForItsConfigurationOnly() {
@@ -262,6 +271,32 @@ TEST_F(SmallSynthesis, NetlistEstimateAndReport) {
   checkFlipFlopsAgreeWithAnIndependentYosysRun();
   checkEstimatorIsWithinItsTolerance();
   checkStereoTbReportsItForItsConfigurationOnly();
+}
+
+// A small point of tools/synth_sweep.sh's sweep, in the modes the reference configuration leaves out: census with
+// two disparity groups (the Hamming lanes' XOR inside the 2:1 group select's LUT; the census transform's slot
+// registers), the left-right check and the median (the controller's delayed output, lr_check, median_filter).
+// Every block within its tolerance. Lines of 64 pixels and D = 8 keep it to one short Yosys run.
+TEST(SynthesisSweep, CensusWithGroupsCheckAndMedianWithinTolerance) {
+  const std::string yosys = synthtest::yosysOrEmpty();
+  if (yosys.empty()) GTEST_SKIP() << "yosys not installed (tools/setup.sh)";
+  synthtest::Scratch scratch;
+  const fs::path out = scratch.path() / "out";
+  const tooltest::ToolRun r = tooltest::runTool(
+      stereoSynth(),
+      {"--cost", "census", "--census-window", "3", "--window", "3", "--disparities", "8", "--parallel-units", "4",
+       "--max-width", "64", "--lr-check", "1", "--median", "3", "--out-dir", out.string()},
+      scratch.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json report = synthtest::readJson(out / "synth.json");
+  ASSERT_TRUE(report.is_object());
+  const std::string configuration = report["config"]["canonical"];
+  // The blocks this configuration is for are all there, each with an estimate.
+  for (const char* m : {"census_transform", "sad_unit", "frame_controller", "lr_check", "median_filter"})
+    EXPECT_TRUE(report["modules"].contains(m) && !report["modules"].at(m).at("estimate").is_null())
+        << configuration << ": " << m;
+  // Ten blocks with an estimate and the total.
+  EXPECT_EQ(expectEstimateWithinTolerance(report, configuration), 11) << configuration;
 }
 
 }  // namespace
