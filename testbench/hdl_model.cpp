@@ -180,6 +180,8 @@ void checkSupported(const stereo::PipelineConfig& config, const Toolchain& tools
     throw stereo::ConfigError(
         "--model hdl/lockstep: the OpenCV mode's blocks (prefilter, texture, uniqueness, sub-pixel) are not in the "
         "HDL yet; use --mode sad");
+  if (config.sad.holeFill())
+    throw stereo::ConfigError("--model hdl/lockstep: the Verilog twin has no hole fill (--model systemc runs it)");
   if (config.sad.sgm())
     throw stereo::ConfigError("--model hdl/lockstep: the Verilog twin has no SGM aggregation yet (--model systemc "
                               "runs it)");

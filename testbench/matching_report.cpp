@@ -28,6 +28,7 @@ void addMatchingReport(nlohmann::json& report, const stereo::PipelineConfig& con
   report["config"]["sgm_paths"] = stereo::sgmPathsName(sad.sgm_paths);
   report["config"]["sgm_p1"] = sad.sgm_p1;
   report["config"]["sgm_p2"] = sad.sgm_p2;
+  report["config"]["hole_fill"] = sad.hole_fill;
   if (accuracy && report.contains("accuracy")) report["accuracy"]["lr_rejected"] = accuracy->lr_rejected;
 }
 

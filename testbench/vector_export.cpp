@@ -109,6 +109,7 @@ void checkExportDir(const std::string& dir, const stereo::PipelineConfig& config
   if (config.openCvMode())
     throw stereo::ConfigError("--export-vectors: the Verilog twin has no OpenCV mode (prefilter, texture, "
                               "uniqueness, sub-pixel); use --mode sad");
+  if (config.sad.holeFill()) throw stereo::ConfigError("--export-vectors: the Verilog twin has no hole fill");
   if (config.sad.sgm())
     throw stereo::ConfigError("--export-vectors: the Verilog twin has no SGM aggregation yet");
   if (dir.empty()) throw stereo::InputError("--export-vectors: the folder name is empty");

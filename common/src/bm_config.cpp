@@ -25,6 +25,7 @@ void BmConfig::validate() const {
   if (sad.lrCheck())
     throw ConfigError("lr-check applies to --mode sad only (the OpenCV mode's left-right check is disp12-max-diff)");
   if (sad.medianFilter()) throw ConfigError("median applies to --mode sad only");
+  if (sad.holeFill()) throw ConfigError("hole-fill applies to --mode sad only");
   if (prefilter != BmPrefilter::kXSobel && prefilter != BmPrefilter::kNormalizedResponse)
     throw ConfigError("prefilter must be xsobel or normalized, got " + str(static_cast<int>(prefilter)));
   if (prefilter_cap < 1 || prefilter_cap > kMaxCap)

@@ -129,7 +129,8 @@ std::string PipelineConfig::describeMatching() const {
     if (sad.census()) d += " c" + str(sad.census_window);
     if (sad.sgm())
       d += " sgm " + sgmPathsName(sad.sgm_paths) + " p1 " + str(sad.sgm_p1) + " p2 " + str(sad.sgm_p2);
-    return d + " lr " + onOff(sad.lrCheck(), sad.lr_check) + " median " + onOff(sad.medianFilter(), sad.median);
+    return d + " lr " + onOff(sad.lrCheck(), sad.lr_check) + " median " + onOff(sad.medianFilter(), sad.median) +
+           (sad.holeFill() ? " fill" : "");
   }
   const BmConfig b = bmConfig();
   d += b.prefilter == BmPrefilter::kXSobel ? std::string(" prefilter xsobel")

@@ -37,15 +37,20 @@ void addMatchingOptions(CLI::App& app, MatchingOptions& o) {
       app.add_option("--sgm-p1", o.sgm_p1, "SGM penalty P1 for a disparity step of 1 (>= 0)")->capture_default_str();
   o.sgm_p2_option =
       app.add_option("--sgm-p2", o.sgm_p2, "SGM penalty P2 for a larger step (P1 < P2 <= 65535)")->capture_default_str();
+  o.hole_fill_option = app.add_flag("--hole-fill", o.hole_fill,
+                                    "last stage: an invalid pixel takes its valid left neighbour's disparity (the "
+                                    "right margin too), the bottom margin rows the row above (default off)");
   for (CLI::Option* opt : {o.cost_option, o.census_window_option, o.lr_check_option, o.median_option,
-                           o.aggregation_option, o.sgm_paths_option, o.sgm_p1_option, o.sgm_p2_option})
+                           o.aggregation_option, o.sgm_paths_option, o.sgm_p1_option, o.sgm_p2_option,
+                           o.hole_fill_option})
     opt->group(cli::kMatching);
 }
 
 void MatchingOptions::checkGiven(bool opencv_mode) const {
   if (opencv_mode) {
     for (const CLI::Option* opt : {cost_option, census_window_option, lr_check_option, median_option,
-                                   aggregation_option, sgm_paths_option, sgm_p1_option, sgm_p2_option})
+                                   aggregation_option, sgm_paths_option, sgm_p1_option, sgm_p2_option,
+                                   hole_fill_option})
       if (opt != nullptr && opt->count() > 0)
         throw InputError(opt->get_name() + " applies to --mode sad only" +
                          (opt == lr_check_option ? " (the OpenCV mode's left-right check is --disp12-max-diff)" : ""));
@@ -74,6 +79,7 @@ void MatchingOptions::applyTo(SadConfig& sad) const {
   if (sad.sgm()) sad.sgm_paths = parseSgmPaths(sgm_paths);
   sad.sgm_p1 = sgm_p1;
   sad.sgm_p2 = sgm_p2;
+  sad.hole_fill = hole_fill;
 }
 
 }  // namespace stereo

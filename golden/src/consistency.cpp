@@ -71,4 +71,24 @@ stereo::DisparityMap median3x3(const stereo::DisparityMap& map) {
   return out;
 }
 
+long long holeFill(stereo::DisparityMap& map, const stereo::SadConfig& config) {
+  const int rows = map.value.rows, cols = map.value.cols;
+  const int m = config.margin(), x0 = config.firstValidColumn();
+  long long filled = 0;
+  for (int y = m; y < rows - m; ++y)
+    for (int x = std::max(x0 + 1, 1); x < cols; ++x)
+      if (map.valid(y, x) == 0 && map.valid(y, x - 1) != 0) {
+        map.value(y, x) = map.value(y, x - 1);
+        map.valid(y, x) = 255;
+        ++filled;
+      }
+  for (int y = std::max(rows - m, 1); y < rows; ++y)
+    for (int x = std::max(x0, 0); x < cols; ++x) {
+      if (map.valid(y, x) == 0 && map.valid(y - 1, x) != 0) ++filled;
+      map.value(y, x) = map.value(y - 1, x);
+      map.valid(y, x) = map.valid(y - 1, x);
+    }
+  return filled;
+}
+
 }  // namespace golden

@@ -166,6 +166,7 @@ MatchResult match(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::S
   winner.disparity.copyTo(map.value, map.valid);
   if (right_winner) result.lr_rejected = leftRightCheck(map, *right_winner, config.lr_check);
   if (config.medianFilter()) map = median3x3(map);
+  if (config.holeFill()) holeFill(map, config);
   return result;
 }
 

@@ -88,7 +88,7 @@ long long validPixels(const stereo::DisparityMap& map) { return cv::countNonZero
 
 // report.json's config.{cost, census_window, lr_check, median} (the matching stages' keys; -1 = off), as
 // stereo_tb writes them, and config.{aggregation, sgm_paths, sgm_p1, sgm_p2} (the paths as --sgm-paths spells
-// them; written always, read only with "sgm").
+// them; written always, read only with "sgm") and config.hole_fill.
 nlohmann::json matchingConfigJson(const stereo::SadConfig& s) {
   return {{"cost", s.costName()},
           {"census_window", s.census_window},
@@ -97,7 +97,8 @@ nlohmann::json matchingConfigJson(const stereo::SadConfig& s) {
           {"aggregation", s.aggregationName()},
           {"sgm_paths", stereo::sgmPathsName(s.sgm_paths)},
           {"sgm_p1", s.sgm_p1},
-          {"sgm_p2", s.sgm_p2}};
+          {"sgm_p2", s.sgm_p2},
+          {"hole_fill", s.hole_fill}};
 }
 
 // The canonical configuration string's matching part (stereo::PipelineConfig::describeMatching()), as stereo_tb

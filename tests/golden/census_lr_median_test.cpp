@@ -449,6 +449,90 @@ TEST(GoldenMedian, InvalidPixelsStayInvalidAndUnchanged) {
   EXPECT_EQ(cv::countNonZero(out.value != map.value), 0);
 }
 
+// ---- the hole fill on a hand-worked map ----
+
+// SAD, window 3, D 2: m = 1, x0 = D - 1 + m = 2, so V is rows [1, 4) x columns [2, 6) of a 7 x 5 map; 0 = invalid.
+TEST(GoldenHoleFill, HandWorkedMap) {
+  SadConfig config = makeConfig(CostFunction::kSad, 3, 2);
+  config.hole_fill = true;
+  stereo::DisparityMap map;
+  map.frac_bits = 0;
+  map.value = (cv::Mat1s(5, 7) << 0, 0, 0, 0, 0, 0, 0,  //
+               0, 0, 5, 0, 0, 7, 0,                      //
+               0, 0, 0, 4, 0, 0, 0,                      //
+               0, 0, 3, 1, 8, 0, 0,                      //
+               0, 0, 0, 0, 0, 0, 0);
+  map.valid = map.value != 0;
+  map.valid(0, 3) = 255;  // a valid pixel in the top margin (not one the matcher makes) is not a fill source
+  const stereo::DisparityMap in = map;
+  const long long filled = golden::holeFill(map, config);
+  // Row 1: 5 _ _ 7 | _ -> 5 5 5 7 | 7 (the right margin too). Row 2: its first V pixel has no valid left neighbour
+  // in columns >= 2 and stays invalid; 4 fills the rest. Row 3: 8 fills the last V pixel and the margin. Row 4 (the
+  // bottom margin) copies row 3 from column 2 on; columns 0 and 1 and row 0 stay as they were.
+  const cv::Mat1s want = (cv::Mat1s(5, 7) << 0, 0, 0, 0, 0, 0, 0,  //
+                          0, 0, 5, 5, 5, 7, 7,                      //
+                          0, 0, 0, 4, 4, 4, 4,                      //
+                          0, 0, 3, 1, 8, 8, 8,                      //
+                          0, 0, 3, 1, 8, 8, 8);
+  cv::Mat1b want_valid = want != 0;
+  want_valid(0, 3) = 255;
+  EXPECT_EQ(cv::countNonZero(map.value(cv::Rect(0, 1, 7, 4)) != want(cv::Rect(0, 1, 7, 4))), 0) << map.value;
+  EXPECT_EQ(cv::countNonZero(map.valid != want_valid), 0) << map.valid;
+  EXPECT_EQ(filled, 3 + 3 + 2 + 5);
+  // Row 0 is untouched (its one valid pixel keeps its value).
+  EXPECT_EQ(cv::countNonZero(map.value.row(0) != in.value.row(0)), 0);
+}
+
+// With census the margin grows by c / 2: W 9, H 7, window 3, c 3, D 2 -> m = 2, x0 = 3; two bottom rows copy.
+TEST(GoldenHoleFill, CensusMarginAndTwoBottomRows) {
+  SadConfig config = makeConfig(CostFunction::kCensus, 3, 2, 3);
+  config.hole_fill = true;
+  stereo::DisparityMap map;
+  map.frac_bits = 0;
+  map.value = cv::Mat1s(7, 9, short{0});
+  map.valid = cv::Mat1b(7, 9, uchar{0});
+  for (int y = 2; y < 5; ++y)
+    for (int x = 3; x < 7; ++x) {
+      map.value(y, x) = static_cast<short>(10 * y + x);
+      map.valid(y, x) = 255;
+    }
+  map.valid(3, 3) = 0;  // the row's first V pixel: nothing to its left in columns >= 3
+  map.value(3, 3) = 0;
+  golden::holeFill(map, config);
+  EXPECT_EQ(map.valid(3, 3), 0);
+  for (int y = 2; y < 5; ++y)
+    for (int x = 7; x < 9; ++x) EXPECT_EQ(map.value(y, x), 10 * y + 6) << y << "," << x;
+  for (int y = 5; y < 7; ++y)
+    for (int x = 0; x < 9; ++x) {
+      EXPECT_EQ(map.valid(y, x), x >= 3 ? 255 : 0) << y << "," << x;
+      if (x >= 3) {
+        EXPECT_EQ(map.value(y, x), map.value(4, x)) << y << "," << x;
+      }
+    }
+  for (int x = 0; x < 9; ++x) EXPECT_EQ(map.valid(1, x), 0);
+}
+
+// golden::match runs the fill last: the map equals the unfilled one passed through holeFill, which leaves no
+// invalid pixel in V or in the margins it covers when nothing is rejected.
+TEST(GoldenHoleFill, MatchFillsLastAfterTheCheckAndTheMedian) {
+  const auto [left, right] = shiftedPair(cv::Size(48, 20), 3, 7);
+  SadConfig off = makeConfig(CostFunction::kCensus, 3, 8, 5, 1, SadConfig::kMedianSize);
+  SadConfig on = off;
+  on.hole_fill = true;
+  stereo::DisparityMap want = golden::match(left, right, off).map;
+  const golden::MatchResult got = golden::match(left, right, on);
+  const long long filled = golden::holeFill(want, on);
+  EXPECT_GT(filled, 0);
+  EXPECT_EQ(cv::countNonZero(got.map.value != want.value), 0);
+  EXPECT_EQ(cv::countNonZero(got.map.valid != want.valid), 0);
+  // The right margin: invalid before the fill, valid after it in every row of V that has a valid pixel (all here).
+  const int m = on.margin();
+  const cv::Rect margin(48 - m, m, m, 20 - 2 * m);
+  const stereo::DisparityMap unfilled = golden::match(left, right, off).map;
+  EXPECT_EQ(cv::countNonZero(unfilled.valid(margin)), 0);
+  EXPECT_EQ(cv::countNonZero(got.map.valid(margin)), margin.area());
+}
+
 TEST(GoldenMatch, RejectedFractionIsOverTheValidRegion) {
   golden::MatchResult r;
   EXPECT_EQ(r.lrRejectedFraction(), 0.0);

@@ -170,6 +170,9 @@ TEST(MatchingConfig, TheOpenCvModeRejectsTheNewStages) {
   p.sad.lr_check = SadConfig::kOff;
   p.sad.median = 3;
   EXPECT_EQ(reason([&] { p.validate(); }), "median applies to --mode sad only");
+  p.sad.median = SadConfig::kOff;
+  p.sad.hole_fill = true;
+  EXPECT_EQ(reason([&] { p.validate(); }), "hole-fill applies to --mode sad only");
   // And a census pipeline in SAD mode is accepted, with max-width checked against the census minimum width.
   stereo::PipelineConfig q;
   q.sad = census(9, 64, 5);
@@ -327,3 +330,24 @@ TEST(SgmConfig, OptionsFillTheConfig) {
   EXPECT_TRUE(contains(parse({"--aggregation", "sg"}).error, "cli: --aggregation"));
   EXPECT_TRUE(contains(parse({"--aggregation", "sgm"}, true).error, "--aggregation applies to --mode sad only"));
 }
+
+namespace {
+
+TEST(HoleFillConfig, OptionFillsTheConfigAndTheCanonicalStringNamesIt) {
+  Parsed p = parse({});
+  EXPECT_FALSE(p.sad.holeFill());
+  EXPECT_FALSE(p.sad.delayedOutput());
+  p = parse({"--hole-fill"});
+  EXPECT_EQ(p.error, "");
+  EXPECT_TRUE(p.sad.holeFill());
+  EXPECT_TRUE(p.sad.extended());
+  EXPECT_TRUE(p.sad.delayedOutput());
+  EXPECT_EQ(parse({"--hole-fill"}, true).error, "--hole-fill applies to --mode sad only");
+  stereo::PipelineConfig c;
+  const std::string off = c.describe();
+  EXPECT_EQ(off.find("fill"), std::string::npos) << off;
+  c.sad.hole_fill = true;
+  EXPECT_EQ(c.describeMatching(), "sad w9 D64 cost sad lr off median off fill");
+}
+
+}  // namespace

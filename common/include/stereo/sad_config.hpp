@@ -82,7 +82,14 @@ enum class CostFunction { kSad, kCensus };
 //   L_r(p, d) over the paths replaces the window cost everywhere after it: the winner, the left-right check's right
 //   disparities and so the median. 0 <= L_r <= maxCost() + P2 exactly (the min is at most M_r(q) + P2 and at least
 //   M_r(q)), so every width is derived from that bound and nothing saturates (PipelineConfig::sgmPathBits()).
-// cost, census_window, lr_check, median and aggregation belong to the plain matcher (Mode::kSad) only; BmConfig
+// - hole_fill (off by default): last, after the check and the median, with m = margin() and x0 = firstValidColumn():
+//   in rows [m, H - m), from x0 + 1 to W - 1 in turn, an invalid pixel takes the disparity of its left neighbour
+//   (x - 1, y) when that one is valid (as it is now: a run of invalid pixels takes the nearest valid pixel to its
+//   left in the row, within columns >= x0; the right margin [W - m, W) included); then in rows [H - m, H), from
+//   top to bottom, every pixel of columns >= x0 takes the value and validity of the pixel above it. The top m rows
+//   and the left x0 columns stay invalid. In a left-referenced map the pixels the check rejects at an occlusion lie
+//   just right of the background they belong to, so the left neighbour is the background's disparity.
+// cost, census_window, lr_check, median, aggregation and hole_fill belong to the plain matcher (Mode::kSad) only; BmConfig
 // rejects them.
 struct SadConfig {
   static constexpr int kOff = -1;            // lr_check and median: the stage is not run
@@ -110,16 +117,21 @@ struct SadConfig {
   unsigned sgm_paths = kDefaultSgmPaths;  // sgm_path bits, read only with Aggregation::kSgm
   int sgm_p1 = kDefaultSgmP1;             // P1, read only with Aggregation::kSgm
   int sgm_p2 = kDefaultSgmP2;             // P2
+  bool hole_fill = false;                 // fill invalid pixels from the left, the bottom rows from above
 
   bool census() const { return cost == CostFunction::kCensus; }
   bool lrCheck() const { return lr_check >= 0; }
   bool medianFilter() const { return median == kMedianSize; }
   bool sgm() const { return aggregation == Aggregation::kSgm; }
+  bool holeFill() const { return hole_fill; }
+  // A stage after the winner-take-all that reads later pixels or rewrites validity: the check, the median or the
+  // hole fill (the hardware's delayed output, whose last pixels are flushed through those stages).
+  bool delayedOutput() const { return lrCheck() || medianFilter() || holeFill(); }
   bool sgmPath(unsigned path) const { return sgm() && (sgm_paths & path) != 0u; }
   // Paths aggregated: 0 with box, 1 .. 4 with sgm.
   int sgmPathCount() const { return sgm() ? __builtin_popcount(sgm_paths & sgm_path::kAll) : 0; }
   // Anything beyond the reference design's plain SAD (what the OpenCV mode cannot take).
-  bool extended() const { return census() || lrCheck() || medianFilter() || sgm(); }
+  bool extended() const { return census() || lrCheck() || medianFilter() || sgm() || holeFill(); }
 
   int radius() const { return window / 2; }
   // c / 2 with census, else 0: how far a census window reaches beyond its centre.

@@ -12,6 +12,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "stereo/config.hpp"
 #include "stereo/disparity_map.hpp"
 
 namespace golden {
@@ -37,5 +38,11 @@ long long leftRightCheck(stereo::DisparityMap& map, const RightWinner& right, in
 // median (5th smallest) of those nine values, read from the input map; every other pixel, and every validity
 // flag, passes unchanged.
 stereo::DisparityMap median3x3(const stereo::DisparityMap& map);
+
+// The hole fill (config.hole_fill, defined at stereo::SadConfig): in rows [m, H - m) each invalid pixel of columns
+// (x0, W) takes its left neighbour's value when that one is valid, left to right (so a run takes the nearest valid
+// pixel to its left); then each pixel of columns [x0, W) in rows [H - m, H) takes the value and validity of the
+// pixel above, top to bottom. m = config.margin(), x0 = config.firstValidColumn(). Returns the pixels it made valid.
+long long holeFill(stereo::DisparityMap& map, const stereo::SadConfig& config);
 
 }  // namespace golden
