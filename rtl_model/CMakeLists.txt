@@ -7,6 +7,7 @@ add_library(stereo_rtl STATIC
   census_transform.cpp
   lr_check.cpp
   median_filter.cpp
+  hole_fill.cpp
   window_registers.cpp
   sad_unit.cpp
   sad_array.cpp

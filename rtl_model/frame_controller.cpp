@@ -8,7 +8,7 @@ FrameController::FrameController(sc_core::sc_module_name name, const stereo::Pip
       config_(config),
       sweeps_(config.sweeps()),
       radius_(config.sad.margin()),
-      delayed_(config.sad.lrCheck() || config.sad.medianFilter()),
+      delayed_(config.sad.delayedOutput()),
       sgm_(config.sad.sgm()),
       min_sgm_width_(config.sgmMinWidth()),
       output_fifo_depth_(output_fifo_depth) {

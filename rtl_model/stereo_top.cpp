@@ -38,6 +38,7 @@ StereoTop::LrBlocks::LrBlocks(const stereo::PipelineConfig& config)
 StereoTop::SgmBlocks::SgmBlocks(const stereo::PipelineConfig& config) : aggregation("sgm", config) {}
 
 StereoTop::MedianBlocks::MedianBlocks(const stereo::PipelineConfig& config) : filter("median", config) {}
+StereoTop::FillBlocks::FillBlocks(const stereo::PipelineConfig& config) : fill("hole_fill", config) {}
 
 StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
     : ClockedBlock(name, clk),
@@ -47,18 +48,19 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
       sgm(config_.sad.sgm() ? std::make_unique<SgmBlocks>(config_) : nullptr),
       lr(config_.sad.lrCheck() ? std::make_unique<LrBlocks>(config_) : nullptr),
       median(config_.sad.medianFilter() ? std::make_unique<MedianBlocks>(config_) : nullptr),
+      fill(config_.sad.holeFill() ? std::make_unique<FillBlocks>(config_) : nullptr),
       controller("controller", config_, Timing::outputFifoDepth(config_)),
       left_lines("left_lines", config_, Image::kLeft),
       right_lines("right_lines", config_, Image::kRight),
       sad_array("sad_array", config_),
       wta("wta", config_),
-      output("output", Timing::outputFifoDepth(config_), config_.sad.lrCheck() || config_.sad.medianFilter()) {
+      output("output", Timing::outputFifoDepth(config_), config_.sad.delayedOutput()) {
   bindController();
   bindLineBuffers();
   bindCostsAndWinner();
   if (opencv) bindOpenCvStages();
   bindOutput(bindMatchingStages());
-  delayed_ = lr || median;
+  delayed_ = lr || median || fill;
   census_on_ = census != nullptr;
   clockFromOneProcess();
 }
@@ -199,6 +201,13 @@ sc_core::sc_signal_inout_if<WinnerBeat>& StereoTop::bindMatchingStages() {
     median->filter.out(median->filtered);
     last = &median->filtered;
   }
+  if (fill) {
+    fill->fill.clk(clk);
+    fill->fill.reset(reset);
+    fill->fill.in(*last);
+    fill->fill.out(fill->filled);
+    last = &fill->filled;
+  }
   return *last;
 }
 
@@ -232,6 +241,7 @@ std::vector<ClockedBlock*> StereoTop::clockedBlocks() {
   if (sgm) blocks.push_back(&sgm->aggregation);
   if (lr) blocks.push_back(&lr->check);
   if (median) blocks.push_back(&median->filter);
+  if (fill) blocks.push_back(&fill->fill);
   return blocks;
 }
 
@@ -245,6 +255,7 @@ std::vector<RegisterBusBase*> StereoTop::registerBuses() {
   if (sgm) buses.push_back(&sgm->aggregated);
   if (lr) buses.push_back(&lr->checked);
   if (median) buses.push_back(&median->filtered);
+  if (fill) buses.push_back(&fill->filled);
   return buses;
 }
 
@@ -253,6 +264,7 @@ void StereoTop::tick() {
   // is the order a reader of the hardware expects.
   output.tick();
   if (delayed_) {
+    if (fill) fill->fill.tick();
     if (median) median->filter.tick();
     if (lr) lr->check.tick();
   }
@@ -314,6 +326,7 @@ Footprint StereoTop::footprint() const {
   }
   if (lr) f.register_bits += lr->check.registerBits();
   if (median) f.line_buffers += median->filter.footprint();
+  if (fill) f.line_buffers += fill->fill.footprint();
   f.resources = estimate();
   return f;
 }
@@ -357,6 +370,7 @@ ResourceEstimate StereoTop::estimate() const {
   }
   if (lr) add(lr->check, lr->check.estimate());
   if (median) add(median->filter, median->filter.estimate());
+  if (fill) add(fill->fill, fill->fill.estimate());
   return e;
 }
 
@@ -392,6 +406,7 @@ void StereoTop::trace(sc_core::sc_trace_file* tf) const {
   if (sgm) sgm->aggregation.trace(tf);
   if (lr) lr->check.trace(tf);
   if (median) median->filter.trace(tf);
+  if (fill) fill->fill.trace(tf);
 }
 
 }  // namespace rtl

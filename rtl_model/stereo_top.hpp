@@ -15,7 +15,8 @@
 // costs bus and after it on the winner) and the 3 x 3 median (MedianFilter) sit between the WtaTree and
 // DisparityOutput:
 //   FrameController -slot-> CensusTransform (left, right) -census-> LineBuffer -census columns-> SadArray
-//   WtaTree -winner-> LrCheck -checked-> MedianFilter -filtered-> DisparityOutput
+//   WtaTree -winner-> LrCheck -checked-> MedianFilter -filtered-> HoleFill -filled-> DisparityOutput
+// (HoleFill, the last of them, with the hole fill on, whatever the cost).
 // With aggregation sgm an SgmAggregation (one SgmPathUnit per path) sits between the SadArray and the WtaTree; the
 // tree and the check read its bus of path sums S instead of the window costs:
 //   SadArray -costs-> SgmAggregation -aggregated-> WtaTree (and LrCheck)
@@ -46,6 +47,7 @@
 #include "clocked_block.hpp"
 #include "disparity_output.hpp"
 #include "frame_controller.hpp"
+#include "hole_fill.hpp"
 #include "line_buffer.hpp"
 #include "m4k_ram.hpp"
 #include "resources.hpp"
@@ -118,7 +120,7 @@ class StereoTop : public ClockedBlock {
   int outputDataBits() const;
 
   stereo::PipelineConfig config_;
-  bool delayed_ = false;    // the check or the median is present
+  bool delayed_ = false;    // the check, the median or the hole fill is present
   bool census_on_ = false;  // the census transforms are present
 
  public:
@@ -175,6 +177,13 @@ class StereoTop : public ClockedBlock {
   std::unique_ptr<SgmBlocks> sgm;        // set with aggregation sgm
   std::unique_ptr<LrBlocks> lr;          // set with the left-right check
   std::unique_ptr<MedianBlocks> median;  // set with the median
+  // The hole fill, last before the output, and the bus it drives.
+  struct FillBlocks {
+    explicit FillBlocks(const stereo::PipelineConfig& config);
+    HoleFill fill;
+    RegisterBus<WinnerBeat> filled{"hole_filled"};
+  };
+  std::unique_ptr<FillBlocks> fill;      // set with the hole fill
 
   FrameController controller;
   LineBuffer left_lines;

@@ -3,6 +3,7 @@
 #include "census_transform.hpp"
 #include "disparity_output.hpp"
 #include "frame_controller.hpp"
+#include "hole_fill.hpp"
 #include "line_buffer.hpp"
 #include "lr_check.hpp"
 #include "median_filter.hpp"
@@ -22,7 +23,7 @@ int Timing::pipelineLatency(const stereo::PipelineConfig& config) {
   const stereo::SadConfig& sad = config.sad;
   const int matching = (sad.census() ? CensusTransform::kLatency : 0) +
                        (sad.sgm() ? SgmAggregation::latency(config) : 0) + (sad.lrCheck() ? LrCheck::kLatency : 0) +
-                       (sad.medianFilter() ? MedianFilter::kLatency : 0);
+                       (sad.medianFilter() ? MedianFilter::kLatency : 0) + (sad.holeFill() ? HoleFill::kLatency : 0);
   return FrameController::kLatency + LineBuffer::kLatency + SadArray::kLatency + WtaTree::latency(config) +
          DisparityOutput::kLatency + opencv + matching;
 }
@@ -48,8 +49,9 @@ long long Timing::windowLag(const stereo::PipelineConfig& config, int width) {
 }
 
 long long Timing::steadyStateCyclesPerFrame(const stereo::PipelineConfig& config, int width, int height) {
-  // With delayed output (check or median) the flush has slots of its own: windowLag more cycles per frame.
-  const bool delayed = config.sad.lrCheck() || config.sad.medianFilter();
+  // With delayed output (check, median or hole fill) the flush has slots of its own: windowLag more cycles per
+  // frame.
+  const bool delayed = config.sad.delayedOutput();
   return static_cast<long long>(config.sweeps()) * width * height + (delayed ? windowLag(config, width) : 0);
 }
 

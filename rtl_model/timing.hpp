@@ -19,7 +19,7 @@ namespace rtl {
 struct Timing {
   // Sum of the block latencies along the datapath: FrameController + LineBuffer + SadArray + WtaTree +
   // DisparityOutput (the last one ends at the sink's acceptance edge), and in the OpenCV mode PrefilterXSobel +
-  // UniquenessChecker + SubpixelUnit; + CensusTransform, SgmAggregation, LrCheck, MedianFilter when on. The
+  // UniquenessChecker + SubpixelUnit; + CensusTransform, SgmAggregation, LrCheck, MedianFilter, HoleFill when on. The
   // latency when P = D.
   static int pipelineLatency(const stereo::PipelineConfig& config);
   // pipelineLatency + (input FIFO depth + 1 [+ prefilter FIFO depth - 1]) (D / P - 1).
@@ -29,8 +29,8 @@ struct Timing {
   static int outputFifoDepth(const stereo::PipelineConfig& config);
   // The output FIFO's entries beyond the pipeline latency: a margin chosen with the design, not derived.
   static constexpr int kOutputFifoMargin = 4;
-  // Per pixel: D / P slots; per frame: W x H pixels; with the left-right check or the median (whose flush runs on
-  // slots of its own) + windowLag.
+  // Per pixel: D / P slots; per frame: W x H pixels; with the left-right check, the median or the hole fill (whose
+  // flush runs on slots of its own) + windowLag.
   static long long steadyStateCyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
   static long long cyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
   // Input pixels between a frame's start and its first output: R W + R, R = r (+ c / 2 with census), + W + 1 for the

@@ -32,6 +32,12 @@ stereo_add_gtest(test_tb_sgm
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 120)
+# The hole fill against the golden model, with its timing formulas.
+stereo_add_gtest(test_tb_hole_fill
+  SOURCES hole_fill_sim_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 120)
 stereo_add_gtest(test_tb_matching_cli
   SOURCES matching_tb_cli_test.cpp
   LIBS stereo_eval nlohmann_json::nlohmann_json GTest::gtest_main
