@@ -50,6 +50,8 @@ declare -A sets=(
   [common]='^(DisparityMap|ImageIo|Pfm|GroundTruth|Masks|DerivedOcclusion|Metrics|PipelineConfig|Cases/PfmMalformed|LoaderBadInput|GoldenCli)\.|^Cases/PfmMalformed'
   [matching]='^MatchingBlocks\.|^MatchingSim\.'
   [sgm]='^SgmSim\.|^SgmBlocks\.|^SgmPath'
+  [fill]='^HoleFillSim\.|^GoldenHoleFill\.'
+  [fill]='^HoleFillSim\.|^GoldenHoleFill\.'
   [browser]='^ReportBrowser\.'
   [eval]='^(Pictures|Progress)\.'
   # The Verilog twin's mutants: lockstep against the SystemC model (the RTL's assertions on) in the configuration with
@@ -78,6 +80,7 @@ declare -A targets=(
   [common]='test_eval_unit test_rtl_unit test_golden_cli stereo_golden'
   [matching]='test_rtl_latency test_tb_matching'
   [sgm]='test_tb_sgm test_rtl_latency test_rtl_unit'
+  [fill]='test_tb_hole_fill test_golden_census'
   [browser]='test_tb_report_browser stereo_tb'
   [eval]='test_eval_unit'
   [hdl]='test_hdl_lockstep'
