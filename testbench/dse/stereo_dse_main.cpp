@@ -67,6 +67,7 @@ struct Options {
   // The SAD mode's matching stages, lists under stereo_tb's names: -1 = off for --lr-check and --median.
   std::vector<std::string> costs{"sad"};
   std::vector<int> census_windows{5}, lr_checks{stereo::SadConfig::kOff}, medians{stereo::SadConfig::kOff};
+  std::vector<int> hole_fills{0};  // 0 = off, 1 = --hole-fill
   // Aggregation: box and/or sgm; with sgm every path set x P1 x P2 (a path set's paths joined by '+': "L+T").
   std::vector<std::string> aggregations{"box"};
   std::vector<std::string> sgm_path_sets{"all"};
@@ -154,13 +155,15 @@ std::vector<stereo::SadConfig> sadVariants(const Options& o) {
     for (int c : windows)
       for (int lr : o.lr_checks)
         for (int median : o.medians)
-          for (stereo::SadConfig s : aggregations) {
-            s.cost = census ? stereo::CostFunction::kCensus : stereo::CostFunction::kSad;
-            s.census_window = c;
-            s.lr_check = lr;
-            s.median = median;
-            variants.push_back(s);
-          }
+          for (int fill : o.hole_fills)
+            for (stereo::SadConfig s : aggregations) {
+              s.cost = census ? stereo::CostFunction::kCensus : stereo::CostFunction::kSad;
+              s.census_window = c;
+              s.lr_check = lr;
+              s.median = median;
+              s.hole_fill = fill != 0;
+              variants.push_back(s);
+            }
   }
   return variants;
 }
@@ -342,6 +345,7 @@ bool checkBySimulation(dse::Sweep& sweep, int count, const std::string& stereo_t
         args.insert(args.end(), {"--cost", "census", "--census-window", std::to_string(s.census_window)});
       if (s.lrCheck()) args.insert(args.end(), {"--lr-check", std::to_string(s.lr_check)});
       if (s.medianFilter()) args.insert(args.end(), {"--median", std::to_string(s.median)});
+      if (s.holeFill()) args.push_back("--hole-fill");
       if (s.sgm())
         args.insert(args.end(), {"--aggregation", "sgm", "--sgm-paths", stereo::sgmPathsName(s.sgm_paths),
                                  "--sgm-p1", std::to_string(s.sgm_p1), "--sgm-p2", std::to_string(s.sgm_p2)});
@@ -439,6 +443,7 @@ nlohmann::json sweepJson(const Options& o, const dse::Grid& grid) {
   j["census_windows"] = o.census_windows;
   j["lr_checks"] = o.lr_checks;
   j["medians"] = o.medians;
+  j["hole_fills"] = o.hole_fills;
   j["prefilters"] = o.prefilters;
   j["prefilter_caps"] = o.prefilter_caps;
   j["prefilter_sizes"] = o.prefilter_sizes;
@@ -470,6 +475,7 @@ Options optionsFromJson(const nlohmann::json& j, const std::vector<std::string>&
   j.at("census_windows").get_to(o.census_windows);
   j.at("lr_checks").get_to(o.lr_checks);
   j.at("medians").get_to(o.medians);
+  o.hole_fills = j.value("hole_fills", std::vector<int>{0});
   j.at("prefilters").get_to(o.prefilters);
   j.at("prefilter_caps").get_to(o.prefilter_caps);
   j.at("prefilter_sizes").get_to(o.prefilter_sizes);
@@ -598,6 +604,9 @@ int run(const Options& o, const std::string& command) {
   };
   if (!o.opencv_options_given.empty() && !has(o.modes, stereo::kModeOpenCvBm))
     throw stereo::InputError(o.opencv_options_given.front() + " has no effect without opencv-bm in --mode");
+  for (int fill : o.hole_fills)
+    if (fill != 0 && fill != 1)
+      throw stereo::InputError("--hole-fill takes 0 (off) and/or 1 (on), got " + std::to_string(fill));
   if (!o.sad_stage_options_given.empty() && !has(o.modes, stereo::kModeSad))
     throw stereo::InputError(o.sad_stage_options_given.front() + " has no effect without sad in --mode");
   if (o.census_window_given && !has(o.costs, "census"))
@@ -859,6 +868,7 @@ int sc_main(int argc, char* argv[]) {
       list("--census-window", o.census_windows, "census windows c (with census in --cost)"),
       list("--lr-check", o.lr_checks, "sad mode: left-right check tolerances N (-1 = off)"),
       list("--median", o.medians, "sad mode: median filter, -1 (off) or 3"),
+      list("--hole-fill", o.hole_fills, "sad mode: hole fill, 0 (off) and/or 1 (on)"),
       list("--aggregation", o.aggregations, "sad mode: cost aggregation, box and/or sgm (comma-separated)")
           ->check(CLI::IsMember({"box", "sgm"}))};
   const std::vector<CLI::Option*> sgm_options{

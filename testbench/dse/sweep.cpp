@@ -25,7 +25,7 @@ std::string Point::label() const {
   const stereo::SadConfig& s = config.sad;
   if (!config.openCvMode())
     return l + (s.census() ? "_census" + std::to_string(s.census_window) : "") + sgmLabel(s) +
-           (s.lrCheck() ? "_lr" + std::to_string(s.lr_check) : "") + (s.medianFilter() ? "_med3" : "");
+           (s.lrCheck() ? "_lr" + std::to_string(s.lr_check) : "") + (s.medianFilter() ? "_med3" : "") + (s.holeFill() ? "_fill" : "");
   return "bm_" + l + (variants > 1 ? "_v" + std::to_string(variant) : "");
 }
 
@@ -35,6 +35,7 @@ std::string Point::matching() const {
   std::string m = s.census() ? "cost=census c=" + std::to_string(s.census_window) : "";
   if (s.lrCheck()) m += (m.empty() ? "" : " ") + std::string("lr=") + std::to_string(s.lr_check);
   if (s.medianFilter()) m += (m.empty() ? "" : " ") + std::string("median=3");
+  if (s.holeFill()) m += (m.empty() ? "" : " ") + std::string("fill");
   if (s.sgm()) {
     std::string paths = stereo::sgmPathsName(s.sgm_paths);
     std::replace(paths.begin(), paths.end(), ',', '+');  // sweep.csv's fields are comma-separated

@@ -343,6 +343,7 @@ void writePlot(const std::string& path, const Sweep& sweep) {
       if (s.census()) stages += " c" + std::to_string(s.census_window);
       if (s.lrCheck()) stages += " lr" + std::to_string(s.lr_check);
       if (s.medianFilter()) stages += " m3";
+      if (s.holeFill()) stages += " fill";
     } else if (p.variants > 1) {
       stages = " v" + std::to_string(p.variant);
     }

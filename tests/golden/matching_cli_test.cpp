@@ -208,6 +208,41 @@ TEST_F(GoldenMatchingCli, SgmEqualsTheLibraryAndReportsItsPathsAndPenalties) {
   expectRejected({"--aggregation", "sgm", "--sgm-p1", "9", "--sgm-p2", "9"}, "sgm-p2 must be in (sgm-p1 = 9, 65535]");
 }
 
+// --hole-fill: the PFM equals golden::match with the fill after the check, report.json's config.hole_fill and the
+// canonical string's "fill" say so; off, neither does.
+TEST_F(GoldenMatchingCli, HoleFillEqualsTheLibraryAndIsNamed) {
+  for (const bool fill : {true, false}) {
+    fs::remove_all(out_);
+    std::vector<std::string> flags = {"--cost", "census", "--lr-check", "1"};
+    if (fill) flags.push_back("--hole-fill");
+    const ToolRun r = run(with(flags));
+    ASSERT_EQ(r.status, 0) << r.err;
+    stereo::SadConfig s;
+    s.window = 5;
+    s.disparities = 16;
+    s.cost = stereo::CostFunction::kCensus;
+    s.lr_check = 1;
+    s.hole_fill = fill;
+    const cv::Mat1f want = golden::match(left_img_, right_img_, s).map.toFloat();
+    const cv::Mat1f got = stereo::readPfm((out_ / "disparity.pfm").string());
+    ASSERT_EQ(got.size(), want.size());
+    long long differ = 0, valid = 0;
+    for (int y = 0; y < got.rows; ++y)
+      for (int x = 0; x < got.cols; ++x) {
+        differ += std::isinf(want(y, x)) ? !(std::isinf(got(y, x)) && got(y, x) > 0) : got(y, x) != want(y, x);
+        valid += !std::isinf(got(y, x));
+      }
+    EXPECT_EQ(differ, 0) << fill;
+    EXPECT_GT(valid, 0);
+    const nlohmann::json j = nlohmann::json::parse(tooltest::readText(out_ / "r.json"));
+    EXPECT_EQ(j.at("config").at("hole_fill").get<bool>(), fill);
+    const std::string canonical = j.at("config").at("canonical").get<std::string>();
+    EXPECT_EQ(canonical.size() > 5 && canonical.compare(canonical.size() - 5, 5, " fill") == 0, fill) << canonical;
+  }
+  fs::remove_all(out_);
+  expectRejected({"--mode", "opencv-bm", "--hole-fill"}, "--hole-fill applies to --mode sad only");
+}
+
 TEST_F(GoldenMatchingCli, BadValuesAndMisplacedOptionsExitTwoWithOneLine) {
   expectRejected({"--cost", "ssd"}, "--cost");
   expectRejected({"--cost", "census", "--census-window", "4"}, "census-window must be odd and in [3, 9], got 4");

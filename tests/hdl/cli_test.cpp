@@ -246,4 +246,19 @@ TEST_F(HdlCli, FailedAssertionExitsOneWithItsRule) {
   EXPECT_NE(r.err.find("verification failed"), std::string::npos) << r.err;
 }
 
+// The hole fill runs in the SystemC model only: --model hdl/lockstep and --export-vectors refuse it before any build.
+TEST_F(HdlCli, HoleFillIsNotInTheHdl) {
+  for (const char* model : {"hdl", "lockstep"})
+    expectRejected(tooltest::runTool(binary_, small({"--model", model, "--hole-fill", "--out-dir",
+                                                     (dir_ / "out").string()}),
+                                     dir_),
+                   "the Verilog twin has no hole fill");
+  expectRejected(tooltest::runTool(binary_, small({"--hole-fill", "--export-vectors", (dir_ / "vectors").string(),
+                                                   "--out-dir", (dir_ / "out").string()}),
+                                   dir_),
+                 "the Verilog twin has no hole fill");
+  EXPECT_FALSE(fs::exists(dir_ / "vectors"));
+}
+
 }  // namespace
+

@@ -338,6 +338,24 @@ TEST_F(StereoDseScenes, TheMatchingStagesAreDimensionsCheckedBySimulation) {
   EXPECT_NE(bad.err.find("--census-window"), std::string::npos);
 }
 
+TEST_F(StereoDseScenes, TheHoleFillIsADimensionCheckedBySimulation) {
+  const fs::path out = dir_ / "out";
+  const tooltest::ToolRun r = dse({"--window", "5", "--disparities", "16", "--lr-check", "1", "--hole-fill", "0,1",
+                                   "--scene", scenes_[0].string(), "--sim-points", "2", "--out-dir", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<Row> rows = readCsv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("matching"), "lr=1");
+  EXPECT_EQ(rows[1].at("matching"), "lr=1 fill");
+  for (const Row& row : rows) {
+    ASSERT_FALSE(row.at("simulated_cycles_per_frame").empty());
+    EXPECT_EQ(row.at("simulated_cycles_per_frame"), row.at("cycles_per_frame"));
+  }
+  // The fill costs logic and a row of memory, and gives back the pixels the check rejected.
+  EXPECT_GT(std::stoll(rows[1].at("logic_elements")), std::stoll(rows[0].at("logic_elements")));
+  EXPECT_GT(std::stod(rows[1].at("coverage")), std::stod(rows[0].at("coverage")));
+}
+
 TEST_F(StereoDseCli, StereoTbReportsResourcesAndTheDeviceFit) {
   const fs::path report = dir_ / "report.json";
   for (const std::string device : {"EP2C70", "ep2c5"}) {
@@ -483,6 +501,7 @@ TEST_F(StereoDseCli, RejectsBadInputWithOneLine) {
       {"--aggregation", "sgm", "--sgm-paths", "L+X", "--out-dir", out.string()},
       {"--aggregation", "sgm", "--sgm-paths", "L+L", "--out-dir", out.string()},
       {"--aggregation", "median", "--out-dir", out.string()},
+      {"--hole-fill", "2", "--out-dir", out.string()},
   };
   for (const std::vector<std::string>& args : cases) {
     const tooltest::ToolRun r = dse(args);

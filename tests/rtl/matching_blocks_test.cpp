@@ -13,6 +13,7 @@
 #include "../support/pipeline_config.hpp"
 #include "block_harness.hpp"
 #include "census_transform.hpp"
+#include "hole_fill.hpp"
 #include "lr_check.hpp"
 #include "median_filter.hpp"
 #include "sad_array.hpp"
@@ -460,6 +461,104 @@ TEST(MatchingBlocks, EstimatesAgainstHandCounts) {
   rtl::MedianFilter med("med", small);
   EXPECT_EQ(med.estimate().memory_bits, 32 * 2 * (small.disparityBits() + 1));
   EXPECT_GT(med.estimate().logic_elements, rtl::MedianFilter::kCompareExchanges * small.disparityBits());
+}
+
+}  // namespace
+
+namespace {
+
+TEST(MatchingBlocks, HoleFillLatencyAndRules) {
+  // Two 13 x 7 frames in stream order, SAD w 3, D 4: m = 1, x0 = D - 1 + m = 4, V = rows [1, 6) x columns [4, 12).
+  // Pixels of V valid with probability 0.7 (random disparities 0..3), every other pixel outside V (out_invalid),
+  // one beat per pixel (emit, P = D) with idle cycles between some. The reference below is the definition's loops.
+  const int width = 13, height = 7, frames = 2;
+  const stereo::PipelineConfig config = testcfg::pipeline(3, 4, 4, 32);
+  const int m = config.sad.margin(), x0 = config.sad.firstValidColumn();
+  std::mt19937 rng(21);
+  std::vector<std::vector<int>> disp(frames, std::vector<int>(width * height)), want = disp;
+  std::vector<std::vector<bool>> valid(frames, std::vector<bool>(width * height)), want_valid = valid;
+  std::vector<rtl::Slot> slots;
+  std::vector<rtl::WinnerBeat> beats;
+  for (int f = 0; f < frames; ++f)
+    for (int i = 0; i < width * height; ++i) {
+      const int x = i % width, y = i / width;
+      const bool in_v = y >= m && y < height - m && x >= x0 && x < width - m;
+      disp[f][i] = static_cast<int>(rng() % 4);
+      valid[f][i] = in_v && rng() % 10 < 7;
+      rtl::WinnerBeat b;
+      b.slot = pixelSlot(x, 0, 1);
+      b.slot.emit = b.slot.emit_from_work = true;
+      b.slot.out_invalid = !in_v;
+      b.slot.out_sop = i == 0;
+      b.slot.pixel_valid = valid[f][i];
+      b.disparity = static_cast<std::uint16_t>(disp[f][i]);
+      slots.push_back(b.slot);
+      beats.push_back(b);
+      if (i % 7 == 3) {
+        slots.emplace_back();
+        beats.emplace_back();
+      }
+    }
+  for (int f = 0; f < frames; ++f) {
+    want[f] = disp[f];
+    want_valid[f] = valid[f];
+    for (int y = m; y < height - m; ++y)
+      for (int x = x0 + 1; x < width; ++x)
+        if (!want_valid[f][y * width + x] && want_valid[f][y * width + x - 1]) {
+          want_valid[f][y * width + x] = true;
+          want[f][y * width + x] = want[f][y * width + x - 1];
+        }
+    for (int y = height - m; y < height; ++y)
+      for (int x = x0; x < width; ++x) {
+        want_valid[f][y * width + x] = want_valid[f][(y - 1) * width + x];
+        want[f][y * width + x] = want[f][(y - 1) * width + x];
+      }
+  }
+  sc_core::sc_clock clk("clk", period());
+  sc_core::sc_signal<bool> reset("reset");
+  sc_core::sc_signal<rtl::WinnerBeat> in("in"), out("out");
+  harness::Driver<rtl::WinnerBeat> drv("drv", beats);
+  rtl::HoleFill fill("fill", config);
+  harness::Recorder<rtl::WinnerBeat> rec("rec");
+  drv.clk(clk), drv.out(in);
+  fill.clk(clk), fill.reset(reset), fill.in(in), fill.out(out);
+  rec.clk(clk), rec.in(out);
+  sc_core::sc_start(period() * static_cast<double>(slots.size() + 10));
+
+  EXPECT_EQ(rtl::HoleFill::kLatency, 2);
+  EXPECT_EQ(delays(slots, rec.recorded), std::set<long long>{rtl::HoleFill::kLatency});
+  int event = 0, filled = 0;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (!slots[i].emit) continue;
+    const int f = event / (width * height), q = event % (width * height);
+    ++event;
+    const rtl::WinnerBeat& b = rec.recorded[i + 1 + rtl::HoleFill::kLatency];
+    // What DisparityOutput makes of the beat.
+    const bool out_valid = !b.slot.out_invalid && b.slot.emit_from_work && b.slot.pixel_valid;
+    EXPECT_EQ(out_valid, want_valid[f][q]) << "frame " << f << " pixel (" << q % width << ", " << q / width << ")";
+    if (want_valid[f][q]) {
+      EXPECT_EQ(b.disparity, want[f][q]) << "frame " << f << " pixel (" << q % width << ", " << q / width << ")";
+    }
+    filled += want_valid[f][q] && !valid[f][q];
+  }
+  EXPECT_EQ(event, frames * width * height);
+  EXPECT_GT(filled, 20);
+  EXPECT_EQ(fill.filled(), filled);
+  EXPECT_EQ(fill.footprint().bits, 32LL * (config.disparityBits() + 1));
+}
+
+TEST(MatchingBlocks, HoleFillEstimateByHand) {
+  // SAD w 3, D 8, P 8, max_width 32: db 3, 7 slot control bits (one group), 5 column bits, m = 1 (2 counter bits).
+  // RAM 32 x 4 = 128 bits (one M4K); stage 1: 7 + 5 + 3 + 1 + 1 = 17 register LEs; the counter 2, its comparator 3
+  // LUTs, the frame flag 1, the previous pixel 4; the 3:1 choice of 4 bits, 2 LUTs a bit with its 4 registers (8);
+  // the slot 7. 42 LEs, 35 registers.
+  const stereo::PipelineConfig config = testcfg::pipeline(3, 8, 8, 32);
+  rtl::HoleFill fill("fill", config);
+  const rtl::Resources r = fill.estimate();
+  EXPECT_EQ(r.memory_bits, 128);
+  EXPECT_EQ(r.m4k_blocks, 1);
+  EXPECT_EQ(r.logic_elements, 42);
+  EXPECT_EQ(r.registers, 35);
 }
 
 }  // namespace
