@@ -187,6 +187,9 @@ std::vector<std::string> synthesisMismatches(const nlohmann::json& synth, const 
     // A netlist without the key is of the box matcher (the Verilog twin has no other aggregation yet).
     const std::string aggregation = c.is_object() && c.contains("aggregation") ? text(c["aggregation"]) : "box";
     compare("aggregation", aggregation, config.sad.aggregationName());
+    // Likewise without the key there is no hole fill (the Verilog twin has none).
+    const std::string fill = c.is_object() && c.contains("hole_fill") ? text(c["hole_fill"]) : "false";
+    compare("hole fill", fill, config.sad.holeFill() ? "true" : "false");
   }
   compare("window", field("window"), std::to_string(config.sad.window));
   compare("disparities", field("disparities"), std::to_string(config.sad.disparities));

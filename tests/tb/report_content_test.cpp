@@ -176,6 +176,8 @@ TEST(ReportContent, EachDifferingFieldIsNamed) {
       // A netlist never has SGM (the Verilog twin has none), so an SGM run is another design.
       {[](stereo::PipelineConfig& c) { c.sad.aggregation = stereo::Aggregation::kSgm; }, "EP2C35",
        "aggregation box (this run: sgm)"},
+      // Nor a hole fill.
+      {[](stereo::PipelineConfig& c) { c.sad.hole_fill = true; }, "EP2C35", "hole fill false (this run: true)"},
   };
   const json synth = synthJson(smallConfig(), "EP2C35");
   for (const Row& row : rows) {
