@@ -39,7 +39,8 @@ void addMatchingOptions(CLI::App& app, MatchingOptions& o) {
       app.add_option("--sgm-p2", o.sgm_p2, "SGM penalty P2 for a larger step (P1 < P2 <= 65535)")->capture_default_str();
   o.hole_fill_option = app.add_flag("--hole-fill", o.hole_fill,
                                     "last stage: an invalid pixel takes its valid left neighbour's disparity (the "
-                                    "right margin too), the bottom margin rows the row above (default off)");
+                                    "right margin too), the bottom margin rows the row above (default off)")
+                           ->disable_flag_override();  // a flag: --hole-fill=2 is refused, not read as true
   for (CLI::Option* opt : {o.cost_option, o.census_window_option, o.lr_check_option, o.median_option,
                            o.aggregation_option, o.sgm_paths_option, o.sgm_p1_option, o.sgm_p2_option,
                            o.hole_fill_option})

@@ -343,6 +343,7 @@ TEST(HoleFillConfig, OptionFillsTheConfigAndTheCanonicalStringNamesIt) {
   EXPECT_TRUE(p.sad.extended());
   EXPECT_TRUE(p.sad.delayedOutput());
   EXPECT_EQ(parse({"--hole-fill"}, true).error, "--hole-fill applies to --mode sad only");
+  EXPECT_TRUE(contains(parse({"--hole-fill=2"}).error, "cli: ")) << parse({"--hole-fill=2"}).error;
   stereo::PipelineConfig c;
   const std::string off = c.describe();
   EXPECT_EQ(off.find("fill"), std::string::npos) << off;
