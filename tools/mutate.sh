@@ -51,7 +51,6 @@ declare -A sets=(
   [matching]='^MatchingBlocks\.|^MatchingSim\.'
   [sgm]='^SgmSim\.|^SgmBlocks\.|^SgmPath'
   [fill]='^HoleFillSim\.|^GoldenHoleFill\.|^MatchingBlocks\.HoleFill'
-  [fill]='^HoleFillSim\.|^GoldenHoleFill\.'
   [browser]='^ReportBrowser\.'
   [eval]='^(Pictures|Progress)\.'
   # The Verilog twin's mutants: lockstep against the SystemC model (the RTL's assertions on) in the configuration with
