@@ -11,6 +11,8 @@ line_buffer.v
 window_registers.v
 sad_unit.v
 sad_array.v
+sgm_path_unit.v
+sgm_aggregation.v
 wta_tree.v
 frame_controller.v
 lr_check.v

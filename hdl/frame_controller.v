@@ -28,6 +28,12 @@
 // R W + R + E last outputs are flushed on slots of their own (no pair is taken meanwhile: the next frame waits),
 // each marked "from work" with the column the position would have had (its own counter), so that lr_check and
 // median_filter see every stream position. rtl::FrameController's delayed mode, cycle for cycle.
+// SGM (SGM = 1): each work slot also carries its window's centre column xc (x - R, or x - R + W in a row's first R
+// slots, which centre on the row before) and the region bits (sgm_region_o: bit i when q = p - r of path i lies in
+// the valid region V, with p itself in V; bit 4 p in V; bit 5 xc = W - 1), and an emitting pixel takes its credit
+// at its first group, so that its D / P slots follow back to back (sgm_aggregation re-serialises a pixel's sums at
+// a fixed latency); frames narrower than SGM_MIN_WIDTH (stereo::PipelineConfig::sgmMinWidth()) are refused (4).
+// rtl::FrameController's SGM fields, cycle for cycle.
 // Latency: 2 cycles (input FIFO register, slot register), as rtl::FrameController::kLatency.
 // Reset (synchronous, rst_i high): FIFOs empty, ready low, idle, no slot, status cleared.
 // Assertions (STEREO_ASSERTIONS, hdl/stereo_assert.vh; the input FIFOs' push and pop: sync_fifo's): at most
@@ -45,7 +51,9 @@ module frame_controller #(
   parameter integer CENSUS_RADIUS  = 0,
   parameter integer DELAYED        = 0,
   parameter integer LR_LAG         = 0,
-  parameter integer MEDIAN_ON      = 0
+  parameter integer MEDIAN_ON      = 0,
+  parameter integer SGM            = 0,
+  parameter integer SGM_MIN_WIDTH  = 0
 ) (
   input  wire                   clk_i,
   input  wire                   rst_i,
@@ -67,6 +75,8 @@ module frame_controller #(
   output wire [7:0]             right_px_o,
   output wire [COLUMN_BITS-1:0] column_o,
   output wire                   pixel_valid_o,
+  output wire [COLUMN_BITS-1:0] sgm_centre_o,
+  output wire [5:0]             sgm_region_o,
   input  wire                   credit_return_i,
   input  wire                   output_overflow_i,
   output wire                   status_error_o,
@@ -95,7 +105,8 @@ module frame_controller #(
   localparam integer DLAG_BITS   = $clog2(R * (MAX_WIDTH + 1) + LR_LAG + MEDIAN_ON * (MAX_WIDTH + 1) + 1);
   localparam integer FLUSH_BITS  = DELAYED != 0 ? DLAG_BITS : LAG_BITS;
 
-  localparam integer MIN_W = DISPARITIES + WINDOW + 2 * CENSUS_RADIUS;
+  localparam integer MIN_W_BOX = DISPARITIES + WINDOW + 2 * CENSUS_RADIUS;
+  localparam integer MIN_W = SGM_MIN_WIDTH > MIN_W_BOX ? SGM_MIN_WIDTH : MIN_W_BOX;
   localparam integer MIN_H = WINDOW + 2 * CENSUS_RADIUS;
   localparam integer FIRST_X = DISPARITIES - 1 + 2 * R;
   localparam integer LAST_GROUP = SWEEPS - 1;
@@ -141,6 +152,8 @@ module frame_controller #(
   reg [7:0]             slot_l_q, slot_r_q;
   reg [COLUMN_BITS-1:0] slot_x_q;
   reg                   slot_pv_q;
+  wire [COLUMN_BITS-1:0] slot_centre;  // SGM's fields (g_sgm's registers; 0 without SGM)
+  wire [5:0]             slot_region;
 
   // ---------------------------------------------------------------------------------------------------------------
   // The input FIFOs: left entries {pixel, sop, eop, width, height}, right entries {pixel, sop, eop}; the pair at
@@ -227,8 +240,12 @@ module frame_controller #(
 
   wire [CREDIT_BITS-1:0] in_flight_ret = in_flight_q - {{(CREDIT_BITS-1){1'b0}}, credit_return_i};
   wire                   credit = in_flight_ret < CREDITS;
+  // Where the credit is taken: at an emitting pixel's last group, or with SGM at its first, so that its groups then
+  // follow on consecutive slots (once the first is out, nothing else takes the credit or starts a flush before the
+  // last one).
+  wire gate = SGM != 0 ? have_work && cur_group == {NEXT_BITS{1'b0}} && cur_emit : work_emits;
   // Border pixels of the previous frame go first; they ride on slots that emit nothing.
-  wire issue      = flushing ? have_work && !work_emits : have_work && (!work_emits || credit);
+  wire issue      = flushing ? have_work && !gate : have_work && (!gate || credit);
   wire flush_emit = flushing && credit;
   wire emit       = flush_emit || (issue && work_emits);
   wire pixel_done = issue && cur_group == G_LAST;
@@ -304,6 +321,49 @@ module frame_controller #(
           else if (flush_emit) fcol_q <= fcol_next;
         end
       end
+    end
+  endgenerate
+
+  // SGM's slot fields of the (pixel, group) issued: computed with the pair, kept for its later groups.
+  generate
+    if (SGM != 0) begin : g_sgm
+      localparam [WIDTH_BITS-1:0] R_W = R[WIDTH_BITS-1:0];
+      reg [COLUMN_BITS-1:0] centre_q, slot_centre_q;
+      reg [5:0]             region_q, slot_region_q;
+      // The window's centre column, modulo W (a row's first R pairs centre on the row before).
+      wire [WIDTH_BITS-1:0] centre_w = adm_x >= X_R ? adm_x_wide - R_W : adm_x_wide + frame_w - R_W;
+      // q = p - r in V: the left neighbour needs x - 1 >= D - 1 + 2R, the row above y - 1 >= 2R, the right one
+      // x + 1 < W; all with p in V (rows below V and columns right of it are never reached).
+      wire left_in  = adm_x > X_VALID;
+      wire above_in = adm_y > Y_VALID;
+      wire [5:0] adm_region = {centre_w == frame_w - 1'b1, adm_pixel_valid,
+                               adm_pixel_valid && above_in && !row_last, adm_pixel_valid && above_in,
+                               adm_pixel_valid && above_in && left_in, adm_pixel_valid && left_in};
+      always @(posedge clk_i) begin
+        if (admit) begin
+          centre_q <= centre_w[COLUMN_BITS-1:0];
+          region_q <= adm_region;
+        end
+      end
+      wire [COLUMN_BITS-1:0] cur_centre = active_q ? centre_q : centre_w[COLUMN_BITS-1:0];
+      wire [5:0]             cur_region = active_q ? region_q : adm_region;
+      always @(posedge clk_i) begin
+        if (rst_i) begin
+          slot_centre_q <= {COLUMN_BITS{1'b0}};
+          slot_region_q <= 6'd0;
+        end else begin
+          slot_centre_q <= issue ? cur_centre : {COLUMN_BITS{1'b0}};
+          slot_region_q <= issue ? cur_region : 6'd0;
+        end
+      end
+      assign slot_centre = slot_centre_q;
+      assign slot_region = slot_region_q;
+      if (WIDTH_BITS > COLUMN_BITS) begin : g_unused_top
+        wire unused_centre_top = ^centre_w[WIDTH_BITS-1:COLUMN_BITS];
+      end
+    end else begin : g_no_sgm
+      assign slot_centre = {COLUMN_BITS{1'b0}};
+      assign slot_region = 6'd0;
     end
   endgenerate
 
@@ -420,6 +480,8 @@ module frame_controller #(
   assign right_px_o     = slot_r_q;
   assign column_o       = slot_x_q;
   assign pixel_valid_o  = slot_pv_q;
+  assign sgm_centre_o   = slot_centre;
+  assign sgm_region_o   = slot_region;
   assign status_error_o = error_q;
   assign status_code_o  = {5'd0, code_q};
 

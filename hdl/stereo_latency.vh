@@ -7,6 +7,7 @@
 `define STEREO_CENSUS_TRANSFORM_LATENCY 3  // RAM address and pixel registers, window register, vector register
 `define STEREO_LINE_BUFFER_LATENCY 2       // RAM address and pixel registers, column register
 `define STEREO_SAD_ARRAY_LATENCY 3         // window registers, column costs, window sums
+`define STEREO_SGM_AGGREGATION_LATENCY(sweeps) ((sweeps) + 3)  // collect, path cells, sums, the D / P groups out
 `define STEREO_WTA_TREE_LATENCY(levels) ((levels) + 1)  // one register per tree level, then the running winner
 `define STEREO_LR_CHECK_LATENCY 1          // the check into the output register
 `define STEREO_MEDIAN_FILTER_LATENCY 4     // RAM read, window, two network stages

@@ -19,6 +19,9 @@
 //   CENSUS_WINDOW  odd, 3 .. 9              (c, read with COST = 1 only)
 //   LR_CHECK       -1 off, or N >= 0        (the left-right check's largest |dR - dL|, stereo::SadConfig::lr_check)
 //   MEDIAN         0 off, or 3              (the 3 x 3 median, stereo::SadConfig::median)
+//   AGGREGATION    0 box, 1 sgm             (stereo::Aggregation: the window sum alone, or semi-global matching)
+//   SGM_PATHS      1 .. 15                  (bit i = path i of stereo::sgm_path::kOrder: L, TL, T, TR; read with SGM)
+//   SGM_P1, SGM_P2 0 <= P1 < P2 <= 65535    (the SGM penalties, stereo::SadConfig::sgm_p1 / sgm_p2)
 // With census a census_transform per image sits between the controller and its line buffer; the line buffers,
 // window registers and SAD units then carry c^2 - 1 bit census vectors, and the units' lanes are Hamming lanes.
 // With the left-right check and/or the median (delayed output) lr_check (fed by the cost bus and the winner) and
@@ -27,13 +30,20 @@
 //
 //   sad_array -costs-> wta_tree -winner-> [lr_check] -> [median_filter] -> disparity_output
 //           \-costs------------------------/^
+// With SGM (AGGREGATION = 1) sgm_aggregation sits between sad_array and wta_tree, and its bus of path sums is the
+// one wta_tree and lr_check read; a slot_sideband carries the slot's SGM fields (centre column, region bits) from
+// the controller down to it:
+//
+//   sad_array -costs-> sgm_aggregation -sums-> wta_tree (and lr_check)
 // Derived widths, computed as stereo::PipelineConfig computes them (bitsFor(v) = bits of 0 .. v, at least 1;
 // m = maxPixelCost() = 255, or c^2 - 1 with census):
 //   ELEMENT_BITS = bufferedPixelBits() (8, or c^2 - 1), LANE_BITS = pixelCostBits() = bitsFor(m),
 //   COST_BITS = bitsFor(w^2 m), COLUMN_COST_BITS = bitsFor(w m), DISPARITY_BITS = bitsFor(D - 1),
 //   COLUMN_BITS = bitsFor(MAX_WIDTH - 1), WTA_LEVELS = ceil(log2 P), SWEEPS = D / P, GROUP_BITS = bitsFor(D/P - 1),
-//   PIPELINE_LATENCY = the sum of the blocks' latencies (stereo_latency.vh): 2 (+ 3 census) + 2 + 3 +
-//   (WTA_LEVELS + 1) (+ 1 check) (+ 4 median) + 1,
+//   with SGM (n paths) SGM_PATH_BITS = sgmPathBits() = bitsFor(w^2 m + P2), AGGREGATED_COST_BITS =
+//   aggregatedCostBits() = bitsFor(n (w^2 m + P2)) (COST_BITS with box), SGM_MIN_WIDTH = sgmMinWidth(),
+//   PIPELINE_LATENCY = the sum of the blocks' latencies (stereo_latency.vh): 2 (+ 3 census) + 2 + 3
+//   (+ D / P + 3 SGM) + (WTA_LEVELS + 1) (+ 1 check) (+ 4 median) + 1,
 //   FIFO_DEPTH = PIPELINE_LATENCY + 4.
 // Latency: PIPELINE_LATENCY cycles from the edge that accepts the pixel completing a window to the edge at which
 // the sink accepts its disparity (P = D; with P < D add 3 (D / P - 1), rtl::Timing::latencyCycles); the check
@@ -46,7 +56,11 @@ module stereo_top #(
   parameter integer COST           /*verilator public*/ = 0,
   parameter integer CENSUS_WINDOW  /*verilator public*/ = 5,
   parameter integer LR_CHECK       /*verilator public*/ = -1,
-  parameter integer MEDIAN         /*verilator public*/ = 0
+  parameter integer MEDIAN         /*verilator public*/ = 0,
+  parameter integer AGGREGATION    /*verilator public*/ = 0,
+  parameter integer SGM_PATHS      /*verilator public*/ = 5,
+  parameter integer SGM_P1         /*verilator public*/ = 72,
+  parameter integer SGM_P2         /*verilator public*/ = 288
 ) (
   input  wire        clk,
   input  wire        reset,
@@ -79,6 +93,15 @@ module stereo_top #(
     end
   endfunction
 
+  function integer popcount4;
+    input integer mask;
+    integer i;
+    begin
+      popcount4 = 0;
+      for (i = 0; i < 4; i = i + 1) popcount4 = popcount4 + ((mask >> i) & 1);
+    end
+  endfunction
+
 `include "stereo_latency.vh"
 
   localparam integer CENSUS_RADIUS    /*verilator public*/ = COST == 1 ? CENSUS_WINDOW / 2 : 0;
@@ -95,11 +118,22 @@ module stereo_top #(
   localparam integer LR_ON            = LR_CHECK >= 0 ? 1 : 0;
   localparam integer MEDIAN_ON        = MEDIAN == 3 ? 1 : 0;
   localparam integer DELAYED          = LR_ON != 0 || MEDIAN_ON != 0 ? 1 : 0;
+  localparam integer SGM_ON           = AGGREGATION == 1 ? 1 : 0;
+  localparam integer MAX_COST         = WINDOW * WINDOW * MAX_PIXEL_COST;
+  localparam integer SGM_PATH_COUNT   = SGM_ON != 0 ? popcount4(SGM_PATHS) : 0;
+  localparam integer SGM_PATH_BITS    /*verilator public*/ = SGM_ON != 0 ? bits_for(MAX_COST + SGM_P2) : 0;
+  localparam integer AGGREGATED_COST_BITS /*verilator public*/ =
+      SGM_ON != 0 ? bits_for(SGM_PATH_COUNT * (MAX_COST + SGM_P2)) : COST_BITS;
+  // Row paths (TL, T, TR): the narrowest frame their memories take, the least W with (W - 1) D / P >= 3.
+  localparam integer SGM_MIN_WIDTH    /*verilator public*/ =
+      SGM_ON != 0 && (SGM_PATHS & 14) != 0 ? 1 + (3 + SWEEPS - 1) / SWEEPS : 0;
   // The blocks' latencies (stereo_latency.vh, each block's LATENCY), the optional ones where elaborated.
   localparam integer CENSUS_LATENCY   = COST == 1 ? `STEREO_CENSUS_TRANSFORM_LATENCY : 0;
+  localparam integer SGM_LATENCY      = SGM_ON != 0 ? `STEREO_SGM_AGGREGATION_LATENCY(SWEEPS) : 0;
   localparam integer WTA_LATENCY      = `STEREO_WTA_TREE_LATENCY(WTA_LEVELS);
-  localparam integer TO_COSTS         = `STEREO_FRAME_CONTROLLER_LATENCY + CENSUS_LATENCY +
-                                        `STEREO_LINE_BUFFER_LATENCY + `STEREO_SAD_ARRAY_LATENCY;  // slot -> cost bus
+  localparam integer TO_WINDOW_COSTS  = `STEREO_FRAME_CONTROLLER_LATENCY + CENSUS_LATENCY +
+                                        `STEREO_LINE_BUFFER_LATENCY + `STEREO_SAD_ARRAY_LATENCY;  // slot -> sad_array
+  localparam integer TO_COSTS         = TO_WINDOW_COSTS + SGM_LATENCY;  // slot -> the bus wta_tree reads
   localparam integer PIPELINE_LATENCY /*verilator public*/ = TO_COSTS + WTA_LATENCY +
                                                              LR_ON * `STEREO_LR_CHECK_LATENCY +
                                                              MEDIAN_ON * `STEREO_MEDIAN_FILTER_LATENCY +
@@ -134,12 +168,23 @@ module stereo_top #(
     if (MEDIAN != 0 && MEDIAN != 3) begin : g_bad_median
       stereo_top_error_MEDIAN_must_be_0_off_or_3 u_error ();
     end
+    if (AGGREGATION != 0 && AGGREGATION != 1) begin : g_bad_aggregation
+      stereo_top_error_AGGREGATION_must_be_0_box_or_1_sgm u_error ();
+    end
+    if (SGM_ON != 0 && (SGM_PATHS < 1 || SGM_PATHS > 15)) begin : g_bad_sgm_paths
+      stereo_top_error_SGM_PATHS_must_be_a_mask_in_1_to_15 u_error ();
+    end
+    if (SGM_ON != 0 && (SGM_P1 < 0 || SGM_P2 <= SGM_P1 || SGM_P2 > 65535)) begin : g_bad_sgm_penalties
+      stereo_top_error_SGM_P1_and_SGM_P2_must_be_0_le_P1_lt_P2_le_65535 u_error ();
+    end
   endgenerate
 
   wire [CTRL_BITS-1:0]   slot_ctrl;
   wire [7:0]             slot_left, slot_right;
   wire [COLUMN_BITS-1:0] slot_column;
   wire                   slot_pixel_valid;
+  wire [COLUMN_BITS-1:0] slot_sgm_centre;
+  wire [5:0]             slot_sgm_region;
   wire                   credit_return, output_overflow;
 
   frame_controller #(
@@ -153,7 +198,9 @@ module stereo_top #(
     .CENSUS_RADIUS (CENSUS_RADIUS),
     .DELAYED       (DELAYED),
     .LR_LAG        (LR_ON != 0 ? DISPARITIES - 1 : 0),
-    .MEDIAN_ON     (MEDIAN_ON)
+    .MEDIAN_ON     (MEDIAN_ON),
+    .SGM           (SGM_ON),
+    .SGM_MIN_WIDTH (SGM_MIN_WIDTH)
   ) u_controller (
     .clk_i            (clk),
     .rst_i            (reset),
@@ -174,6 +221,8 @@ module stereo_top #(
     .right_px_o       (slot_right),
     .column_o         (slot_column),
     .pixel_valid_o    (slot_pixel_valid),
+    .sgm_centre_o     (slot_sgm_centre),
+    .sgm_region_o     (slot_sgm_region),
     .credit_return_i  (credit_return),
     .output_overflow_i(output_overflow),
     .status_error_o   (status_error),
@@ -287,6 +336,44 @@ module stereo_top #(
     .costs_o       (costs)
   );
 
+  // The bus the tree and the check read: the window costs, or with SGM the path sums.
+  wire [CTRL_BITS-1:0]                           matched_ctrl;
+  wire [AGGREGATED_COST_BITS*PARALLEL_UNITS-1:0] matched_costs;
+  generate
+    if (SGM_ON != 0) begin : g_sgm
+      wire [COLUMN_BITS+5:0] sgm_fields;  // {centre, region} of the slot on sad_array's cost bus
+      slot_sideband #(.WIDTH(COLUMN_BITS + 6), .DEPTH(TO_WINDOW_COSTS - `STEREO_FRAME_CONTROLLER_LATENCY)) u_side_sgm (
+        .clk_i(clk), .rst_i(reset), .in_i({slot_sgm_centre, slot_sgm_region}), .out_o(sgm_fields));
+      sgm_aggregation #(
+        .DISPARITIES   (DISPARITIES),
+        .PARALLEL_UNITS(PARALLEL_UNITS),
+        .SWEEPS        (SWEEPS),
+        .GROUP_BITS    (GROUP_BITS),
+        .COST_BITS     (COST_BITS),
+        .PATH_BITS     (SGM_PATH_BITS),
+        .AGG_BITS      (AGGREGATED_COST_BITS),
+        .SGM_PATHS     (SGM_PATHS),
+        .SGM_P1        (SGM_P1),
+        .SGM_P2        (SGM_P2),
+        .MAX_WIDTH     (MAX_WIDTH),
+        .COLUMN_BITS   (COLUMN_BITS)
+      ) u_sgm (
+        .clk_i   (clk),
+        .rst_i   (reset),
+        .ctrl_i  (costs_ctrl),
+        .costs_i (costs),
+        .centre_i(sgm_fields[COLUMN_BITS+5:6]),
+        .region_i(sgm_fields[5:0]),
+        .ctrl_o  (matched_ctrl),
+        .costs_o (matched_costs)
+      );
+    end else begin : g_box
+      assign matched_ctrl  = costs_ctrl;
+      assign matched_costs = costs;
+      wire unused_sgm_fields = ^{slot_sgm_centre, slot_sgm_region};
+    end
+  endgenerate
+
   wire [CTRL_BITS-1:0]      winner_ctrl;
   wire [DISPARITY_BITS-1:0] winner_disparity;
 
@@ -294,13 +381,13 @@ module stereo_top #(
     .DISPARITIES   (DISPARITIES),
     .PARALLEL_UNITS(PARALLEL_UNITS),
     .GROUP_BITS    (GROUP_BITS),
-    .COST_BITS     (COST_BITS),
+    .COST_BITS     (AGGREGATED_COST_BITS),
     .DISPARITY_BITS(DISPARITY_BITS)
   ) u_wta (
     .clk_i      (clk),
     .rst_i      (reset),
-    .ctrl_i     (costs_ctrl),
-    .costs_i    (costs),
+    .ctrl_i     (matched_ctrl),
+    .costs_i    (matched_costs),
     .ctrl_o     (winner_ctrl),
     .disparity_o(winner_disparity)
   );
@@ -334,16 +421,16 @@ module stereo_top #(
           .DISPARITIES   (DISPARITIES),
           .PARALLEL_UNITS(PARALLEL_UNITS),
           .GROUP_BITS    (GROUP_BITS),
-          .COST_BITS     (COST_BITS),
+          .COST_BITS     (AGGREGATED_COST_BITS),
           .DISPARITY_BITS(DISPARITY_BITS),
           .MAX_DIFFERENCE(LR_CHECK),
           .WTA_LATENCY   (WTA_LATENCY)
         ) u_lr_check (
           .clk_i          (clk),
           .rst_i          (reset),
-          .cost_ctrl_i    (costs_ctrl),
+          .cost_ctrl_i    (matched_ctrl),
           .cost_valid_i   (side_costs[0]),
-          .costs_i        (costs),
+          .costs_i        (matched_costs),
           .win_ctrl_i     (winner_ctrl),
           .win_valid_i    (side_winner[0]),
           .win_disparity_i(winner_disparity),

@@ -95,6 +95,51 @@ foreach(params "1;0;5;16;16;128;0;5" "-1;3;5;16;4;128;0;5" "0;3;3;8;4;64;1;3" "2
                         LR_CHECK=${lr} MEDIAN=${med} COST=${cost} CENSUS_WINDOW=${c} WINDOW=${w}
                         DISPARITIES=${d} PARALLEL_UNITS=${p} MAX_WIDTH=${mw})
 endforeach()
+# SGM (AGGREGATION=1): paths mask, w, D, P, MAX_WIDTH, cost, c, LR_CHECK, MEDIAN. All four paths at P < D; the L
+# path's one-cycle loop at P = D with census, the check and the median; the row paths alone at D = 1; T and TR at
+# D / P = 3; the default configuration's size with the DSE's paths (lint only: Icarus takes long to elaborate it).
+foreach(params "15;5;16;4;128;0;5;-1;0;icarus" "1;3;8;8;64;1;3;1;3;icarus" "14;3;1;1;64;0;5;-1;0;icarus"
+               "12;5;24;8;64;0;5;0;0;icarus" "13;3;64;32;640;1;5;2;0;lint")
+  list(GET params 0 paths)
+  list(GET params 1 w)
+  list(GET params 2 d)
+  list(GET params 3 p)
+  list(GET params 4 mw)
+  list(GET params 5 cost)
+  list(GET params 6 c)
+  list(GET params 7 lr)
+  list(GET params 8 med)
+  list(GET params 9 tools)
+  set(name sgm${paths}_cost${cost}_lr${lr}_median${med}_w${w}_d${d}_p${p}_mw${mw})
+  add_test(NAME hdl_lint_stereo_top_${name}
+           COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                   -GAGGREGATION=1 -GSGM_PATHS=${paths} -GLR_CHECK=${lr} -GMEDIAN=${med} -GCOST=${cost}
+                   -GCENSUS_WINDOW=${c} -GWINDOW=${w} -GDISPARITIES=${d} -GPARALLEL_UNITS=${p} -GMAX_WIDTH=${mw}
+                   ${STEREO_HDL_SOURCES})
+  set_tests_properties(hdl_lint_stereo_top_${name} PROPERTIES LABELS hdl TIMEOUT 120)
+  if(tools STREQUAL "icarus")
+    stereo_icarus_compile(stereo_top_${name} stereo_top AGGREGATION=1 SGM_PATHS=${paths} LR_CHECK=${lr} MEDIAN=${med}
+                          COST=${cost} CENSUS_WINDOW=${c} WINDOW=${w} DISPARITIES=${d} PARALLEL_UNITS=${p}
+                          MAX_WIDTH=${mw})
+  endif()
+endforeach()
+add_test(NAME hdl_lint_stereo_top_rejects_bad_sgm_penalties
+         COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                 -GAGGREGATION=1 -GSGM_P1=300 -GSGM_P2=288 -GDISPARITIES=16 -GPARALLEL_UNITS=4 -GMAX_WIDTH=64
+                 ${STEREO_HDL_SOURCES})
+set_tests_properties(hdl_lint_stereo_top_rejects_bad_sgm_penalties PROPERTIES LABELS hdl TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "SGM_P1_and_SGM_P2_must_be_0_le_P1_lt_P2_le_65535")
+add_test(NAME hdl_lint_stereo_top_rejects_bad_sgm_paths
+         COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                 -GAGGREGATION=1 -GSGM_PATHS=16 -GDISPARITIES=16 -GPARALLEL_UNITS=4 -GMAX_WIDTH=64
+                 ${STEREO_HDL_SOURCES})
+set_tests_properties(hdl_lint_stereo_top_rejects_bad_sgm_paths PROPERTIES LABELS hdl TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "SGM_PATHS_must_be_a_mask_in_1_to_15")
+add_test(NAME hdl_lint_stereo_top_rejects_bad_aggregation
+         COMMAND ${STEREO_LINT_VERILATOR} --lint-only -Wall -I${CMAKE_SOURCE_DIR}/hdl --top-module stereo_top
+                 -GAGGREGATION=2 -GDISPARITIES=16 -GPARALLEL_UNITS=4 -GMAX_WIDTH=64 ${STEREO_HDL_SOURCES})
+set_tests_properties(hdl_lint_stereo_top_rejects_bad_aggregation PROPERTIES LABELS hdl TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "AGGREGATION_must_be_0_box_or_1_sgm")
 # With the assertions on (as the lockstep plugin builds it): the assertion blocks lint-clean too, at a configuration
 # with every block (census, the check, the median, P < D) and at D = 1 with FIFO depth 2^n - 1.
 foreach(params "0;3;3;8;4;64;1;3" "0;0;3;1;1;64;0;5")

@@ -19,6 +19,7 @@
 #include "lr_check.hpp"
 #include "median_filter.hpp"
 #include "sad_array.hpp"
+#include "sgm_aggregation.hpp"
 #include "stereo/config.hpp"
 #include "stereo/process.hpp"
 #include "wta_tree.hpp"
@@ -39,7 +40,8 @@ struct Scratch : stereo::ScratchDir {
   Scratch() : stereo::ScratchDir(fs::temp_directory_path(), "stereo_hdl_latency_") {}
 };
 
-// Every block of stereo_top: census, the check and the median on, at w 3, c 3, D 8 and the given P.
+// Every block of stereo_top: census, SGM (all four paths), the check and the median on, at w 3, c 3, D 8 and the
+// given P.
 stereo::PipelineConfig configuration(int units) {
   stereo::PipelineConfig c;
   c.sad.window = 3;
@@ -50,6 +52,8 @@ stereo::PipelineConfig configuration(int units) {
   c.sad.census_window = 3;
   c.sad.lr_check = 1;
   c.sad.median = 3;
+  c.sad.aggregation = stereo::Aggregation::kSgm;
+  c.sad.sgm_paths = stereo::sgm_path::kAll;
   c.validate();
   return c;
 }
@@ -63,12 +67,14 @@ std::map<std::string, int> hdlLatencies(const fs::path& hdl_dir, const stereo::P
       << "  stereo_top #(.WINDOW(" << config.sad.window << "), .DISPARITIES(" << config.sad.disparities
       << "), .PARALLEL_UNITS(" << config.parallel_units << "), .MAX_WIDTH(" << config.max_width
       << "), .COST(1), .CENSUS_WINDOW(" << config.sad.census_window << "), .LR_CHECK(" << config.sad.lr_check
-      << "), .MEDIAN(" << config.sad.median << ")) dut ();\n"
+      << "), .MEDIAN(" << config.sad.median << "), .AGGREGATION(1), .SGM_PATHS(" << config.sad.sgm_paths
+      << ")) dut ();\n"
       << "  initial begin\n"
       << "    $display(\"frame_controller %0d\", dut.u_controller.LATENCY);\n"
       << "    $display(\"census_transform %0d\", dut.g_census.u_left_census.LATENCY);\n"
       << "    $display(\"line_buffer %0d\", dut.u_left_lines.LATENCY);\n"
       << "    $display(\"sad_array %0d\", dut.u_sad_array.LATENCY);\n"
+      << "    $display(\"sgm_aggregation %0d\", dut.g_sgm.u_sgm.LATENCY);\n"
       << "    $display(\"wta_tree %0d\", dut.u_wta.LATENCY);\n"
       << "    $display(\"lr_check %0d\", dut.g_delayed.g_lr.u_lr_check.LATENCY);\n"
       << "    $display(\"median_filter %0d\", dut.g_delayed.g_median.u_median.LATENCY);\n"
@@ -111,11 +117,12 @@ TEST_P(HdlLatency, EachBlockMatchesItsSystemCBlock) {
   const stereo::PipelineConfig config = configuration(GetParam());
   std::string error;
   const std::map<std::string, int> hdl = hdlLatencies(hdlDir(), config, scratch_.path(), error);
-  ASSERT_EQ(hdl.size(), 9U) << error;
+  ASSERT_EQ(hdl.size(), 10U) << error;
   EXPECT_EQ(hdl.at("frame_controller"), rtl::FrameController::kLatency);
   EXPECT_EQ(hdl.at("census_transform"), rtl::CensusTransform::kLatency);
   EXPECT_EQ(hdl.at("line_buffer"), rtl::LineBuffer::kLatency);
   EXPECT_EQ(hdl.at("sad_array"), rtl::SadArray::kLatency);
+  EXPECT_EQ(hdl.at("sgm_aggregation"), rtl::SgmAggregation::latency(config));
   EXPECT_EQ(hdl.at("wta_tree"), rtl::WtaTree::latency(config));
   EXPECT_EQ(hdl.at("lr_check"), rtl::LrCheck::kLatency);
   EXPECT_EQ(hdl.at("median_filter"), rtl::MedianFilter::kLatency);
@@ -146,7 +153,7 @@ TEST_F(HdlLatency, TamperedLatencyHeaderIsSeen) {
   std::ofstream(header) << s;
   std::string error;
   const std::map<std::string, int> hdl = hdlLatencies(copy, configuration(4), scratch_.path(), error);
-  ASSERT_EQ(hdl.size(), 9U) << error;
+  ASSERT_EQ(hdl.size(), 10U) << error;
   EXPECT_EQ(hdl.at("line_buffer"), 3);
   EXPECT_NE(hdl.at("line_buffer"), rtl::LineBuffer::kLatency);
 }
