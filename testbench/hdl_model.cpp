@@ -108,6 +108,9 @@ std::string configName(const stereo::PipelineConfig& c) {
   if (c.sad.census()) name += "_census" + std::to_string(c.sad.census_window);
   if (c.sad.lrCheck()) name += "_lr" + std::to_string(c.sad.lr_check);
   if (c.sad.medianFilter()) name += "_median" + std::to_string(c.sad.median);
+  if (c.sad.sgm())
+    name += "_sgm" + std::to_string(c.sad.sgm_paths) + "_p" + std::to_string(c.sad.sgm_p1) + "_" +
+            std::to_string(c.sad.sgm_p2);
   return name;
 }
 
@@ -133,7 +136,10 @@ bool build(const stereo::PipelineConfig& c, const Toolchain& t, const fs::path& 
       << " -GMAX_WIDTH=" << c.max_width << " -GCOST=" << (c.sad.census() ? 1 : 0)
       << " -GCENSUS_WINDOW=" << (c.sad.census() ? c.sad.census_window : 5)
       << " -GLR_CHECK=" << (c.sad.lrCheck() ? c.sad.lr_check : -1)
-      << " -GMEDIAN=" << (c.sad.medianFilter() ? c.sad.median : 0) << " -I" << quote(t.hdl_dir);
+      << " -GMEDIAN=" << (c.sad.medianFilter() ? c.sad.median : 0) << " -GAGGREGATION=" << (c.sad.sgm() ? 1 : 0);
+  if (c.sad.sgm())
+    cmd << " -GSGM_PATHS=" << c.sad.sgm_paths << " -GSGM_P1=" << c.sad.sgm_p1 << " -GSGM_P2=" << c.sad.sgm_p2;
+  cmd << " -I" << quote(t.hdl_dir);
   for (const fs::path& f : verilogSources(t.hdl_dir)) cmd << " " << quote(f.string());
   cmd << " --exe " << quote((fs::path(t.plugin_dir) / "hdl_plugin.cpp").string())
       << " -o libstereo_hdl.so --Mdir obj --build -j 2 > build.log 2>&1";
@@ -180,9 +186,9 @@ void checkSupported(const stereo::PipelineConfig& config, const Toolchain& tools
     throw stereo::ConfigError(
         "--model hdl/lockstep: the OpenCV mode's blocks (prefilter, texture, uniqueness, sub-pixel) are not in the "
         "HDL yet; use --mode sad");
-  if (config.sad.sgm())
-    throw stereo::ConfigError("--model hdl/lockstep: the Verilog twin has no SGM aggregation yet (--model systemc "
-                              "runs it)");
+  if (config.sad.window < stereo::Limits::kMinWindow)
+    throw stereo::ConfigError("--model hdl/lockstep: the Verilog twin's window is 3..31 (window " +
+                              std::to_string(config.sad.window) + " runs in --model systemc)");
   if (tools.verilator.empty())
     throw stereo::ConfigError("--model hdl/lockstep needs verilator, which is not installed (tools/setup.sh "
                               "installs it)");

@@ -89,6 +89,13 @@ class VerilatedStereoTop final : public tb::hdl::Instance {
     w.census_radius = static_cast<int>(P::CENSUS_RADIUS);
     w.lr_check = static_cast<int>(P::LR_CHECK);
     w.median = static_cast<int>(P::MEDIAN);
+    w.aggregation = static_cast<int>(P::AGGREGATION);
+    w.sgm_paths = static_cast<int>(P::SGM_PATHS);
+    w.sgm_p1 = static_cast<int>(P::SGM_P1);
+    w.sgm_p2 = static_cast<int>(P::SGM_P2);
+    w.sgm_path_bits = static_cast<int>(P::SGM_PATH_BITS);
+    w.aggregated_cost_bits = static_cast<int>(P::AGGREGATED_COST_BITS);
+    w.sgm_min_width = static_cast<int>(P::SGM_MIN_WIDTH);
     return w;
   }
 

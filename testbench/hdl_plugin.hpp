@@ -10,7 +10,7 @@
 
 namespace tb::hdl {
 
-constexpr int kAbiVersion = 4;
+constexpr int kAbiVersion = 5;
 
 // The type of the testbench's wires (tb::Wire in dut_wires.hpp, which hdl_cosim.cpp checks): signals without the
 // kernel's one-writer check.
@@ -54,6 +54,9 @@ struct Widths {
   int cost, census_window, element_bits, lane_bits, census_radius;
   // Left-right check and median: LR_CHECK (N, -1 off), MEDIAN (3, 0 off).
   int lr_check, median;
+  // SGM: AGGREGATION (0 box, 1 sgm), SGM_PATHS (the sgm_path mask), SGM_P1, SGM_P2, SGM_PATH_BITS (sgmPathBits()),
+  // AGGREGATED_COST_BITS (aggregatedCostBits()), SGM_MIN_WIDTH (sgmMinWidth()).
+  int aggregation, sgm_paths, sgm_p1, sgm_p2, sgm_path_bits, aggregated_cost_bits, sgm_min_width;
 };
 
 class Instance {

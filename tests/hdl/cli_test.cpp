@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -143,13 +144,33 @@ TEST_F(HdlCli, OpenCvModeIsNotInTheHdlYet) {
                  "not in the HDL yet");
 }
 
-// SGM runs in the SystemC model only: --model hdl/lockstep and --export-vectors refuse it before any build.
-TEST_F(HdlCli, SgmIsNotInTheHdlYet) {
-  for (const char* model : {"hdl", "lockstep"})
-    expectRejected(tooltest::runTool(binary_, small({"--model", model, "--aggregation", "sgm", "--out-dir",
-                                                     (dir_ / "out").string()}),
-                                     dir_),
-                   "the Verilog twin has no SGM aggregation");
+// SGM in the twin from the command line: --model hdl and lockstep pass at the L path's configuration of the
+// lockstep suite (its Verilator build), lockstep with 0 divergences over every cycle; a window of 1 (SGM's
+// pixel-cost case, which the twin's line buffers do not take) and --export-vectors with SGM are refused before any
+// build, with one line.
+TEST_F(HdlCli, SgmRunsInTheHdl) {
+  const std::vector<std::string> sgm{"--left", left_, "--right", right_, "--window", "5", "--disparities", "8",
+                                     "--max-width", "128", "--frames", "2", "--aggregation", "sgm", "--sgm-paths", "L"};
+  for (const char* model : {"hdl", "lockstep"}) {
+    const fs::path out = dir_ / (std::string("run_") + model);
+    std::vector<std::string> args = sgm;
+    args.insert(args.end(), {"--model", model, "--out-dir", out.string(), "--quiet"});
+    const tooltest::ToolRun r = tooltest::runTool(binary_, args, dir_);
+    ASSERT_EQ(r.status, 0) << model << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(tooltest::readText(out / "report.json"));
+    EXPECT_EQ(j["config"]["aggregation"], "sgm");
+    EXPECT_EQ(j["verification"]["golden_mismatches"].get<long long>(), 0);
+    if (std::string(model) == "lockstep") {
+      EXPECT_EQ(j["verification"]["lockstep"]["divergences"].get<long long>(), 0);
+      EXPECT_EQ(j["verification"]["lockstep"]["compared_cycles"].get<long long>(),
+                j["simulation"]["simulated_cycles"].get<long long>());
+    }
+  }
+  expectRejected(tooltest::runTool(binary_, {"--left", left_, "--right", right_, "--window", "1", "--disparities", "16",
+                                             "--max-width", "128", "--aggregation", "sgm", "--model", "hdl",
+                                             "--out-dir", (dir_ / "out").string()},
+                                   dir_),
+                 "the Verilog twin's window is 3..31");
   expectRejected(tooltest::runTool(binary_, small({"--aggregation", "sgm", "--export-vectors", (dir_ / "vectors").string(),
                                                    "--out-dir", (dir_ / "out").string()}),
                                    dir_),

@@ -5,12 +5,19 @@
 // Configurations are small (Verilator compiles each once into the build's hdl-cache/, reused by every test).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../tb/sim_support.hpp"
 #include "case_config.hpp"
+#include "hdl_model.hpp"
 #include "matching_report.hpp"
 
 namespace {
@@ -57,6 +64,15 @@ void expectWidths(const tb::SimResult& r, const stereo::PipelineConfig& c) {
   EXPECT_EQ(w.census_radius, c.sad.censusRadius());
   EXPECT_EQ(w.lr_check, c.sad.lrCheck() ? c.sad.lr_check : -1);
   EXPECT_EQ(w.median, c.sad.medianFilter() ? stereo::SadConfig::kMedianSize : 0);
+  EXPECT_EQ(w.aggregation, c.sad.sgm() ? 1 : 0);
+  EXPECT_EQ(w.aggregated_cost_bits, c.aggregatedCostBits());
+  EXPECT_EQ(w.sgm_min_width, c.sgmMinWidth());
+  if (c.sad.sgm()) {
+    EXPECT_EQ(w.sgm_paths, static_cast<int>(c.sad.sgm_paths));
+    EXPECT_EQ(w.sgm_p1, c.sad.sgm_p1);
+    EXPECT_EQ(w.sgm_p2, c.sad.sgm_p2);
+    EXPECT_EQ(w.sgm_path_bits, c.sgmPathBits());
+  }
 }
 
 // The three configurations with the left-right check and/or the median (each one Verilator build, shared by the
@@ -70,12 +86,29 @@ LockstepCase censusLrMedianCase() {
                       0.2, 0.3, 4500, SceneKind::kSynthetic, 3, 0, true};
 }
 
-class Lockstep : public ::testing::TestWithParam<LockstepCase> {};
+// A lockstep case with SGM aggregation: the paths (sgm_path bits) and the penalties beside the case.
+struct SgmCase {
+  LockstepCase base;
+  unsigned paths;
+  int p1 = 72, p2 = 288;
+};
+void PrintTo(const SgmCase& c, std::ostream* os) { *os << c.base.name; }
 
-TEST_P(Lockstep, NoDivergenceAndBitExact) {
-  const LockstepCase& k = GetParam();
+stereo::PipelineConfig sgmConfig(const SgmCase& k) {
+  stereo::PipelineConfig c = hdltest::caseConfig(k.base);
+  c.sad.aggregation = stereo::Aggregation::kSgm;
+  c.sad.sgm_paths = k.paths;
+  c.sad.sgm_p1 = k.p1;
+  c.sad.sgm_p2 = k.p2;
+  c.validate();
+  return c;
+}
+
+// Every run: no divergence over every cycle, the SystemC side bit-exact with the golden model, the twin's widths
+// PipelineConfig's, a reset abandoning a frame, and without gaps, stalls or reset the timing formulas.
+void expectLockstep(const LockstepCase& k, const stereo::PipelineConfig& config) {
   tb::SimOptions options;
-  options.config = hdltest::caseConfig(k);
+  options.config = config;
   options.model = tb::Model::kLockstep;
   options.input_gap_probability = k.gap;
   options.output_stall_probability = k.stall;
@@ -99,6 +132,9 @@ TEST_P(Lockstep, NoDivergenceAndBitExact) {
   if (k.gap == 0.0 && k.stall == 0.0 && k.reset_at < 0)
     simtest::expectTimingFormulas(r, options.config, k.frame_sizes[0].first, k.frame_sizes[0].second);
 }
+
+class Lockstep : public ::testing::TestWithParam<LockstepCase> {};
+TEST_P(Lockstep, NoDivergenceAndBitExact) { expectLockstep(GetParam(), hdltest::caseConfig(GetParam())); }
 
 // P < D with D / P = 2, 4 and 8, odd sizes, frames of different sizes back to back, gaps, stalls, a reset
 // in the middle of a frame, a non-power-of-two tree, one unit and one disparity, and scenes built to tie.
@@ -127,6 +163,47 @@ INSTANTIATE_TEST_SUITE_P(
         // stalls; census with the check (N = 0) and the median, P < D, gaps, stalls and a reset in the second frame.
         lrCase(), medianCase(), censusLrMedianCase()),
     [](const ::testing::TestParamInfo<LockstepCase>& info) { return std::string(info.param.name); });
+
+constexpr unsigned kL = stereo::sgm_path::kLeft, kTL = stereo::sgm_path::kTopLeft, kT = stereo::sgm_path::kTop,
+                   kTR = stereo::sgm_path::kTopRight, kAll = stereo::sgm_path::kAll;
+
+// SGM (sgm_aggregation, sgm_path_unit, the controller's SGM fields): each path alone and all four, five Verilator
+// builds (one per configuration; the L one is also HdlCli.SgmRunsInTheHdl's): the L path's one-cycle loop at
+// P = D and its M register at P < D (all four), each row path with its memory (TL with census and P < D, T with the
+// check and the median and D / P = 4, TR at D / P = 3 and frames of the narrowest width D + w), odd sizes, frames of
+// different sizes back to back, gaps, stalls (heavy enough at D / P = 2 to use up the output credits, so an emitting
+// pixel waits for its credit before its first group), resets in the middle of a frame, penalties other than the
+// defaults.
+SgmCase sgmLeftCase() {
+  return SgmCase{{"sgm_L_w5_d8_p8_two_sizes", 5, 8, 8, 128, {{40, 20}, {33, 13}}}, kL};
+}
+SgmCase sgmAllCase() {
+  return SgmCase{{"sgm_all_census_c3_w3_d8_p4_lr1_median_stalls_two_sizes", 3, 8, 4, 64, {{36, 18}, {29, 15}}, 0.0,
+                  0.7, -1, SceneKind::kSynthetic, 3, 1, true},
+                 kAll, 9, 40};
+}
+class LockstepSgm : public ::testing::TestWithParam<SgmCase> {};
+TEST_P(LockstepSgm, NoDivergenceAndBitExact) { expectLockstep(GetParam().base, sgmConfig(GetParam())); }
+INSTANTIATE_TEST_SUITE_P(
+    Configs, LockstepSgm,
+    ::testing::Values(
+        sgmLeftCase(),
+        SgmCase{{"sgm_L_w5_d8_p8_gaps_stalls_reset", 5, 8, 8, 128, {{40, 20}, {40, 20}, {27, 14}}, 0.3, 0.3, 1200}, kL},
+        SgmCase{{"sgm_TL_census_c3_w3_d8_p4_gaps_stalls", 3, 8, 4, 64, {{29, 15}, {29, 15}}, 0.3, 0.4, -1,
+                 SceneKind::kSynthetic, 3},
+                kTL},
+        SgmCase{{"sgm_T_w3_d8_p2_lr0_median_reset", 3, 8, 2, 64, {{30, 14}, {30, 14}, {25, 12}}, 0.1, 0.1, 2500,
+                 SceneKind::kSynthetic, 0, 0, true},
+                kT},
+        SgmCase{{"sgm_TR_w5_d6_p2_odd", 5, 6, 2, 64, {{31, 13}, {25, 11}}}, kTR, 20, 100},
+        SgmCase{{"sgm_TR_w5_d6_p2_narrowest_noise", 5, 6, 2, 64, {{11, 9}, {11, 9}, {12, 7}}, 0.2, 0.2, -1,
+                 SceneKind::kNoise},
+                kTR, 20, 100},
+        sgmAllCase(),
+        SgmCase{{"sgm_all_census_c3_w3_d8_p4_lr1_median_stripes_reset", 3, 8, 4, 64, {{36, 18}, {36, 18}, {24, 12}},
+                 0.2, 0.2, 1500, SceneKind::kStripes, 3, 1, true},
+                kAll, 9, 40}),
+    [](const ::testing::TestParamInfo<SgmCase>& info) { return std::string(info.param.base.name); });
 
 // The checker is only trusted once it has failed: the HDL's disp_data changed (bit 0 flipped, from cycle 300 on,
 // a test-only hook) must end the run at that cycle on that port, with both values, and fail it.
@@ -181,6 +258,49 @@ TEST(LockstepChecker, NamesTheFirstDivergenceWithTheCheckAndTheMedian) {
   EXPECT_EQ(r.lockstep.first->systemc ^ r.lockstep.first->hdl, 1);
   EXPECT_EQ(r.lockstep.divergences, 1);
   EXPECT_EQ(r.lockstep.compared_cycles, 2001);
+  EXPECT_FALSE(r.passed());
+}
+
+// The lockstep comparison catches a fault inside the SGM datapath: a copy of hdl/ whose path cells leave P1 out of
+// the d - 1 neighbour's term (L(q, d - 1) instead of L(q, d - 1) + P1), built as its own plugin (the cache key reads
+// the files), must diverge from the SystemC model on the L path's configuration and fail the run, while the SystemC
+// side stays bit-exact with the golden model.
+TEST(LockstepChecker, CatchesABrokenSgmPathCell) {
+  namespace fs = std::filesystem;
+  const tb::hdl::Toolchain tools = tb::hdl::defaultToolchain();
+  const fs::path copy = fs::temp_directory_path() / ("stereo_sgm_tamper_" + std::to_string(::getpid()));
+  fs::remove_all(copy);
+  fs::copy(tools.hdl_dir, copy, fs::copy_options::recursive);
+  const fs::path cell = copy / "sgm_path_unit.v";
+  std::string text;
+  {
+    std::ifstream in(cell);
+    std::ostringstream all;
+    all << in.rdbuf();
+    text = all.str();
+  }
+  const std::string good = "assign lower = {1'b0, prev[(d-1)*B +: B]} + P1_W;";
+  const std::size_t at = text.find(good);
+  ASSERT_NE(at, std::string::npos) << "the tampered line is no longer in sgm_path_unit.v";
+  text.replace(at, good.size(), "assign lower = {1'b0, prev[(d-1)*B +: B]};");
+  std::ofstream(cell) << text;
+  ::setenv("STEREO_HDL_DIR", copy.c_str(), 1);
+
+  const SgmCase k = sgmLeftCase();
+  tb::SimOptions options;
+  options.config = sgmConfig(k);
+  options.model = tb::Model::kLockstep;
+  std::vector<tb::Frame> frames;
+  std::uint32_t seed = 1;
+  for (const auto& [w, h] : k.base.frame_sizes)
+    frames.push_back(simtest::makeFrame(k.base.scene, w, h, seed++, options.config.sad));
+  const tb::SimResult r = tb::runSimulation(options, frames);
+  ::unsetenv("STEREO_HDL_DIR");
+  fs::remove_all(copy);
+  ASSERT_TRUE(r.lockstep.first.has_value());
+  EXPECT_EQ(r.lockstep.first->port, "disp_data");
+  EXPECT_GE(r.lockstep.divergences, 1);
+  EXPECT_EQ(r.golden_mismatches, 0);
   EXPECT_FALSE(r.passed());
 }
 
