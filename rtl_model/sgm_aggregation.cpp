@@ -118,6 +118,9 @@ Resources SgmAggregation::estimateOwn() const {
   r += mux(groups_, parallel_units_ * config_.aggregatedCostBits(), true);
   // The slot-control delay line beside the datapath.
   r += cost::registerBits(static_cast<long long>(delay_.size()) * control);
+  // The row memories' read address xc + 1 (0 after the last column), shared by every row path; the M4K registers it.
+  if (std::any_of(units_.begin(), units_.end(), [](const SgmPathUnit& u) { return u.rowPath(); }))
+    r += adder(column_bits, false);
   return r;
 }
 

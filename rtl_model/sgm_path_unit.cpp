@@ -101,10 +101,11 @@ void SgmPathUnit::storePath(int centre) {
 }
 
 long long SgmPathUnit::registerBits() const {
-  // The L register, the M register (L with D / P >= 2) or the word registers and the write-data register.
+  // The L register, the M register (L with D / P >= 2) or the word registers after the RAM's output (0, 1 or 2;
+  // the write data is the L register and the min tree: the M4K registers its write port itself).
   const long long word = static_cast<long long>(disparities_ + 1) * path_bits_;
   return static_cast<long long>(disparities_) * path_bits_ + (m_register_ ? path_bits_ : 0) +
-         (rowPath() ? (word_offset_ + 1) * word : 0);
+         (rowPath() ? word_offset_ * word : 0);
 }
 
 MemoryFootprint SgmPathUnit::footprint() const {
@@ -127,10 +128,9 @@ Resources SgmPathUnit::estimate() const {
   if (rowPath()) {
     const int word = (disparities_ + 1) * b;
     r += memory(config_.max_width, word);
-    // The word registers after the RAM's output, the write-data register, the read address (xc + 1, or 0 after
-    // the last column: an incrementer and a clear).
-    r += cost::registerBits(static_cast<long long>(word_offset_ + 1) * word);
-    r += adder(config_.columnBits(), true);
+    // The word registers after the RAM's output (the write data needs none: the M4K registers its write port; the
+    // read address is SgmAggregation's, shared by the row paths).
+    r += cost::registerBits(static_cast<long long>(word_offset_) * word);
   }
   return r;
 }

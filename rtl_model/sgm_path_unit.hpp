@@ -23,7 +23,9 @@
 // Cost per path: D cells, each an adder L(q, d) + P1 (shared by the neighbours' cells), a 4-input min as 3
 // comparators and 3 2:1 muxes, the q-outside-V select, a subtractor (- M) and an adder (+ C) into the L register;
 // one adder M + P2; the min tree of D - 1 comparators and 2:1 muxes (+ the M register with D / P >= 2 on L);
-// row paths: the M4K memory (cost::memory), the word registers and the address incrementer (estimate()).
+// row paths: the M4K memory (cost::memory) and the word registers (estimate()); no write-data or address register
+// (the M4K registers its write port and read address; the Verilog twin, hdl/sgm_path_unit.v, confirms the count). The
+// read address xc + 1 is SgmAggregation's, one incrementer for every row path.
 #pragma once
 
 #include <cstdint>

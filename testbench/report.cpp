@@ -184,9 +184,14 @@ std::vector<std::string> synthesisMismatches(const nlohmann::json& synth, const 
       compare("census window", field("census_window"), std::to_string(config.sad.census_window));
     compare("lr-check", stage("lr_check"), onOff(config.sad.lr_check));
     compare("median", stage("median"), onOff(config.sad.median));
-    // A netlist without the key is of the box matcher (the Verilog twin has no other aggregation yet).
+    // A netlist without the key is of the box matcher (written before the Verilog twin had SGM).
     const std::string aggregation = c.is_object() && c.contains("aggregation") ? text(c["aggregation"]) : "box";
     compare("aggregation", aggregation, config.sad.aggregationName());
+    if (aggregation == "sgm" && config.sad.sgm()) {
+      compare("sgm paths", field("sgm_paths"), stereo::sgmPathsName(config.sad.sgm_paths));
+      compare("sgm p1", field("sgm_p1"), std::to_string(config.sad.sgm_p1));
+      compare("sgm p2", field("sgm_p2"), std::to_string(config.sad.sgm_p2));
+    }
   }
   compare("window", field("window"), std::to_string(config.sad.window));
   compare("disparities", field("disparities"), std::to_string(config.sad.disparities));

@@ -41,6 +41,9 @@ struct Options {
   int census_window = 5;
   int lr_check = stereo::SadConfig::kOff;  // the left-right check's N (LR_CHECK; -1 off) and the median (MEDIAN)
   int median = stereo::SadConfig::kOff;
+  // SGM (AGGREGATION, SGM_PATHS, SGM_P1, SGM_P2), stereo_tb's names and defaults.
+  std::string aggregation = "box", sgm_paths = stereo::sgmPathsName(stereo::SadConfig::kDefaultSgmPaths);
+  int sgm_p1 = stereo::SadConfig::kDefaultSgmP1, sgm_p2 = stereo::SadConfig::kDefaultSgmP2;
   std::string device = rtl::Cyclone2::kDefaultDevice;
   std::string out_dir, yosys, hdl_dir = STEREO_HDL_DIR, quartus_dir;
 };
@@ -109,9 +112,20 @@ int run(const Options& o, const std::string& command) {
   }
   config.sad.lr_check = o.lr_check;
   config.sad.median = o.median;
+  if (o.aggregation == "sgm") {
+    config.sad.aggregation = stereo::Aggregation::kSgm;
+    config.sad.sgm_paths = stereo::parseSgmPaths(o.sgm_paths);
+    config.sad.sgm_p1 = o.sgm_p1;
+    config.sad.sgm_p2 = o.sgm_p2;
+    if (config.sad.window < stereo::Limits::kMinWindow)
+      throw stereo::ConfigError("--window: the Verilog twin's window is 3..31 (window 1 is SGM in the SystemC model "
+                                "only)");
+  }
   config.validate();
   if (o.out_dir.empty() && o.quartus_dir.empty())
     throw stereo::InputError("give --out-dir (synthesis) and/or --quartus-project (a Quartus project)");
+  if (!o.quartus_dir.empty() && config.sad.sgm())
+    throw stereo::ConfigError("--quartus-project: the Quartus script does not set the SGM parameters yet");
   if (!o.quartus_dir.empty()) writeQuartusProject(o, config);
   if (o.out_dir.empty()) return stereo::kExitOk;
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
@@ -137,6 +151,12 @@ int run(const Options& o, const std::string& command) {
   // The check and the median only when on (Yosys' -chparam takes no negative value; off is the default).
   if (config.sad.lrCheck()) flow.parameters.push_back({"LR_CHECK", o.lr_check});
   if (config.sad.medianFilter()) flow.parameters.push_back({"MEDIAN", stereo::SadConfig::kMedianSize});
+  if (config.sad.sgm()) {
+    flow.parameters.push_back({"AGGREGATION", 1});
+    flow.parameters.push_back({"SGM_PATHS", static_cast<long long>(config.sad.sgm_paths)});
+    flow.parameters.push_back({"SGM_P1", config.sad.sgm_p1});
+    flow.parameters.push_back({"SGM_P2", config.sad.sgm_p2});
+  }
   flow.synth_dir = fs::absolute(fs::path(o.hdl_dir) / "synth").string();
   flow.netlist = "netlist.json";
   flow.stat = "yosys_stat.txt";
@@ -220,6 +240,17 @@ int sc_main(int argc, char* argv[]) {
       ->group(group::kMatching);
   app.add_option("--median", o.median, "3: the 3x3 median after the check (hdl/'s MEDIAN; default off)")
       ->check(CLI::IsMember({3}))
+      ->group(group::kMatching);
+  app.add_option("--aggregation", o.aggregation, "cost aggregation: box or sgm (hdl/'s AGGREGATION)")
+      ->check(CLI::IsMember({"box", "sgm"}))
+      ->capture_default_str()
+      ->group(group::kMatching);
+  app.add_option("--sgm-paths", o.sgm_paths, "SGM paths: a comma-separated subset of L, TL, T, TR, or all (SGM_PATHS)")
+      ->capture_default_str()
+      ->group(group::kMatching);
+  app.add_option("--sgm-p1", o.sgm_p1, "SGM penalty P1 (>= 0; SGM_P1)")->capture_default_str()->group(group::kMatching);
+  app.add_option("--sgm-p2", o.sgm_p2, "SGM penalty P2 (P1 < P2 <= 65535; SGM_P2)")
+      ->capture_default_str()
       ->group(group::kMatching);
   app.add_option("--parallel-units", o.parallel_units, "SAD units P, divides D (default: D, as stereo_tb)")
       ->group(group::kHardware);

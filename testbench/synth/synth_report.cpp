@@ -98,6 +98,8 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& moduleBlock
       {"sad_unit", {"sad_array.unit"}},
       {"wta_tree", {"wta"}},
       {"disparity_output", {"output"}},
+      {"sgm_aggregation", {"sgm"}},
+      {"sgm_path_unit", {"sgm.path_L", "sgm.path_TL", "sgm.path_T", "sgm.path_TR"}},
       {"lr_check", {"lr_check"}},
       {"median_filter", {"median"}}};
   return kMap;
@@ -177,7 +179,13 @@ json buildReport(const ReportInput& in) {
                           {"cost", in.config.sad.costName()},
                           {"census_window", in.config.sad.census_window},
                           {"lr_check", in.config.sad.lr_check},
-                          {"median", in.config.sad.median}};
+                          {"median", in.config.sad.median},
+                          {"aggregation", in.config.sad.aggregationName()}};
+  if (in.config.sad.sgm()) {
+    report["config"]["sgm_paths"] = stereo::sgmPathsName(in.config.sad.sgm_paths);
+    report["config"]["sgm_p1"] = in.config.sad.sgm_p1;
+    report["config"]["sgm_p2"] = in.config.sad.sgm_p2;
+  }
   report["device"] = json{{"name", in.device->name},
                           {"logic_elements", in.device->logic_elements},
                           {"m4k_blocks", in.device->m4k_blocks},

@@ -119,8 +119,9 @@ TEST(Netlist, NotANetlistIsAnInputError) {
   EXPECT_THROW(Netlist(json{{"modules", json::object()}}, "top"), stereo::InputError);
 }
 
-// The HDL modules stereo_synth sets beside an estimate name blocks the SystemC model estimates: with census, the
-// left-right check and the median on, every block of the map exists (so lr_check and median_filter get theirs).
+// The HDL modules stereo_synth sets beside an estimate name blocks the SystemC model estimates: with census, SGM on
+// all four paths, the left-right check and the median on, every block of the map exists (so lr_check,
+// median_filter, sgm_aggregation and sgm_path_unit get theirs).
 TEST(SynthReport, ModuleMapNamesEstimatedBlocks) {
   stereo::PipelineConfig config;
   config.sad.window = 5;
@@ -131,6 +132,8 @@ TEST(SynthReport, ModuleMapNamesEstimatedBlocks) {
   config.sad.census_window = 3;
   config.sad.lr_check = 1;
   config.sad.median = stereo::SadConfig::kMedianSize;
+  config.sad.aggregation = stereo::Aggregation::kSgm;
+  config.sad.sgm_paths = stereo::sgm_path::kAll;
   const rtl::StereoTop model("module_map", config);
   std::set<std::string> blocks;
   for (const rtl::BlockResources& b : model.estimate().blocks) blocks.insert(b.block);
@@ -139,7 +142,8 @@ TEST(SynthReport, ModuleMapNamesEstimatedBlocks) {
     modules.insert(module);
     for (const std::string& name : names) EXPECT_EQ(blocks.count("module_map." + name), 1u) << module << " -> " << name;
   }
-  for (const char* m : {"lr_check", "median_filter", "census_transform"}) EXPECT_EQ(modules.count(m), 1u) << m;
+  for (const char* m : {"lr_check", "median_filter", "census_transform", "sgm_aggregation", "sgm_path_unit"})
+    EXPECT_EQ(modules.count(m), 1u) << m;
 }
 
 }  // namespace

@@ -264,4 +264,60 @@ TEST_F(SmallSynthesis, NetlistEstimateAndReport) {
   checkStereoTbReportsItForItsConfigurationOnly();
 }
 
+// SGM options take what stereo_tb takes and what the twin elaborates: an unknown path, window 1 (SGM's pixel-cost
+// case, not in the twin) and a Quartus project (whose script has no SGM parameters yet) exit 2 naming it, no files.
+TEST(StereoSynthCli, BadSgmOptionsExitTwoNamingThem) {
+  synthtest::Scratch scratch;
+  const fs::path out = scratch.path() / "out";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"--aggregation", "sgm", "--sgm-paths", "L,X"}, "X"},
+      {{"--aggregation", "sgm", "--window", "1"}, "window"},
+      {{"--aggregation", "sgm", "--sgm-p1", "300"}, "sgm-p2"},
+      {{"--aggregation", "sgm", "--quartus-project", (scratch.path() / "q").string()}, "--quartus-project"}};
+  for (const auto& [bad, named] : cases) {
+    std::vector<std::string> args{"--disparities", "16", "--out-dir", out.string()};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const tooltest::ToolRun r = tooltest::runTool(stereoSynth(), args, scratch.path());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(tooltest::countLines(r.err.substr(r.err.find("stereo_synth:"))), 1) << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+    EXPECT_TRUE(noFilesIn(out));
+    EXPECT_FALSE(fs::exists(scratch.path() / "q"));
+  }
+}
+
+// A tiny SGM design (w 3, D 4, P 2, 32-pixel lines, paths L and T): the netlist has the aggregation and one path
+// unit per path beside their estimates, the T path's row memory in the M4K blocks the estimate packs, the path
+// units' flip-flops exactly the estimate's registers, their LEs within the blocks' tolerance; synth.json names the
+// aggregation, paths and penalties.
+TEST(SgmSynthesis, BlocksBesideTheirEstimates) {
+  if (synthtest::yosysOrEmpty().empty()) GTEST_SKIP() << "yosys not installed (tools/setup.sh)";
+  synthtest::Scratch scratch;
+  const fs::path out = scratch.path() / "out";
+  const tooltest::ToolRun r = tooltest::runTool(
+      stereoSynth(), {"--window", "3", "--disparities", "4", "--parallel-units", "2", "--max-width", "32",
+                      "--aggregation", "sgm", "--sgm-paths", "L,T", "--sgm-p1", "5", "--sgm-p2", "20", "--out-dir",
+                      out.string()},
+      scratch.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = synthtest::readJson(out / "synth.json");
+  EXPECT_EQ(s["config"]["aggregation"], "sgm");
+  EXPECT_EQ(s["config"]["sgm_paths"], "L,T");
+  EXPECT_EQ(s["config"]["sgm_p1"], 5);
+  EXPECT_EQ(s["config"]["sgm_p2"], 20);
+  EXPECT_TRUE(s["unmapped_cells"].empty());
+  const json& aggregation = s["modules"]["sgm_aggregation"];
+  const json& paths = s["modules"]["sgm_path_unit"];
+  ASSERT_TRUE(aggregation.is_object());
+  ASSERT_TRUE(paths.is_object());
+  EXPECT_EQ(aggregation["instances"], 1);
+  EXPECT_EQ(paths["instances"], 2);
+  ASSERT_FALSE(paths["estimate"].is_null());
+  EXPECT_GT(paths["m4k_blocks"].get<long long>(), 0);
+  EXPECT_EQ(paths["m4k_blocks"], paths["estimate"]["m4k_blocks"]);
+  EXPECT_EQ(paths["flip_flops"], paths["estimate"]["registers"]);
+  for (const json* m : {&aggregation, &paths})
+    EXPECT_NEAR((*m)["ratio"]["logic_elements"].get<double>(), 1.0, kBlockTolerance) << m->dump();
+}
+
 }  // namespace

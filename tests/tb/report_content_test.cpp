@@ -136,7 +136,11 @@ json synthJson(const stereo::PipelineConfig& c, const std::string& device) {
                 {"cost", c.sad.costName()},
                 {"census_window", c.sad.census_window},
                 {"lr_check", c.sad.lr_check},
-                {"median", c.sad.median}}},
+                {"median", c.sad.median},
+                {"aggregation", c.sad.aggregationName()},
+                {"sgm_paths", stereo::sgmPathsName(c.sad.sgm_paths)},
+                {"sgm_p1", c.sad.sgm_p1},
+                {"sgm_p2", c.sad.sgm_p2}}},
               {"device", {{"name", device}}}};
 }
 
@@ -173,7 +177,7 @@ TEST(ReportContent, EachDifferingFieldIsNamed) {
       {[](stereo::PipelineConfig& c) { c.parallel_units = 8; }, "EP2C35", "parallel units 4 (this run: 8)"},
       {[](stereo::PipelineConfig& c) { c.max_width = 1024; }, "EP2C35", "max width 512 (this run: 1024)"},
       {[](stereo::PipelineConfig&) {}, "EP2C70", "device EP2C35 (this run: EP2C70)"},
-      // A netlist never has SGM (the Verilog twin has none), so an SGM run is another design.
+      // A box netlist offered to an SGM run is another design.
       {[](stereo::PipelineConfig& c) { c.sad.aggregation = stereo::Aggregation::kSgm; }, "EP2C35",
        "aggregation box (this run: sgm)"},
   };
@@ -193,6 +197,21 @@ TEST(ReportContent, EachDifferingFieldIsNamed) {
   const std::vector<std::string> differ = tb::synthesisMismatches(synthJson(c5, "EP2C35"), c7, "EP2C35");
   ASSERT_EQ(differ.size(), 1u);
   EXPECT_EQ(differ.front(), "census window 5 (this run: 7)");
+  // The SGM paths and penalties, when both are SGM (stereo_synth writes them with aggregation sgm).
+  stereo::PipelineConfig sgm = smallConfig();
+  sgm.sad.aggregation = stereo::Aggregation::kSgm;
+  const std::vector<std::pair<void (*)(stereo::PipelineConfig&), std::string>> sgm_rows = {
+      {[](stereo::PipelineConfig& s) { s.sad.sgm_paths = stereo::sgm_path::kAll; }, "sgm paths L,T (this run: L,TL,T,TR)"},
+      {[](stereo::PipelineConfig& s) { s.sad.sgm_p1 = 5; }, "sgm p1 72 (this run: 5)"},
+      {[](stereo::PipelineConfig& s) { s.sad.sgm_p2 = 300; }, "sgm p2 288 (this run: 300)"},
+  };
+  for (const auto& [edit, named] : sgm_rows) {
+    stereo::PipelineConfig other = sgm;
+    edit(other);
+    const std::vector<std::string> d = tb::synthesisMismatches(synthJson(sgm, "EP2C35"), other, "EP2C35");
+    ASSERT_EQ(d.size(), 1u) << named;
+    EXPECT_EQ(d.front(), named);
+  }
 }
 
 // The case: a census + check + median netlist at max width 512 offered to a plain SAD run at 512.
