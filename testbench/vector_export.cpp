@@ -109,8 +109,9 @@ void checkExportDir(const std::string& dir, const stereo::PipelineConfig& config
   if (config.openCvMode())
     throw stereo::ConfigError("--export-vectors: the Verilog twin has no OpenCV mode (prefilter, texture, "
                               "uniqueness, sub-pixel); use --mode sad");
-  if (config.sad.sgm())
-    throw stereo::ConfigError("--export-vectors: the Verilog twin has no SGM aggregation yet");
+  if (config.sad.window < stereo::Limits::kMinWindow)
+    throw stereo::ConfigError("--export-vectors: the Verilog twin's window is 3..31 (window " +
+                              std::to_string(config.sad.window) + " runs in --model systemc)");
   if (dir.empty()) throw stereo::InputError("--export-vectors: the folder name is empty");
   try {
     stereo::OutputStage probe(dir);
@@ -153,6 +154,10 @@ module tb_stereo_top;
   parameter integer CENSUS_WINDOW  = )v" << (c.sad.census() ? c.sad.census_window : 5) << R"v(;
   parameter integer LR_CHECK       = )v" << (c.sad.lrCheck() ? c.sad.lr_check : -1) << R"v(;
   parameter integer MEDIAN         = )v" << (c.sad.medianFilter() ? c.sad.median : 0) << R"v(;
+  parameter integer AGGREGATION    = )v" << (c.sad.sgm() ? 1 : 0) << R"v(;
+  parameter integer SGM_PATHS      = )v" << c.sad.sgm_paths << R"v(;
+  parameter integer SGM_P1         = )v" << c.sad.sgm_p1 << R"v(;
+  parameter integer SGM_P2         = )v" << c.sad.sgm_p2 << R"v(;
   // The vectors: stimulus lines, expected beats, and how long the bench waits for missing beats after the stimulus.
   parameter integer CYCLES       = )v" << cycles << R"v(;
   parameter integer BEATS        = )v" << beats << R"v(;
@@ -190,7 +195,11 @@ module tb_stereo_top;
     .COST          (COST),
     .CENSUS_WINDOW (CENSUS_WINDOW),
     .LR_CHECK      (LR_CHECK),
-    .MEDIAN        (MEDIAN)
+    .MEDIAN        (MEDIAN),
+    .AGGREGATION   (AGGREGATION),
+    .SGM_PATHS     (SGM_PATHS),
+    .SGM_P1        (SGM_P1),
+    .SGM_P2        (SGM_P2)
   ) dut (
     .clk         (clk),
     .reset       (reset),

@@ -146,8 +146,8 @@ TEST_F(HdlCli, OpenCvModeIsNotInTheHdlYet) {
 
 // SGM in the twin from the command line: --model hdl and lockstep pass at the L path's configuration of the
 // lockstep suite (its Verilator build), lockstep with 0 divergences over every cycle; a window of 1 (SGM's
-// pixel-cost case, which the twin's line buffers do not take) and --export-vectors with SGM are refused before any
-// build, with one line.
+// pixel-cost case, which the twin's line buffers do not take) is refused before any build, with one line, by the
+// HDL models and by --export-vectors.
 TEST_F(HdlCli, SgmRunsInTheHdl) {
   const std::vector<std::string> sgm{"--left", left_, "--right", right_, "--window", "5", "--disparities", "8",
                                      "--max-width", "128", "--frames", "2", "--aggregation", "sgm", "--sgm-paths", "L"};
@@ -171,10 +171,11 @@ TEST_F(HdlCli, SgmRunsInTheHdl) {
                                              "--out-dir", (dir_ / "out").string()},
                                    dir_),
                  "the Verilog twin's window is 3..31");
-  expectRejected(tooltest::runTool(binary_, small({"--aggregation", "sgm", "--export-vectors", (dir_ / "vectors").string(),
-                                                   "--out-dir", (dir_ / "out").string()}),
+  expectRejected(tooltest::runTool(binary_, {"--left", left_, "--right", right_, "--window", "1", "--disparities", "16",
+                                             "--max-width", "128", "--aggregation", "sgm", "--export-vectors",
+                                             (dir_ / "vectors").string(), "--out-dir", (dir_ / "out").string()},
                                    dir_),
-                 "the Verilog twin has no SGM aggregation");
+                 "the Verilog twin's window is 3..31");
   EXPECT_FALSE(fs::exists(dir_ / "vectors"));
 }
 

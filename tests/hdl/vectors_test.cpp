@@ -35,6 +35,7 @@ struct VectorCase {
   int lr_check = stereo::SadConfig::kOff;  // N with the left-right check
   bool median = false;
   tb::Model model = tb::Model::kSystemC;
+  unsigned sgm_paths = 0;  // SGM on these paths (default penalties); 0: box
 };
 void PrintTo(const VectorCase& c, std::ostream* os) { *os << c.name; }
 
@@ -52,6 +53,10 @@ fs::path scratchDir() {
 tb::VectorRecorder exportRun(const VectorCase& k, const fs::path& dir) {
   tb::SimOptions options;
   options.config = hdltest::caseConfig(k);
+  if (k.sgm_paths != 0) {
+    options.config.sad.aggregation = stereo::Aggregation::kSgm;
+    options.config.sad.sgm_paths = k.sgm_paths;
+  }
   options.model = k.model;
   options.input_gap_probability = k.gap;
   options.output_stall_probability = k.stall;
@@ -143,7 +148,11 @@ INSTANTIATE_TEST_SUITE_P(
         VectorCase{"census_c3_w3_d8_p4_lr0_median_sizes_reset", 3, 8, 4, 64, {{40, 12}, {30, 10}, {40, 12}}, 0.2,
                    0.2, 700, 3, 0, true},
         VectorCase{"lockstep_w5_d16_p16_gaps_stalls", 5, 16, 16, 128, {{40, 12}, {40, 12}}, 0.2, 0.2, -1, 0,
-                   stereo::SadConfig::kOff, false, tb::Model::kLockstep}),
+                   stereo::SadConfig::kOff, false, tb::Model::kLockstep},
+        // SGM on all four paths (the row memories, the L path's M register at D / P = 2) with census, the check and
+        // the median, frames of two sizes, gaps, stalls and a reset: no X from the new registers either.
+        VectorCase{"sgm_all_census_c3_w3_d8_p4_lr0_median_sizes_reset", 3, 8, 4, 64, {{30, 12}, {24, 10}, {30, 12}},
+                   0.2, 0.2, 700, 3, 0, true, tb::Model::kSystemC, stereo::sgm_path::kAll}),
     [](const ::testing::TestParamInfo<VectorCase>& info) { return std::string(info.param.name); });
 
 // The bench's checks, each seen failing on a copy of a passing export.
