@@ -21,9 +21,11 @@
 // a slot_sideband: the centre column xc and the region bits, bit i = q of path i in V, bit 4 = p in V, bit 5 = xc is
 // the last column), ctrl_o, costs_o (unit j's sum at [j*AGG_BITS +: AGG_BITS]).
 // Latency: SWEEPS + 3 cycles (`STEREO_SGM_AGGREGATION_LATENCY), as rtl::SgmAggregation::latency().
+// Assertions (STEREO_ASSERTIONS): a pixel's groups arrive on consecutive slots, group 0 first.
 // Reset (synchronous): the delay line, the output control word and the stage registers clear (and the units' L and
 // M registers); nothing loads or is written in a reset cycle; the collect, sum and output cost registers keep their
 // values, as the model's do.
+`include "stereo_assert.vh"
 module sgm_aggregation #(
   parameter integer DISPARITIES    = 16,
   parameter integer PARALLEL_UNITS = 16,
@@ -200,5 +202,26 @@ module sgm_aggregation #(
 
   assign ctrl_o  = ctrl_q;
   assign costs_o = costs_q;
+
+`ifdef STEREO_ASSERTIONS
+  // One S register serves a pixel only if its D / P groups arrive on consecutive slots (frame_controller takes an
+  // emitting pixel's credit at its first group for that): a group after the first follows its predecessor.
+  reg                  prev_work_q;
+  reg [GROUP_BITS-1:0] prev_group_q;
+  always @(posedge clk_i) begin
+    if (rst_i) begin
+      prev_work_q  <= 1'b0;
+      prev_group_q <= {GROUP_BITS{1'b0}};
+    end else begin
+      prev_work_q  <= in_work;
+      prev_group_q <= in_group;
+    end
+  end
+  always @(posedge clk_i) begin
+    if (!rst_i) begin
+      `STEREO_ASSUME(!in_work || in_group == {GROUP_BITS{1'b0}} || (prev_work_q && prev_group_q + 1'b1 == in_group), "SGM: a pixel's groups are not on consecutive slots")
+    end
+  end
+`endif
 
 endmodule

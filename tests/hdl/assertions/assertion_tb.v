@@ -14,6 +14,8 @@ module assertion_tb;
   parameter integer CENSUS_WINDOW = 5;
   parameter integer LR_CHECK = -1;
   parameter integer MEDIAN = 0;
+  parameter integer AGGREGATION = 0;
+  parameter integer SGM_PATHS = 5;
   parameter integer WIDTH = 32;
   parameter integer HEIGHT = 10;
   parameter integer FRAMES = 2;
@@ -64,7 +66,8 @@ module assertion_tb;
   endfunction
 
   stereo_top #(.WINDOW(WINDOW), .DISPARITIES(DISPARITIES), .PARALLEL_UNITS(PARALLEL_UNITS), .MAX_WIDTH(MAX_WIDTH),
-               .COST(COST), .CENSUS_WINDOW(CENSUS_WINDOW), .LR_CHECK(LR_CHECK), .MEDIAN(MEDIAN)) dut (
+               .COST(COST), .CENSUS_WINDOW(CENSUS_WINDOW), .LR_CHECK(LR_CHECK), .MEDIAN(MEDIAN),
+               .AGGREGATION(AGGREGATION), .SGM_PATHS(SGM_PATHS)) dut (
     .clk(clk), .reset(reset),
     .left_data(left_data), .left_valid(left_valid), .left_ready(left_ready), .left_sop(left_sop),
     .left_eop(left_eop),

@@ -25,11 +25,13 @@ run() {
   "$vvp" -n "$scratch/$name.vvp" >>"$scratch/$name.log" 2>&1
 }
 
-# The unbroken design: no assertion fails (P < D with the check; census with the check and the median; P = D).
+# The unbroken design: no assertion fails (P < D with the check; census with the check and the median; P = D; SGM on
+# all four paths at D / P = 4 with a sink slower than the pipeline, so that emitting pixels wait for their credits).
 SAD_LR=(LR_CHECK=1)
 CENSUS=(WINDOW=3 DISPARITIES=8 PARALLEL_UNITS=4 COST=1 CENSUS_WINDOW=3 LR_CHECK=0 MEDIAN=3 WIDTH=24 HEIGHT=9)
 FULL=(PARALLEL_UNITS=16 STALL=160)
-for cfg in SAD_LR CENSUS FULL; do
+SGM=(WINDOW=3 DISPARITIES=8 PARALLEL_UNITS=2 AGGREGATION=1 SGM_PATHS=15 WIDTH=20 HEIGHT=8 STALL=230)
+for cfg in SAD_LR CENSUS FULL SGM; do
   declare -n params=$cfg
   run "clean_$cfg" "$hdl" "${params[@]}"
   status=$?
@@ -85,6 +87,8 @@ tamper column_counter frame_controller.v "wire row_last = adm_x_wide == frame_w 
 tamper group_counter frame_controller.v 'wire pixel_done = issue && cur_group == G_LAST;' \
   "wire pixel_done = issue && cur_group == G_LAST + 1'b1;" 'counters: the disparity group beyond D / P - 1' \
   "${SAD_LR[@]}"
+tamper sgm_groups frame_controller.v 'wire gate = SGM != 0 ? have_work' 'wire gate = 1 == 0 ? have_work' \
+  "SGM: a pixel's groups are not on consecutive slots" "${SGM[@]}"
 
 if [[ $failures -gt 0 ]]; then echo "tamper_test: $failures failure(s)"; exit 1; fi
 echo "tamper_test: every case as expected"
