@@ -33,12 +33,12 @@ fs::path hdlDir() { return synthtest::sourceDir() / "hdl"; }
 std::vector<std::string> listed() { return synth::hdlDesignFiles(hdlDir().string()); }
 
 // Configurations that between them take every generate branch that instantiates a module: SAD with P = D, and
-// census with P < D, the check and the median.
+// census with P < D, the check, the median and SGM on all four paths.
 const std::vector<Parameters>& configurations() {
   static const std::vector<Parameters> kConfigs{
       {{"WINDOW", 5}, {"DISPARITIES", 8}, {"PARALLEL_UNITS", 8}, {"MAX_WIDTH", 64}},
       {{"WINDOW", 3}, {"DISPARITIES", 8}, {"PARALLEL_UNITS", 4}, {"MAX_WIDTH", 64}, {"COST", 1},
-       {"CENSUS_WINDOW", 3}, {"LR_CHECK", 1}, {"MEDIAN", 3}}};
+       {"CENSUS_WINDOW", 3}, {"LR_CHECK", 1}, {"MEDIAN", 3}, {"AGGREGATION", 1}, {"SGM_PATHS", 15}}};
   return kConfigs;
 }
 
