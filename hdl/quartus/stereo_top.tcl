@@ -33,6 +33,11 @@ set_parameter -name CENSUS_WINDOW 5
 set_parameter -name COST 0
 set_parameter -name LR_CHECK -1
 set_parameter -name MEDIAN 0
+# AGGREGATION 0 (box) or 1 (SGM); with SGM, SGM_PATHS (1 L, 2 TL, 4 T, 8 TR), SGM_P1 < SGM_P2: the defaults below are off.
+set_parameter -name AGGREGATION 0
+set_parameter -name SGM_PATHS 5
+set_parameter -name SGM_P1 72
+set_parameter -name SGM_P2 288
 
 # Keep the line buffers in M4K blocks and the registers as written (the comparison with the estimate and with
 # Yosys assumes no RAM-based shift registers).

@@ -68,13 +68,20 @@ void writeQuartusProject(const Options& o, const stereo::PipelineConfig& config)
       {"CENSUS_WINDOW", o.census_window},
       {"COST", o.cost == "census" ? 1 : 0},
       {"LR_CHECK", config.sad.lrCheck() ? o.lr_check : -1},
-      {"MEDIAN", config.sad.medianFilter() ? stereo::SadConfig::kMedianSize : 0}};
+      {"MEDIAN", config.sad.medianFilter() ? stereo::SadConfig::kMedianSize : 0},
+      {"AGGREGATION", config.sad.sgm() ? 1 : 0},
+      {"SGM_PATHS", static_cast<long long>(config.sad.sgm_paths)},
+      {"SGM_P1", config.sad.sgm_p1},
+      {"SGM_P2", config.sad.sgm_p2}};
   std::string description = "w " + std::to_string(o.window) + ", D " + std::to_string(o.disparities) + ", P " +
                             std::to_string(o.parallel_units) + ", max width " + std::to_string(o.max_width) + ", " +
                             o.cost;
   if (o.cost == "census") description += " c " + std::to_string(o.census_window);
   if (config.sad.lrCheck()) description += ", check " + std::to_string(o.lr_check);
   if (config.sad.medianFilter()) description += ", median";
+  if (config.sad.sgm())
+    description += ", sgm " + stereo::sgmPathsName(config.sad.sgm_paths) + " p1 " + std::to_string(config.sad.sgm_p1) +
+                   " p2 " + std::to_string(config.sad.sgm_p2);
   const std::string script =
       synth::quartusProjectScript(readText(hdl / "quartus" / "stereo_top.tcl"), hdl.string(), parameters, description);
   const std::string sdc = readText(hdl / "quartus" / "stereo_top.sdc");
@@ -124,8 +131,6 @@ int run(const Options& o, const std::string& command) {
   config.validate();
   if (o.out_dir.empty() && o.quartus_dir.empty())
     throw stereo::InputError("give --out-dir (synthesis) and/or --quartus-project (a Quartus project)");
-  if (!o.quartus_dir.empty() && config.sad.sgm())
-    throw stereo::ConfigError("--quartus-project: the Quartus script does not set the SGM parameters yet");
   if (!o.quartus_dir.empty()) writeQuartusProject(o, config);
   if (o.out_dir.empty()) return stereo::kExitOk;
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);

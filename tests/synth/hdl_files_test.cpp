@@ -179,7 +179,7 @@ TEST(QuartusProjectScript, NamesEveryListedFileInOrder) {
 }
 
 // stereo_synth --quartus-project writes the script with the run's parameters and the SDC; under tclsh it names
-// every listed file and sets each of the eight parameters to the configuration's value.
+// every listed file and sets each of the twelve parameters to the configuration's value (SGM on here).
 TEST(QuartusProjectScript, WrittenProjectHasTheConfigurationAndEveryListedFile) {
   const std::string tclsh = tclshOrEmpty();
   if (tclsh.empty()) GTEST_SKIP() << "tclsh not installed (tools/setup.sh)";
@@ -188,7 +188,8 @@ TEST(QuartusProjectScript, WrittenProjectHasTheConfigurationAndEveryListedFile) 
   const tooltest::ToolRun r = tooltest::runTool(
       tooltest::toolPath("stereo_synth"),
       {"--window", "5", "--disparities", "24", "--parallel-units", "6", "--max-width", "200", "--cost", "census",
-       "--census-window", "7", "--lr-check", "2", "--median", "3", "--quartus-project", project.string()},
+       "--census-window", "7", "--lr-check", "2", "--median", "3", "--aggregation", "sgm", "--sgm-paths", "L,TR",
+       "--sgm-p1", "9", "--sgm-p2", "99", "--quartus-project", project.string()},
       scratch.path());
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_TRUE(fs::is_regular_file(project / "stereo_top.sdc"));
@@ -197,7 +198,8 @@ TEST(QuartusProjectScript, WrittenProjectHasTheConfigurationAndEveryListedFile) 
   EXPECT_EQ(verilogFiles(p), listed());
   const std::map<std::string, std::string> expected{{"WINDOW", "5"},   {"DISPARITIES", "24"},  {"PARALLEL_UNITS", "6"},
                                                     {"MAX_WIDTH", "200"}, {"COST", "1"},       {"CENSUS_WINDOW", "7"},
-                                                    {"LR_CHECK", "2"},    {"MEDIAN", "3"}};
+                                                    {"LR_CHECK", "2"},    {"MEDIAN", "3"},         {"AGGREGATION", "1"},
+                                                    {"SGM_PATHS", "9"},   {"SGM_P1", "9"},         {"SGM_P2", "99"}};
   EXPECT_EQ(p.parameters, expected);
   std::string sdc;
   for (const auto& [name, value] : p.assignments)
@@ -220,6 +222,7 @@ TEST(QuartusProjectScript, DefaultsAreOffAndNoOutputIsBadUsage) {
   EXPECT_EQ(p.parameters.at("COST"), "0");
   EXPECT_EQ(p.parameters.at("LR_CHECK"), "-1");
   EXPECT_EQ(p.parameters.at("MEDIAN"), "0");
+  EXPECT_EQ(p.parameters.at("AGGREGATION"), "0");
   EXPECT_EQ(p.parameters.at("PARALLEL_UNITS"), "4");
   // Neither --out-dir nor --quartus-project: nothing to do, exit 2 with one line.
   r = tooltest::runTool(tooltest::toolPath("stereo_synth"), {"--window", "5"}, scratch.path());

@@ -265,15 +265,14 @@ TEST_F(SmallSynthesis, NetlistEstimateAndReport) {
 }
 
 // SGM options take what stereo_tb takes and what the twin elaborates: an unknown path, window 1 (SGM's pixel-cost
-// case, not in the twin) and a Quartus project (whose script has no SGM parameters yet) exit 2 naming it, no files.
+// case, not in the twin) and P2 <= P1 exit 2 naming it, no files.
 TEST(StereoSynthCli, BadSgmOptionsExitTwoNamingThem) {
   synthtest::Scratch scratch;
   const fs::path out = scratch.path() / "out";
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
       {{"--aggregation", "sgm", "--sgm-paths", "L,X"}, "X"},
       {{"--aggregation", "sgm", "--window", "1"}, "window"},
-      {{"--aggregation", "sgm", "--sgm-p1", "300"}, "sgm-p2"},
-      {{"--aggregation", "sgm", "--quartus-project", (scratch.path() / "q").string()}, "--quartus-project"}};
+      {{"--aggregation", "sgm", "--sgm-p1", "300"}, "sgm-p2"}};
   for (const auto& [bad, named] : cases) {
     std::vector<std::string> args{"--disparities", "16", "--out-dir", out.string()};
     args.insert(args.end(), bad.begin(), bad.end());
@@ -282,7 +281,6 @@ TEST(StereoSynthCli, BadSgmOptionsExitTwoNamingThem) {
     EXPECT_EQ(tooltest::countLines(r.err.substr(r.err.find("stereo_synth:"))), 1) << r.err;
     EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
     EXPECT_TRUE(noFilesIn(out));
-    EXPECT_FALSE(fs::exists(scratch.path() / "q"));
   }
 }
 
