@@ -95,8 +95,9 @@ namespace {
 // The census column costs of p units: unit u's sum over the w rows of popcount(left ^ right), its right column
 // w vectors below unit u - 1's (WindowRegisters::rightCensus: disparities d and d + 1 lie one column apart, falling).
 // Rows is w where it is known when compiling (the common census windows), 0 for any w: with the row loop unrolled
-// the left column stays in registers and no loop test runs per row.
-template <int Rows>
+// the left column stays in registers and no loop test runs per row. Wide is false when the census vectors have at
+// most 64 bits (c <= 7), so every high word is zero and only the low words are counted.
+template <int Rows, bool Wide>
 [[gnu::always_inline]] inline void hammingColumnCostsOf(const CensusVector* __restrict left,
                                                          const CensusVector* first_right, int w, int p,
                                                          std::uint32_t* __restrict out) {
@@ -104,10 +105,24 @@ template <int Rows>
   for (int u = 0; u < p; ++u) {
     const CensusVector* right = first_right - static_cast<std::ptrdiff_t>(u) * rows;
     std::uint32_t sum = 0;
-    for (int i = 0; i < rows; ++i)
-      sum += static_cast<std::uint32_t>(__builtin_popcountll(left[i].lo ^ right[i].lo) +
-                                        __builtin_popcountll(left[i].hi ^ right[i].hi));
+    for (int i = 0; i < rows; ++i) {
+      sum += static_cast<std::uint32_t>(__builtin_popcountll(left[i].lo ^ right[i].lo));
+      if constexpr (Wide) sum += static_cast<std::uint32_t>(__builtin_popcountll(left[i].hi ^ right[i].hi));
+    }
     out[u] = sum;
+  }
+}
+
+template <bool Wide>
+[[gnu::always_inline]] inline void hammingColumnCostsFor(const CensusVector* __restrict left, const CensusVector* first_right, int w, int p,
+                           std::uint32_t* __restrict out) {
+  switch (w) {
+    case 1: hammingColumnCostsOf<1, Wide>(left, first_right, w, p, out); return;
+    case 3: hammingColumnCostsOf<3, Wide>(left, first_right, w, p, out); return;
+    case 5: hammingColumnCostsOf<5, Wide>(left, first_right, w, p, out); return;
+    case 7: hammingColumnCostsOf<7, Wide>(left, first_right, w, p, out); return;
+    case 9: hammingColumnCostsOf<9, Wide>(left, first_right, w, p, out); return;
+    default: hammingColumnCostsOf<0, Wide>(left, first_right, w, p, out); return;
   }
 }
 
@@ -118,15 +133,11 @@ template <int Rows>
 [[gnu::target_clones("popcnt", "default")]]
 #endif
 void hammingColumnCosts(const CensusVector* __restrict left, const CensusVector* first_right, int w, int p,
-                        std::uint32_t* __restrict out) {
-  switch (w) {
-    case 1: hammingColumnCostsOf<1>(left, first_right, w, p, out); return;
-    case 3: hammingColumnCostsOf<3>(left, first_right, w, p, out); return;
-    case 5: hammingColumnCostsOf<5>(left, first_right, w, p, out); return;
-    case 7: hammingColumnCostsOf<7>(left, first_right, w, p, out); return;
-    case 9: hammingColumnCostsOf<9>(left, first_right, w, p, out); return;
-    default: hammingColumnCostsOf<0>(left, first_right, w, p, out); return;
-  }
+                        bool wide, std::uint32_t* __restrict out) {
+  if (wide)
+    hammingColumnCostsFor<true>(left, first_right, w, p, out);
+  else
+    hammingColumnCostsFor<false>(left, first_right, w, p, out);
 }
 
 }  // namespace
@@ -134,7 +145,7 @@ void hammingColumnCosts(const CensusVector* __restrict left, const CensusVector*
 void SadArray::computeHammingColumnCosts(int first_disparity) {
   // Each unit: the sum over the w rows of popcount(left vector ^ right vector) (stream.hpp's hammingDistance).
   hammingColumnCosts(window.leftCensus(), window.rightCensus(first_disparity), config_.sad.window, parallel_units_,
-                     column_cost_.data());
+                     config_.censusBits() > 64, column_cost_.data());
 }
 
 void SadArray::tickCensus() {
