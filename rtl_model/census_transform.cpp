@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "stereo/errors.hpp"
 
 namespace rtl {
@@ -14,9 +18,17 @@ CensusTransform::CensusTransform(sc_core::sc_module_name name, const stereo::Pip
       slot_control_bits_(cost::slotControlBits(config)),
       column_bits_(config.columnBits()),
       ram_(config.max_width, std::max(1, census_window - 1)),
-      window_(static_cast<std::size_t>(census_window) * census_window, 0) {
+      window_((static_cast<std::size_t>(census_window) * census_window + 15) / 16 * 16, 0) {
   if (census_window < 3 || census_window > 9 || census_window % 2 == 0)
     throw stereo::ConfigError("CensusTransform: the census window must be odd, 3..9");
+#if defined(__SSE2__)
+  if (c_ * c_ <= 64) {
+    column_spread_.assign(std::size_t{1} << c_, 0);
+    for (std::size_t v = 0; v < column_spread_.size(); ++v)
+      for (int j = 0; j < c_; ++j)
+        if ((v >> j) & 1u) column_spread_[v] |= std::uint64_t{1} << (j * c_);
+  }
+#endif
 }
 
 MemoryFootprint CensusTransform::footprint() const { return packIntoM4k(ram_.depth(), (c_ - 1) * 8); }
@@ -60,6 +72,32 @@ CensusVector CensusTransform::transform() const {
   return v;
 }
 
+CensusVector CensusTransform::transformPacked() const {
+  CensusVector v;
+#if defined(__SSE2__)
+  const int k = c_ / 2;
+  const int n = c_ * c_;
+  const std::uint8_t centre = window_[static_cast<std::size_t>(k * c_ + k)];
+  // Unsigned a < b as signed (a ^ 0x80) < (b ^ 0x80): bit i * c + j of `less` is window_[i * c + j] < centre.
+  const __m128i flip = _mm_set1_epi8(static_cast<char>(0x80));
+  const __m128i c = _mm_xor_si128(_mm_set1_epi8(static_cast<char>(centre)), flip);
+  std::uint64_t less = 0;
+  for (int b = 0; b < n; b += 16) {
+    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(window_.data() + b));
+    const auto mask = static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmplt_epi8(_mm_xor_si128(x, flip), c)));
+    less |= std::uint64_t{mask} << b;
+  }
+  // Column-major to row-major (bit j * c + i), then the centre's bit left out.
+  const std::uint64_t column_mask = (std::uint64_t{1} << c_) - 1;
+  std::uint64_t row_major = 0;
+  for (int i = 0; i < c_; ++i) row_major |= column_spread_[(less >> (i * c_)) & column_mask] << i;
+  const int centre_bit = k * c_ + k;
+  const std::uint64_t below = (std::uint64_t{1} << centre_bit) - 1;
+  v.lo = (row_major & below) | ((row_major >> 1) & ~below & ((std::uint64_t{1} << (n - 1)) - 1));
+#endif
+  return v;
+}
+
 void CensusTransform::tick() {
   if (reset.read()) {
     stage1_slot_ = stage2_slot_ = Slot{};
@@ -70,13 +108,13 @@ void CensusTransform::tick() {
   }
   const int held = c_ - 1;
   // Stage 3: the comparators on the window loaded at the previous edge.
-  if (stage2_slot_.new_column) out_.vector = transform();
+  if (stage2_slot_.new_column) out_.vector = column_spread_.empty() ? transform() : transformPacked();
   out_.slot = stage2_slot_;
   // Stage 2: the RAM word read at the previous edge and the registered pixel form the column; it enters the
   // window and goes back to the RAM shifted by one row.
   if (stage1_slot_.new_column) {
     const std::uint8_t* q = ram_.q();
-    std::copy(window_.begin() + c_, window_.end(), window_.begin());
+    std::copy(window_.begin() + c_, window_.begin() + c_ * c_, window_.begin());
     std::uint8_t* column = &window_[static_cast<std::size_t>((c_ - 1) * c_)];
     std::copy(q, q + held, column);
     column[held] = stage1_px_;

@@ -53,6 +53,9 @@ class CensusTransform : public ClockedBlock {
 
  private:
   CensusVector transform() const;
+  // The same vector from one comparison of all window bytes at once (SSE2) and a bit transpose by table, for
+  // windows of at most 64 pixels (c <= 7). Only where SSE2 exists; the loop above is the definition.
+  CensusVector transformPacked() const;
 
   const int c_;
   const Image image_;
@@ -62,8 +65,12 @@ class CensusTransform : public ClockedBlock {
   Slot stage1_slot_;
   std::uint8_t stage1_px_ = 0;
   Slot stage2_slot_;
-  // window_[i * c + j]: column i (0 = oldest, x - c + 1), row j (0 = top, y - c + 1).
+  // window_[i * c + j]: column i (0 = oldest, x - c + 1), row j (0 = top, y - c + 1); zero-padded to a multiple
+  // of 16 bytes for transformPacked's loads (the padding is never written).
   std::vector<std::uint8_t> window_;
+  // column_spread_[v]: the c bits of v (a column's comparisons, top row first) moved to bits 0, c, 2c, ...: the
+  // column's place in the row-major vector before the centre is skipped (empty when transformPacked is not used).
+  std::vector<std::uint64_t> column_spread_;
   CensusBeat out_;  // stage-3 register (drives census)
   int trace_read_address_ = 0;
 };

@@ -69,8 +69,10 @@ rtl::CensusVector censusOf(const std::vector<std::vector<int>>& img, int x, int 
   return v;
 }
 
-TEST(MatchingBlocks, CensusTransformLatencyAndVectors) {
-  for (const int c : {7}) {
+// One CensusTransform of window c (one per test process: SystemC elaborates once): latency and every vector whose
+// window lies inside the image, against a direct census of the frame.
+void checkCensusTransform(const int c) {
+  {
     const int width = 15, height = 11;
     const stereo::PipelineConfig config = testcfg::pipeline(3, 4, 4, 32);
     std::mt19937 rng(7);
@@ -121,6 +123,14 @@ TEST(MatchingBlocks, CensusTransformLatencyAndVectors) {
     EXPECT_EQ(ct.vectorBits(), c * c - 1);
   }
 }
+
+TEST(MatchingBlocks, CensusTransformLatencyAndVectors) { checkCensusTransform(7); }
+// c = 3 and 5 take the packed comparison too (up to 64 window pixels), c = 9 the loop: the bit order must be the
+// definition's (a permutation applied to both images alike would leave every Hamming cost, and so the disparity
+// map, unchanged).
+TEST(MatchingBlocks, CensusTransformVectorsWindowThree) { checkCensusTransform(3); }
+TEST(MatchingBlocks, CensusTransformVectorsWindowFive) { checkCensusTransform(5); }
+TEST(MatchingBlocks, CensusTransformVectorsWindowNine) { checkCensusTransform(9); }
 
 TEST(MatchingBlocks, HammingLanesOfTheSadArray) {
   // w = 3, D = 6, P = 2 (three groups), census c = 5 (24-bit vectors): random vectors; each window cost must equal
