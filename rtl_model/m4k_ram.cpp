@@ -35,10 +35,15 @@ MemoryFootprint packIntoM4k(int depth, int width_bits) {
 M4kRam::M4kRam(int depth, int word_bytes)
     : depth_(depth),
       word_bytes_(word_bytes),
-      mem_(static_cast<std::size_t>(depth) * word_bytes, 0),
-      q_(static_cast<std::size_t>(std::max(word_bytes, 1)), 0),
-      write_word_(q_.size(), 0),
-      now_(&sc_core::sc_time_stamp()) {}
+      pool_((static_cast<std::size_t>(std::max(depth, 0)) + 2) * static_cast<std::size_t>(std::max(word_bytes, 1)), 0),
+      word_(static_cast<std::size_t>(std::max(depth, 0))),
+      now_(&sc_core::sc_time_stamp()) {
+  const std::size_t stride = static_cast<std::size_t>(std::max(word_bytes, 1));
+  for (std::size_t a = 0; a < word_.size(); ++a) word_[a] = a * stride;
+  spare_[0] = word_.size() * stride;
+  spare_[1] = spare_[0] + stride;
+  q_ = spare_[1];  // zeros until the first read settles
+}
 
 void M4kRam::outOfRange(int address, const char* port) const {
   const std::string text = std::string(port) + " address " + std::to_string(address) + " outside [0, " +
@@ -51,20 +56,27 @@ void M4kRam::copyWord(std::uint8_t* to, const std::uint8_t* from) const {
     std::memcpy(to, from, static_cast<std::size_t>(word_bytes_));
     return;
   }
-  int i = 0;
-  for (; i + 8 <= word_bytes_; i += 8) std::memcpy(to + i, from + i, 8);
-  for (; i < word_bytes_; ++i) to[i] = from[i];
+  const int n = word_bytes_;
+  if (n >= 8) {
+    for (int i = 0; i + 8 < n; i += 8) std::memcpy(to + i, from + i, 8);
+    std::memcpy(to + n - 8, from + n - 8, 8);
+  } else if (n >= 4) {
+    std::memcpy(to, from, 4);
+    std::memcpy(to + n - 4, from + n - 4, 4);
+  } else {
+    for (int i = 0; i < n; ++i) to[i] = from[i];
+  }
 }
 
 void M4kRam::settlePending(const sc_core::sc_time& now) const {
   // The read first: a write of the read's own edge is still pending, so the read sees the memory as it was before
   // that edge (old-data read); writes of earlier edges landed before the read was registered (read() settles).
   if (read_pending_ && read_time_ < now) {
-    copyWord(q_.data(), mem_.data() + static_cast<std::size_t>(read_address_) * word_bytes_);
+    q_ = word_[static_cast<std::size_t>(read_address_)];
     read_pending_ = false;
   }
   if (write_pending_ && write_time_ < now) {
-    copyWord(mem_.data() + static_cast<std::size_t>(write_address_) * word_bytes_, write_word_.data());
+    std::swap(word_[static_cast<std::size_t>(write_address_)], spare_[write_spare_]);
     write_pending_ = false;
   }
 }
@@ -76,7 +88,7 @@ void M4kRam::read(int address) {
   if (read_pending_) SC_REPORT_ERROR("rtl::M4kRam", "two reads at one clock edge (one read port)");
   read_address_ = address;
   read_time_ = now;
-  read_pending_ = true;  // the word is copied to q when the next edge settles it (settlePending)
+  read_pending_ = true;  // q shows the word when the next edge settles it (settlePending)
 }
 
 void M4kRam::write(int address, const std::uint8_t* word) {
@@ -87,7 +99,8 @@ void M4kRam::write(int address, const std::uint8_t* word) {
   write_address_ = address;
   write_time_ = now;
   write_pending_ = true;
-  copyWord(write_word_.data(), word);
+  write_spare_ = spare_[0] == q_ ? 1 : 0;
+  copyWord(pool_.data() + spare_[write_spare_], word);
 }
 
 }  // namespace rtl

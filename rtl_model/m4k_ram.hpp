@@ -53,7 +53,7 @@ class M4kRam {
   // The registered output: the word of the latest read issued at an earlier edge (zeros before any).
   const std::uint8_t* q() const {
     settle(*now_);
-    return q_.data();
+    return pool_.data() + q_;
   }
   int lastReadAddress() const { return read_address_; }
   int depth() const { return depth_; }
@@ -73,19 +73,28 @@ class M4kRam {
     if (read_pending_ || write_pending_) settlePending(now);
   }
   void settlePending(const sc_core::sc_time& now) const;
-  // Copies one word (word_bytes_ bytes): a loop of 8-byte pieces for the few bytes most words have, memcpy for
-  // words of kLibraryCopyBytes or more (an SGM row path's D + 3 costs), where the library's vector copy wins.
+  // Copies one word (word_bytes_ bytes): two overlapping 4- or 8-byte pieces (or a loop of 8-byte pieces) for the
+  // few bytes most words have, memcpy for words of kLibraryCopyBytes or more (an SGM row path's D + 3 costs),
+  // where the library's vector copy wins.
   static constexpr int kLibraryCopyBytes = 64;
   void copyWord(std::uint8_t* to, const std::uint8_t* from) const;
 
   int depth_;
   int word_bytes_;
-  mutable std::vector<std::uint8_t> mem_;
-  mutable std::vector<std::uint8_t> q_;          // the output register
-  mutable std::vector<std::uint8_t> write_word_; // written at write_time_, in the memory from the next edge
+  // The words live in pool_ (depth + 2 of them, each at a byte offset): word_[a] is address a's, spare_ the two
+  // no address owns. A write copies its word into a spare; when it settles that spare and the address's old word
+  // trade places. A read that settles points q_ at its address's word instead of copying it: a write never fills
+  // the spare q_ points at, so the output register's word stays as it was until the next read settles. One copy
+  // per write, none per read, however wide the word (an SGM row path's 268 bytes). Offsets, not pointers, so a
+  // copy of the memory is a memory of its own.
+  mutable std::vector<std::uint8_t> pool_;
+  mutable std::vector<std::size_t> word_;
+  mutable std::size_t spare_[2];
+  mutable int write_spare_ = 0;  // the spare holding the pending write's word (the data register)
+  mutable std::size_t q_;        // the output register: the word of the latest settled read
   mutable bool read_pending_ = false;
   mutable bool write_pending_ = false;
-  sc_core::sc_time read_time_;  // a pending read's word is still in mem_: nothing can change it before it settles
+  sc_core::sc_time read_time_;  // a pending read's word is still in place: nothing can change it before it settles
   sc_core::sc_time write_time_;
   int read_address_ = 0;
   int write_address_ = 0;
