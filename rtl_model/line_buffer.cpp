@@ -38,6 +38,28 @@ void LineBuffer::trace(sc_core::sc_trace_file* tf) const {
   sc_core::sc_trace(tf, trace_write_address_, p + ".ram_write_address");
 }
 
+namespace {
+
+// A census vector as `bytes` little-endian bytes of a RAM word, and back (bytes <= 16: lo's bytes, then hi's).
+CensusVector unpackVector(const std::uint8_t* from, std::size_t bytes) {
+  CensusVector v;
+  for (std::size_t b = 0; b < bytes; ++b) {
+    const std::uint64_t byte = from[b];
+    if (b < 8)
+      v.lo |= byte << (8 * b);
+    else
+      v.hi |= byte << (8 * (b - 8));
+  }
+  return v;
+}
+
+void packVector(const CensusVector& v, std::size_t bytes, std::uint8_t* to) {
+  for (std::size_t b = 0; b < bytes; ++b)
+    to[b] = static_cast<std::uint8_t>(b < 8 ? v.lo >> (8 * b) : v.hi >> (8 * (b - 8)));
+}
+
+}  // namespace
+
 void LineBuffer::tickCensus() {
   if (reset.read()) {
     stage1_slot_ = Slot{};
@@ -50,27 +72,16 @@ void LineBuffer::tickCensus() {
   // Stage 2: the word read at the previous edge (w - 1 vectors, each element_bytes_ little-endian bytes) and the
   // registered vector form the column; the word goes back shifted by one row.
   const bool write_back = stage1_slot_.new_column;
-  std::array<std::uint8_t, kColumnLanes * 16> word_back{};
+  // Only the first (w - 1) x element_bytes_ bytes are written and stored (the RAM's word).
+  std::array<std::uint8_t, kColumnLanes * 16> word_back;
   if (write_back) {
     const std::uint8_t* q = ram_.q();
-    for (int i = 0; i < held; ++i) {
-      CensusVector v;
-      for (std::size_t b = 0; b < bytes; ++b) {
-        const std::uint64_t byte = q[static_cast<std::size_t>(i) * bytes + b];
-        if (b < 8)
-          v.lo |= byte << (8 * b);
-        else
-          v.hi |= byte << (8 * (b - 8));
-      }
-      census_column_.v[static_cast<std::size_t>(i)] = v;
-    }
+    for (int i = 0; i < held; ++i)
+      census_column_.v[static_cast<std::size_t>(i)] = unpackVector(q + static_cast<std::size_t>(i) * bytes, bytes);
     census_column_.v[static_cast<std::size_t>(held)] = stage1_vector_;
-    for (int i = 1; i < window_; ++i) {
-      const CensusVector& v = census_column_.v[static_cast<std::size_t>(i)];
-      for (std::size_t b = 0; b < bytes; ++b)
-        word_back[static_cast<std::size_t>(i - 1) * bytes + b] =
-            static_cast<std::uint8_t>(b < 8 ? v.lo >> (8 * b) : v.hi >> (8 * (b - 8)));
-    }
+    for (int i = 1; i < window_; ++i)
+      packVector(census_column_.v[static_cast<std::size_t>(i)], bytes,
+                 word_back.data() + static_cast<std::size_t>(i - 1) * bytes);
   }
   census_column_.slot = stage1_slot_;
   // Stage 1: register the slot and its vector, issue the read of its column.
