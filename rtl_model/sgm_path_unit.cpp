@@ -8,15 +8,19 @@ namespace rtl {
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 [[gnu::target_clones("avx2", "default")]]
 #endif
-void sgmPathCells(const std::uint32_t* cost, const std::uint32_t* prev, std::uint32_t prev_min, std::uint32_t p1,
-                  std::uint32_t p2, int n, std::uint32_t* out) {
+std::uint32_t sgmPathCells(const std::uint32_t* cost, const std::uint32_t* prev, std::uint32_t prev_min,
+                           std::uint32_t p1, std::uint32_t p2, int n, std::uint32_t* out) {
   const std::uint32_t jump = prev_min + p2;
+  std::uint32_t smallest = kSgmFar;
   for (int d = 0; d < n; ++d) {
     const std::uint32_t lower = prev[d - 1] + p1, higher = prev[d + 1] + p1;
     std::uint32_t m = std::min(prev[d], jump);
     m = std::min(m, std::min(lower, higher));
-    out[d] = cost[d] + (m - prev_min);
+    const std::uint32_t l = cost[d] + (m - prev_min);
+    out[d] = l;
+    smallest = std::min(smallest, l);
   }
+  return smallest;
 }
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
@@ -50,6 +54,7 @@ SgmPathUnit::SgmPathUnit(const stereo::PipelineConfig& config, int path)
 void SgmPathUnit::clear() {
   std::fill(l_.begin() + 1, l_.begin() + 1 + disparities_, 0u);
   l_[static_cast<std::size_t>(disparities_) + 2] = 0;
+  l_min_ = 0;
   m_ = 0;
   for (auto& w : words_) std::fill(w.begin(), w.end(), kSgmFar);
   words_head_ = 0;
@@ -71,32 +76,31 @@ void SgmPathUnit::loadPath(const std::uint32_t* cost, bool q_in) {
     prev = w.data() + 1;
     prev_min = w[static_cast<std::size_t>(disparities_) + 2];
   } else {
-    prev = l_.data() + 1;
-    prev_min = m_register_ ? m_ : sgmMinimum(prev, disparities_);
+    // The cells read L_r(q) and write L_r(p): for the L path both are the L register (its old value), so the
+    // cells write the other of two buffers (the hardware's register reads before it loads). The min tree's
+    // output is the old L's minimum, computed when the old L was.
+    l_.swap(store_);
+    prev = store_.data() + 1;
+    prev_min = m_register_ ? m_ : l_min_;
   }
   std::uint32_t* out = l_.data() + 1;
   if (!q_in) {
     std::copy(cost, cost + disparities_, out);
+    l_min_ = sgmMinimum(out, disparities_);
     return;
   }
-  // The cells read L_r(q) and write L_r(p): for the L path both are the L register (its old value), so the
-  // cells' results go through a copy of it (the hardware's register reads before it loads).
-  if (!ram_) {
-    std::copy(l_.begin(), l_.end(), store_.begin());
-    sgmPathCells(cost, store_.data() + 1, prev_min, p1_, p2_, disparities_, out);
-    return;
-  }
-  sgmPathCells(cost, prev, prev_min, p1_, p2_, disparities_, out);
+  // The min tree over the new L (M_r(p)) comes out of the cells' loop: the same value, one pass.
+  l_min_ = sgmPathCells(cost, prev, prev_min, p1_, p2_, disparities_, out);
 }
 
 void SgmPathUnit::storePath(int centre) {
   if (!ram_) {
     // The M register (without it, at D / P = 1, the min tree feeds the cells directly).
-    if (m_register_) m_ = sgmMinimum(l_.data() + 1, disparities_);
+    if (m_register_) m_ = l_min_;
     return;
   }
   // The L register with M_r beside it is the word: [kSgmFar, L, kSgmFar, M].
-  l_[static_cast<std::size_t>(disparities_) + 2] = sgmMinimum(l_.data() + 1, disparities_);
+  l_[static_cast<std::size_t>(disparities_) + 2] = l_min_;
   ram_->write(centre, reinterpret_cast<const std::uint8_t*>(l_.data()));
 }
 

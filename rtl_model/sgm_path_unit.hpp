@@ -38,10 +38,11 @@ namespace rtl {
 
 // The path cells over n disparities, combinational: out[d] = cost[d] + min(prev[d], prev[d - 1] + p1,
 // prev[d + 1] + p1, prev_min + p2) - prev_min, with prev indexed from -1 to n: prev[-1] and prev[n] hold
-// kSgmFar so the ends need no test (one loop the compiler vectorises).
+// kSgmFar so the ends need no test (one loop the compiler vectorises). Returns the smallest out[d] (the min tree
+// over the new L, M_r(p), computed in the same pass).
 inline constexpr std::uint32_t kSgmFar = 1u << 30;  // above any L_r + P1 (both below 2^23)
-void sgmPathCells(const std::uint32_t* cost, const std::uint32_t* prev, std::uint32_t prev_min, std::uint32_t p1,
-                  std::uint32_t p2, int n, std::uint32_t* out);
+std::uint32_t sgmPathCells(const std::uint32_t* cost, const std::uint32_t* prev, std::uint32_t prev_min,
+                           std::uint32_t p1, std::uint32_t p2, int n, std::uint32_t* out);
 // The min tree's result: the smallest of v[0 .. n).
 std::uint32_t sgmMinimum(const std::uint32_t* v, int n);
 
@@ -76,11 +77,12 @@ class SgmPathUnit {
   const bool m_register_;  // L path with D / P >= 2
   const int word_offset_;  // row paths: 0 (TR: the RAM's output), 1 (T) or 2 (TL) word registers back
   std::vector<std::uint32_t> l_;  // the L register, [kSgmFar, L(0 .. D - 1), kSgmFar, M] (M: row paths' word)
+  std::uint32_t l_min_ = kSgmFar; // the min tree's output: min over d of the L register (M_r(p))
   std::uint32_t m_ = 0;           // the M register
   std::unique_ptr<M4kRam> ram_;   // row paths: words [kSgmFar, L(0 .. D - 1), kSgmFar, M] (the pads are the model's)
   std::vector<std::vector<std::uint32_t>> words_;  // the RAM's output and the word registers, a ring
   int words_head_ = 0;
-  std::vector<std::uint32_t> store_;  // L: the old L the cells read
+  std::vector<std::uint32_t> store_;  // L: the old L the cells read (traded with l_ at every load)
 };
 
 }  // namespace rtl

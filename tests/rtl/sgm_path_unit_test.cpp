@@ -29,11 +29,12 @@ TEST(SgmPathCells, EachTermOfTheMinimumWinsSomewhere) {
   const std::vector<std::uint32_t> cost{5, 1, 7, 3};
   const std::vector<std::uint32_t> prev{rtl::kSgmFar, 10, 2, 8, 20, rtl::kSgmFar};
   std::vector<std::uint32_t> out(4);
-  rtl::sgmPathCells(cost.data(), prev.data() + 1, 2, 3, 10, 4, out.data());
+  // The cells return the new L's minimum, M_r(p), here at d1.
+  EXPECT_EQ(rtl::sgmPathCells(cost.data(), prev.data() + 1, 2, 3, 10, 4, out.data()), 1u);
   EXPECT_EQ(out, (std::vector<std::uint32_t>{8, 1, 10, 12}));
   // A jump wins when every neighbour is far: L(q) = {0, 40, 40, 40}, M = 0, P2 = 10 -> 10 at d >= 2.
   const std::vector<std::uint32_t> far{rtl::kSgmFar, 0, 40, 40, 40, rtl::kSgmFar};
-  rtl::sgmPathCells(cost.data(), far.data() + 1, 0, 3, 10, 4, out.data());
+  EXPECT_EQ(rtl::sgmPathCells(cost.data(), far.data() + 1, 0, 3, 10, 4, out.data()), 4u);
   EXPECT_EQ(out, (std::vector<std::uint32_t>{5, 1 + 3, 7 + 10, 3 + 10}));
   EXPECT_EQ(rtl::sgmMinimum(prev.data() + 1, 4), 2u);
 }
