@@ -41,9 +41,13 @@ void LineBuffer::trace(sc_core::sc_trace_file* tf) const {
 namespace {
 
 // A census vector as `bytes` little-endian bytes of a RAM word, and back (bytes <= 16: lo's bytes, then hi's).
+// Bytes is B where it is known when compiling (the vectors of c = 3, 5, 7, 9: 1, 3, 6 and 10 bytes), so the loops
+// unroll into shifts; 0 takes `bytes`.
+template <int B>
 CensusVector unpackVector(const std::uint8_t* from, std::size_t bytes) {
+  const std::size_t n = B > 0 ? static_cast<std::size_t>(B) : bytes;
   CensusVector v;
-  for (std::size_t b = 0; b < bytes; ++b) {
+  for (std::size_t b = 0; b < n; ++b) {
     const std::uint64_t byte = from[b];
     if (b < 8)
       v.lo |= byte << (8 * b);
@@ -53,9 +57,24 @@ CensusVector unpackVector(const std::uint8_t* from, std::size_t bytes) {
   return v;
 }
 
+template <int B>
 void packVector(const CensusVector& v, std::size_t bytes, std::uint8_t* to) {
-  for (std::size_t b = 0; b < bytes; ++b)
+  const std::size_t n = B > 0 ? static_cast<std::size_t>(B) : bytes;
+  for (std::size_t b = 0; b < n; ++b)
     to[b] = static_cast<std::uint8_t>(b < 8 ? v.lo >> (8 * b) : v.hi >> (8 * (b - 8)));
+}
+
+// Stage 2's column: the w - 1 vectors of the RAM word q, then the registered vector; and the word written back,
+// the column's last w - 1 vectors.
+template <int B>
+void shiftColumn(const std::uint8_t* q, const CensusVector& newest, int window, std::size_t bytes,
+                 CensusColumnBeat& column, std::uint8_t* word_back) {
+  const int held = window - 1;
+  for (int i = 0; i < held; ++i)
+    column.v[static_cast<std::size_t>(i)] = unpackVector<B>(q + static_cast<std::size_t>(i) * bytes, bytes);
+  column.v[static_cast<std::size_t>(held)] = newest;
+  for (int i = 1; i < window; ++i)
+    packVector<B>(column.v[static_cast<std::size_t>(i)], bytes, word_back + static_cast<std::size_t>(i - 1) * bytes);
 }
 
 }  // namespace
@@ -67,7 +86,6 @@ void LineBuffer::tickCensus() {
     census_out->write(census_column_);
     return;
   }
-  const int held = window_ - 1;
   const std::size_t bytes = static_cast<std::size_t>(element_bytes_);
   // Stage 2: the word read at the previous edge (w - 1 vectors, each element_bytes_ little-endian bytes) and the
   // registered vector form the column; the word goes back shifted by one row.
@@ -76,12 +94,13 @@ void LineBuffer::tickCensus() {
   std::array<std::uint8_t, kColumnLanes * 16> word_back;
   if (write_back) {
     const std::uint8_t* q = ram_.q();
-    for (int i = 0; i < held; ++i)
-      census_column_.v[static_cast<std::size_t>(i)] = unpackVector(q + static_cast<std::size_t>(i) * bytes, bytes);
-    census_column_.v[static_cast<std::size_t>(held)] = stage1_vector_;
-    for (int i = 1; i < window_; ++i)
-      packVector(census_column_.v[static_cast<std::size_t>(i)], bytes,
-                 word_back.data() + static_cast<std::size_t>(i - 1) * bytes);
+    switch (bytes) {
+      case 1: shiftColumn<1>(q, stage1_vector_, window_, bytes, census_column_, word_back.data()); break;
+      case 3: shiftColumn<3>(q, stage1_vector_, window_, bytes, census_column_, word_back.data()); break;
+      case 6: shiftColumn<6>(q, stage1_vector_, window_, bytes, census_column_, word_back.data()); break;
+      case 10: shiftColumn<10>(q, stage1_vector_, window_, bytes, census_column_, word_back.data()); break;
+      default: shiftColumn<0>(q, stage1_vector_, window_, bytes, census_column_, word_back.data()); break;
+    }
   }
   census_column_.slot = stage1_slot_;
   // Stage 1: register the slot and its vector, issue the read of its column.
