@@ -21,6 +21,7 @@ add_library(stereo_rtl STATIC
   cost_vector_store.cpp
   uniqueness_checker.cpp
   subpixel_unit.cpp
+  bm_lr_check.cpp
   stereo_top.cpp
   timing.cpp
   resources.cpp

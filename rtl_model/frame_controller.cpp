@@ -8,14 +8,14 @@ FrameController::FrameController(sc_core::sc_module_name name, const stereo::Pip
       config_(config),
       sweeps_(config.sweeps()),
       radius_(config.sad.margin()),
-      delayed_(config.sad.lrCheck() || config.sad.medianFilter()),
+      delayed_(config.delayedOutput()),
       sgm_(config.sad.sgm()),
       min_sgm_width_(config.sgmMinWidth()),
       output_fifo_depth_(output_fifo_depth) {
 }
 
 long long FrameController::extraLag() const {
-  return (config_.sad.lrCheck() ? config_.sad.disparities - 1 : 0) + (config_.sad.medianFilter() ? width_ + 1 : 0);
+  return config_.checkLag() + (config_.sad.medianFilter() ? width_ + 1 : 0);
 }
 
 void FrameController::trace(sc_core::sc_trace_file* tf) const {
@@ -38,7 +38,7 @@ Resources FrameController::estimate() const {
   const int x_bits = config_.columnBits();
   const int lag_bits = PipelineConfig::bitsFor(static_cast<std::uint32_t>(radius_) * (config_.max_width + 1u));
   // Delayed output: the lag r W + r + E, E = D - 1 with the check, + W + 1 with the median.
-  const long long max_extra = (config_.sad.lrCheck() ? config_.sad.disparities - 1 : 0) +
+  const long long max_extra = config_.checkLag() +
                               (config_.sad.medianFilter() ? config_.max_width + 1 : 0);
   const int flush_bits = delayed_ ? PipelineConfig::bitsFor(static_cast<std::uint32_t>(
                                         radius_ * (config_.max_width + 1LL) + max_extra))

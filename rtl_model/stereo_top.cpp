@@ -28,6 +28,8 @@ StereoTop::OpenCvBlocks::OpenCvBlocks(const stereo::PipelineConfig& config)
       left("left_prefiltered"),
       right("right_prefiltered") {}
 
+StereoTop::BmLrBlocks::BmLrBlocks(const stereo::PipelineConfig& config) : check("bm_lr_check", config) {}
+
 StereoTop::CensusBlocks::CensusBlocks(const stereo::PipelineConfig& config)
     : left_census("left_census", config, config.sad.census_window, Image::kLeft),
       right_census("right_census", config, config.sad.census_window, Image::kRight) {}
@@ -43,6 +45,7 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
     : ClockedBlock(name, clk),
       config_(validated(config)),
       opencv(config_.openCvMode() ? std::make_unique<OpenCvBlocks>(config_) : nullptr),
+      bm_lr(config_.bmLeftRightCheck() ? std::make_unique<BmLrBlocks>(config_) : nullptr),
       census(config_.sad.census() ? std::make_unique<CensusBlocks>(config_) : nullptr),
       sgm(config_.sad.sgm() ? std::make_unique<SgmBlocks>(config_) : nullptr),
       lr(config_.sad.lrCheck() ? std::make_unique<LrBlocks>(config_) : nullptr),
@@ -52,7 +55,7 @@ StereoTop::StereoTop(sc_core::sc_module_name name, const stereo::PipelineConfig&
       right_lines("right_lines", config_, Image::kRight),
       sad_array("sad_array", config_),
       wta("wta", config_),
-      output("output", Timing::outputFifoDepth(config_), config_.sad.lrCheck() || config_.sad.medianFilter()) {
+      output("output", Timing::outputFifoDepth(config_), config_.delayedOutput()) {
   bindController();
   bindLineBuffers();
   bindCostsAndWinner();
@@ -179,6 +182,11 @@ void StereoTop::bindOpenCvStages() {
   PixelCostsBeat idle;
   idle.cost.assign(static_cast<std::size_t>(config_.sad.disparities), 0);
   o.pixel_costs.write(idle);
+  if (!bm_lr) return;
+  bm_lr->check.clk(clk);
+  bm_lr->check.reset(reset);
+  bm_lr->check.coded(o.coded);
+  bm_lr->check.checked(bm_lr->checked);
 }
 
 sc_core::sc_signal_inout_if<WinnerBeat>& StereoTop::bindMatchingStages() {
@@ -205,7 +213,9 @@ sc_core::sc_signal_inout_if<WinnerBeat>& StereoTop::bindMatchingStages() {
 void StereoTop::bindOutput(sc_core::sc_signal_inout_if<WinnerBeat>& winner) {
   output.clk(clk);
   output.reset(reset);
-  if (opencv)
+  if (bm_lr)
+    output.winner(bm_lr->checked);
+  else if (opencv)
     output.winner(opencv->coded);
   else
     output.winner(winner);
@@ -228,6 +238,7 @@ std::vector<ClockedBlock*> StereoTop::clockedBlocks() {
     blocks.insert(blocks.end(), {&o.left_prefilter, &o.right_prefilter, &o.texture, &o.store, &o.checker,
                                  &o.subpixel});
   }
+  if (bm_lr) blocks.push_back(&bm_lr->check);
   if (census) blocks.insert(blocks.end(), {&census->left_census, &census->right_census});
   if (sgm) blocks.push_back(&sgm->aggregation);
   if (lr) blocks.push_back(&lr->check);
@@ -239,6 +250,7 @@ std::vector<RegisterBusBase*> StereoTop::registerBuses() {
   std::vector<RegisterBusBase*> buses{&slot_, &left_column_, &right_column_, &costs_, &winner_, &credit_return_,
                                       &output_overflow_};
   if (opencv) buses.insert(buses.end(), {&opencv->texture_bus, &opencv->pixel_costs, &opencv->checked, &opencv->coded});
+  if (bm_lr) buses.push_back(&bm_lr->checked);
   if (census)
     buses.insert(buses.end(), {&census->left_vectors, &census->right_vectors, &census->left_columns,
                                &census->right_columns});
@@ -256,6 +268,7 @@ void StereoTop::tick() {
     if (median) median->filter.tick();
     if (lr) lr->check.tick();
   }
+  if (bm_lr) bm_lr->check.tick();
   if (opencv) {
     opencv->subpixel.tick();
     opencv->checker.tick();
@@ -303,6 +316,10 @@ Footprint StereoTop::footprint() const {
     f.line_buffers += opencv->right_prefilter.footprint();
     f.register_bits += opencv->store.registerBits(config_);
   }
+  if (bm_lr) {
+    f.line_buffers += bm_lr->check.footprint();
+    f.register_bits += bm_lr->check.registerBits();
+  }
   if (census) {
     f.line_buffers += census->left_census.footprint();
     f.line_buffers += census->right_census.footprint();
@@ -345,6 +362,7 @@ ResourceEstimate StereoTop::estimate() const {
     add(opencv->checker, opencv->checker.estimate());
     add(opencv->subpixel, opencv->subpixel.estimate());
   }
+  if (bm_lr) add(bm_lr->check, bm_lr->check.estimate());
   if (census) {
     add(census->left_census, census->left_census.estimate());
     add(census->right_census, census->right_census.estimate());
@@ -390,6 +408,7 @@ void StereoTop::trace(sc_core::sc_trace_file* tf) const {
     census->right_census.trace(tf);
   }
   if (sgm) sgm->aggregation.trace(tf);
+  if (bm_lr) bm_lr->check.trace(tf);
   if (lr) lr->check.trace(tf);
   if (median) median->filter.trace(tf);
 }

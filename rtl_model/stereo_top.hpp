@@ -8,7 +8,9 @@
 // In the OpenCV mode (stereo::Mode::kOpenCvBm) a PrefilterXSobel sits on each input before the FrameController,
 // the SAD datapath runs on the prefiltered pixels, and the winner goes on through the UniquenessChecker (with the
 // CostVectorStore beside the tree and the TextureAccumulator beside the SadArray) and the SubpixelUnit before
-// DisparityOutput, which then carries cv::StereoBM's CV_16S code (4 fractional bits) on disp_data.
+// DisparityOutput, which then carries cv::StereoBM's CV_16S code (4 fractional bits) on disp_data. With
+// disp12MaxDiff >= 0 the BmLrCheck follows the SubpixelUnit:
+//   UniquenessChecker -checked-> SubpixelUnit -coded-> BmLrCheck -bm_lr_checked-> DisparityOutput
 //
 // With census cost a CensusTransform per image sits between the controller and its LineBuffer, and the line buffers
 // and the SadArray carry census vectors (Hamming lanes); the left-right check (LrCheck, beside the tree on the
@@ -31,6 +33,7 @@
 
 #include <systemc>
 
+#include "bm_lr_check.hpp"
 #include "census_transform.hpp"
 #include "cost_vector_store.hpp"
 #include "lr_check.hpp"
@@ -144,6 +147,13 @@ class StereoTop : public ClockedBlock {
     RegisterBus<WinnerBeat> coded{"coded"};
   };
   std::unique_ptr<OpenCvBlocks> opencv;  // set in the OpenCV mode
+  // The OpenCV mode's left-right check (disp12MaxDiff >= 0) and the bus it drives.
+  struct BmLrBlocks {
+    explicit BmLrBlocks(const stereo::PipelineConfig& config);
+    BmLrCheck check;
+    RegisterBus<WinnerBeat> checked{"bm_lr_checked"};
+  };
+  std::unique_ptr<BmLrBlocks> bm_lr;  // set in the OpenCV mode with disp12MaxDiff >= 0
 
   // Census cost: the two transforms and their buses (to the line buffers, and the line buffers' census columns).
   struct CensusBlocks {

@@ -3,7 +3,7 @@
 namespace rtl {
 
 SubpixelUnit::SubpixelUnit(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : ClockedBlock(name, clk), config_(config), disparities_(config.sad.disparities) {}
+    : ClockedBlock(name, clk), config_(config), disparities_(config.sad.disparities), carry_cost_(config.bmLeftRightCheck()) {}
 
 int SubpixelUnit::fraction(std::uint32_t prev, std::uint32_t best, std::uint32_t next) {
   const long long p = prev, m = best, n = next;
@@ -28,6 +28,7 @@ void SubpixelUnit::tick() {
   if (done.slot.emit_from_work) {
     const int frac = done.negative ? -done.quotient : done.quotient;
     out_.disparity = encode(done.disparity, frac);
+    if (carry_cost_) out_.cost = done.best;
   }
   // Divider stages, last first: stage i decides quotient bit kQuotientBits - i.
   for (int i = kQuotientBits; i >= 1; --i) {
@@ -46,6 +47,7 @@ void SubpixelUnit::tick() {
   op = Stage{};
   op.slot = c.slot;
   op.disparity = c.disparity;
+  if (carry_cost_) op.best = c.best;
   if (c.slot.emit_from_work && c.disparity > 0 && c.disparity < disparities_ - 1) {
     const long long p = c.prev, m = c.best, n = c.next;
     const long long diff = p - n;
@@ -63,7 +65,9 @@ namespace rtl {
 Resources SubpixelUnit::estimate() const {
   const int cost_bits = config_.costBits();
   const int wide = cost_bits + kQuotientBits + 2;  // 256 |p - n| and the shifted divisor
-  const int per_stage = config_.disparityBits() + 1 + kQuotientBits + cost::slotControlBits(config_);
+  // With the left-right check every stage also carries the winning cost (its vote's weight) and pixel_valid.
+  const int per_stage = config_.disparityBits() + 1 + kQuotientBits + cost::slotControlBits(config_) +
+                        (carry_cost_ ? cost_bits + 1 : 0);
   Resources r;
   // Operands: |p - n|, p + n, - 2 m, the sum: den and 256 |p - n| (a shift) into the operand register.
   r += cost::absoluteDifference(cost_bits) + cost::adder(cost_bits + 1, false) * 2 + cost::adder(cost_bits + 2, true);

@@ -4,7 +4,8 @@
 //   code = (256 d + frac + 15) >> 4  (4 fractional bits; OpenCV rounds with + 15)
 // and frac = 0 at either end of the range. Since p, n >= m, den >= 2 |p - n|, so |frac| <= 128: an 8-bit
 // quotient, one bit per divider stage, on the magnitude 256 |p - n| with the sign applied after.
-// Ports: checked in, winner out (slot and code; DisparityOutput puts the code on disp_data).
+// Ports: checked in, winner out (slot and code; DisparityOutput puts the code on disp_data; with the left-right check
+// also the winning cost, which BmLrCheck's votes compare).
 // Latency: 10 cycles (operand stage, 8 divider stages, encoder). Cost: per divider stage a (costBits + 8)-bit
 // subtractor and multiplexer and its remainder register; operand adders; the encoder's adder.
 #pragma once
@@ -48,9 +49,11 @@ class SubpixelUnit : public ClockedBlock {
     std::uint64_t remainder = 0;  // of 256 |p - n|
     std::uint64_t divisor = 0;    // den (0: frac = 0)
     int quotient = 0;
+    std::uint32_t best = 0;  // the winning cost, carried with the left-right check
   };
   const stereo::PipelineConfig config_;
   const int disparities_;
+  const bool carry_cost_;  // BmLrCheck follows: the winner beat carries the winning cost
   std::array<Stage, kQuotientBits + 1> stage_{};  // [0] operands, [1..8] after quotient bits 7..0
   WinnerBeat out_;
 };

@@ -1,5 +1,6 @@
 #include "timing.hpp"
 
+#include "bm_lr_check.hpp"
 #include "census_transform.hpp"
 #include "disparity_output.hpp"
 #include "frame_controller.hpp"
@@ -17,7 +18,8 @@ namespace rtl {
 
 int Timing::pipelineLatency(const stereo::PipelineConfig& config) {
   const int opencv = config.openCvMode()
-                         ? PrefilterXSobel::kLatency + UniquenessChecker::kLatency + SubpixelUnit::kLatency
+                         ? PrefilterXSobel::kLatency + UniquenessChecker::kLatency + SubpixelUnit::kLatency +
+                               (config.bmLeftRightCheck() ? BmLrCheck::kLatency : 0)
                          : 0;
   const stereo::SadConfig& sad = config.sad;
   const int matching = (sad.census() ? CensusTransform::kLatency : 0) +
@@ -43,14 +45,17 @@ long long Timing::windowLag(const stereo::PipelineConfig& config, int width) {
   const long long prefilter = config.openCvMode() ? width + 1 : 0;
   // Census: the margin R = r + c / 2; the left-right check D - 1 and the median W + 1 more pixels.
   const stereo::SadConfig& sad = config.sad;
-  const long long delayed = (sad.lrCheck() ? sad.disparities - 1 : 0) + (sad.medianFilter() ? width + 1LL : 0);
+  const long long delayed = config.checkLag() + (sad.medianFilter() ? width + 1LL : 0);
   return static_cast<long long>(sad.margin()) * width + sad.margin() + prefilter + delayed;
 }
 
 long long Timing::steadyStateCyclesPerFrame(const stereo::PipelineConfig& config, int width, int height) {
-  // With delayed output (check or median) the flush has slots of its own: windowLag more cycles per frame.
-  const bool delayed = config.sad.lrCheck() || config.sad.medianFilter();
-  return static_cast<long long>(config.sweeps()) * width * height + (delayed ? windowLag(config, width) : 0);
+  // With delayed output (check or median) the controller's flush has slots of its own: windowLag more cycles per
+  // frame, less the OpenCV prefilter's row and column, which the next frame's first pixels fill meanwhile.
+  const bool delayed = config.delayedOutput();
+  const long long prefilter = config.openCvMode() ? width + 1 : 0;
+  return static_cast<long long>(config.sweeps()) * width * height +
+         (delayed ? windowLag(config, width) - prefilter : 0);
 }
 
 long long Timing::cyclesPerFrame(const stereo::PipelineConfig& config, int width, int height) {

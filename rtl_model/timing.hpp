@@ -30,7 +30,7 @@ struct Timing {
   // The output FIFO's entries beyond the pipeline latency: a margin chosen with the design, not derived.
   static constexpr int kOutputFifoMargin = 4;
   // Per pixel: D / P slots; per frame: W x H pixels; with the left-right check or the median (whose flush runs on
-  // slots of its own) + windowLag.
+  // slots of its own) + windowLag, less the OpenCV prefilter's W + 1 (the next frame fills its lines meanwhile).
   static long long steadyStateCyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
   static long long cyclesPerFrame(const stereo::PipelineConfig& config, int width, int height);
   // Input pixels between a frame's start and its first output: R W + R, R = r (+ c / 2 with census), + W + 1 for the

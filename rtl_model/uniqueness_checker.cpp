@@ -3,7 +3,7 @@
 namespace rtl {
 
 UniquenessChecker::UniquenessChecker(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : ClockedBlock(name, clk), config_(config), bm_(config.bmConfig()) {}
+    : ClockedBlock(name, clk), config_(config), bm_(config.bmConfig()), delayed_(config.delayedOutput()) {}
 
 void UniquenessChecker::tick() {
   if (reset.read()) {
@@ -24,7 +24,12 @@ void UniquenessChecker::tick() {
       for (int k = 0; k <= last; ++k)
         if ((k < d - 1 || k > d + 1) && pc.cost[static_cast<std::size_t>(k)] <= thresh) rejected = true;
     }
-    out_.slot.out_invalid = out_.slot.out_invalid || rejected;
+    // With delayed output (the left-right check) out_invalid belongs to the output pixel D - 1 positions back:
+    // the rejection travels with this pixel in pixel_valid instead.
+    if (delayed_)
+      out_.slot.pixel_valid = out_.slot.pixel_valid && !rejected;
+    else
+      out_.slot.out_invalid = out_.slot.out_invalid || rejected;
     out_.disparity = w.disparity;
     out_.best = w.cost;
     out_.prev = d > 0 ? pc.cost[static_cast<std::size_t>(d - 1)] : 0;

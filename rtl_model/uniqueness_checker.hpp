@@ -4,7 +4,8 @@
 //   texture:    rejected when texture < textureThreshold (strict; 0 rejects nothing);
 //   uniqueness: (ratio > 0) thresh = m + m * ratio / 100 (integers), rejected when any disparity other than
 //               d - 1, d, d + 1 costs <= thresh.
-// A rejection sets the slot's out_invalid (OpenCV's FILTERED).
+// A rejection sets the slot's out_invalid (OpenCV's FILTERED); with the left-right check (BmLrCheck, delayed output)
+// it clears slot.pixel_valid, which travels with the pixel.
 // Ports: winner, pixel_costs in; checked out. Latency: 1 cycle (D comparators and their OR tree in one stage).
 // Cost: one 18 x 18 multiplier (m * ratio) and a divide by 100 as a multiply by its reciprocal, D costBits
 // comparators, a D-input OR tree, a textureSumBits comparator, two D:1 costBits multiplexers (d - 1, d + 1).
@@ -37,6 +38,7 @@ class UniquenessChecker : public ClockedBlock {
  private:
   const stereo::PipelineConfig config_;
   const stereo::BmConfig bm_;
+  const bool delayed_;  // the left-right check follows: rejections clear slot.pixel_valid
   CheckedBeat out_;
 };
 

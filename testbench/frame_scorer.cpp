@@ -7,6 +7,21 @@
 
 namespace tb {
 
+namespace {
+
+// 255 where two maps differ (validity, or value where both are valid).
+cv::Mat1b differs(const stereo::DisparityMap& a, const stereo::DisparityMap& b) {
+  cv::Mat1b out(a.value.size(), 0);
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) {
+      const bool va = a.valid(y, x) != 0, vb = b.valid(y, x) != 0;
+      if (va != vb || (va && a.value(y, x) != b.value(y, x))) out(y, x) = 255;
+    }
+  return out;
+}
+
+}  // namespace
+
 FrameScorer::FrameScorer(const stereo::PipelineConfig& config, GroundTruthFrames& truth, const cv::Mat1b& mask,
                          bool keep_stereobm, std::optional<golden::SgbmParams> sgbm)
     : config_(config),
@@ -37,9 +52,21 @@ void FrameScorer::operator()(const FrameOutcome& f) {
     if (config_.openCvMode()) {
       opencv_run = golden::runStereoBM(f.frame->left, f.frame->right, bm_params_);
       row.opencv_mismatches = stereo::DisparityMap::mismatches(out, opencv_run->map);
+      row.opencv_unexplained = row.opencv_mismatches;
+      if (bm_config_.leftRightCheck()) {
+        // The hardware's check has only the valid region's votes: it may differ from cv::StereoBM exactly where
+        // the golden model's answer with all of OpenCV's votes differs from its answer with those.
+        const cv::Mat1b border = differs(golden::computeBm(f.frame->left, f.frame->right, bm_config_),
+                                         golden::computeBm(f.frame->left, f.frame->right, bm_config_,
+                                                           golden::BmVoters::kValidRegion));
+        row.border_vote_pixels = cv::countNonZero(border);
+        row.opencv_unexplained = cv::countNonZero(differs(out, opencv_run->map) != border);
+        opencv_border_votes_ += row.border_vote_pixels;
+      }
       opencv_mismatches_ += row.opencv_mismatches;
+      opencv_unexplained_ += row.opencv_unexplained;
       opencv_compared_ += static_cast<long long>(out.value.total());
-      row.passed = row.passed && row.opencv_mismatches == 0;
+      row.passed = row.passed && row.opencv_unexplained == 0;
     }
     if (!truth_.empty()) {
       const stereo::GroundTruth& gt = truth_.at(f.index);
@@ -108,6 +135,7 @@ nlohmann::json FrameScorer::frameTable(const PairSequence& pairs) const {
                      {"cycles", f.timing.last_output - f.timing.first_input},
                      {"latency_cycles", f.timing.latency_max}};
     if (r.opencv_mismatches >= 0) j["opencv_mismatches"] = r.opencv_mismatches;
+    if (r.border_vote_pixels >= 0) j["opencv_border_vote_pixels"] = r.border_vote_pixels;
     if (!truth_.empty()) j["gt"] = truth_.files()[f.index];
     if (r.model) j["accuracy"] = {{"bad1", r.model->bad1}, {"bad2", r.model->bad2}, {"avg_err", r.model->avg_err},
                                   {"coverage", r.model->coverage}};

@@ -26,6 +26,10 @@ namespace tb {
 struct FrameRow {
   FrameOutcome outcome;              // output and frame pointers cleared: they do not outlive the callback
   long long opencv_mismatches = -1;  // OpenCV mode: pixels of the delivered map that differ from cv::StereoBM
+  // With disp12MaxDiff: pixels where the golden model's left-right check gives another answer with cv::StereoBM's
+  // votes (border columns included) than with the valid region's, which the hardware has (-1 without the check).
+  long long border_vote_pixels = -1;
+  long long opencv_unexplained = 0;  // pixels differing from cv::StereoBM that are not such a pixel (or the reverse)
   std::optional<stereo::Metrics> model, opencv_bm, opencv_sgbm;
   bool passed = false;
 };
@@ -44,6 +48,7 @@ class FrameScorer {
   void finish(double golden_seconds);
 
   const std::vector<FrameRow>& rows() const { return rows_; }
+  const stereo::PipelineConfig& config() const { return config_; }
   // The first complete frame: its map, left image, index and cv::StereoBM's map (when run); nullopt when every
   // frame was cut by a reset.
   const std::optional<stereo::DisparityMap>& delivered() const { return delivered_; }
@@ -66,6 +71,9 @@ class FrameScorer {
   // OpenCV mode: the delivered maps' pixels that differ from cv::StereoBM, of how many compared.
   long long opencvMismatches() const { return opencv_mismatches_; }
   long long opencvCompared() const { return opencv_compared_; }
+  // With disp12MaxDiff: of opencvMismatches(), the border-vote pixels (FrameRow); the run must have no others.
+  long long opencvBorderVotePixels() const { return opencv_border_votes_; }
+  long long opencvUnexplained() const { return opencv_unexplained_; }
   double goldenSeconds() const { return acc_.golden_seconds; }
   double opencvBmSeconds() const { return acc_.opencv_bm_seconds; }
 
@@ -89,7 +97,7 @@ class FrameScorer {
   std::optional<stereo::Metrics> golden_accuracy_;
   Accuracy acc_;
   std::optional<Accuracy> accuracy_;
-  long long opencv_mismatches_ = 0, opencv_compared_ = 0;
+  long long opencv_mismatches_ = 0, opencv_compared_ = 0, opencv_border_votes_ = 0, opencv_unexplained_ = 0;
   std::optional<stereo::Metrics> masked_model_, masked_bm_, masked_sgbm_;
 };
 

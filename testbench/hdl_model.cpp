@@ -178,8 +178,8 @@ Toolchain defaultToolchain() {
 void checkSupported(const stereo::PipelineConfig& config, const Toolchain& tools) {
   if (config.openCvMode())
     throw stereo::ConfigError(
-        "--model hdl/lockstep: the OpenCV mode's blocks (prefilter, texture, uniqueness, sub-pixel) are not in the "
-        "HDL yet; use --mode sad");
+        "--model hdl/lockstep: the OpenCV mode's blocks (prefilter, texture, uniqueness, sub-pixel, left-right "
+        "check) are not in the HDL yet; use --mode sad");
   if (config.sad.sgm())
     throw stereo::ConfigError("--model hdl/lockstep: the Verilog twin has no SGM aggregation yet (--model systemc "
                               "runs it)");

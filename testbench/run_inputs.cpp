@@ -77,9 +77,10 @@ Frame PairSequence::read(std::size_t i) {
                              std::to_string(f.left.rows) + " but right is " + std::to_string(f.right.cols) + "x" +
                              std::to_string(f.right.rows));
   // The scoreboard's reference is the hardware's own output: in the OpenCV mode that is cv::StereoBM's algorithm
-  // before the speckle filter, a software step applied to the hardware's map afterwards.
+  // before the speckle filter, a software step applied to the hardware's map afterwards, with the left-right
+  // check's votes from the valid region (the hardware computes no clamped border window).
   const auto g0 = std::chrono::steady_clock::now();
-  f.expected = config_.openCvMode() ? golden::computeBm(f.left, f.right, hardware_bm_)
+  f.expected = config_.openCvMode() ? golden::computeBm(f.left, f.right, hardware_bm_, golden::BmVoters::kValidRegion)
                                     : golden::computeSad(f.left, f.right, config_.sad);
   golden_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
   return f;

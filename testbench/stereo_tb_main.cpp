@@ -360,7 +360,11 @@ tb::SimOptions simOptions(const Options& o, const stereo::PipelineConfig& config
 void addOpenCvVerdict(nlohmann::json& report, const tb::SimResult& sim, const tb::FrameScorer& scorer) {
   report["verification"]["opencv_compared_pixels"] = scorer.opencvCompared();
   report["verification"]["opencv_mismatches"] = scorer.opencvMismatches();
-  report["verification"]["passed"] = sim.passed() && scorer.opencvMismatches() == 0;
+  if (scorer.config().bmLeftRightCheck()) {
+    report["verification"]["opencv_border_vote_pixels"] = scorer.opencvBorderVotePixels();
+    report["verification"]["opencv_unexplained"] = scorer.opencvUnexplained();
+  }
+  report["verification"]["passed"] = sim.passed() && scorer.opencvUnexplained() == 0;
 }
 
 void addInputSection(nlohmann::json& report, const Options& o, const RunInputs& in, const tb::RunFrames& frames) {
@@ -438,7 +442,7 @@ std::vector<std::string> writeOutputs(OutputPlaces& places, const Options& o, co
 // Why the run failed ("" = passed): the testbench's verdict, then --require-target, --require-fit and the OpenCV
 // mode's comparison with cv::StereoBM.
 std::string failureReason(const Options& o, const tb::SimResult& sim, const nlohmann::json& report,
-                          const rtl::Cyclone2Device& device, long long opencv_mismatches) {
+                          const rtl::Cyclone2Device& device, long long opencv_unexplained) {
   std::string reason = sim.failureReason();
   if (o.require_target && !report["hardware"]["meets_target"].get<bool>())
     reason += std::string(reason.empty() ? "" : "; ") + "the frame rate " +
@@ -446,8 +450,8 @@ std::string failureReason(const Options& o, const tb::SimResult& sim, const nloh
               "--target-fps " + std::to_string(static_cast<long long>(o.target_fps)) + " (--require-target)";
   if (o.require_fit && !report["hardware"]["device"]["fits"].get<bool>())
     reason += std::string(reason.empty() ? "" : "; ") + "the design does not fit the " + device.name + " (--require-fit)";
-  if (opencv_mismatches > 0)
-    reason += (reason.empty() ? "" : "; ") + std::to_string(opencv_mismatches) + " pixel(s) differ from cv::StereoBM";
+  if (opencv_unexplained > 0)
+    reason += (reason.empty() ? "" : "; ") + std::to_string(opencv_unexplained) + " pixel(s) differ from cv::StereoBM";
   return reason;
 }
 
@@ -518,12 +522,16 @@ int run(const Options& o) {
     if (config.openCvMode())
       std::printf("  opencv       : %lld of %lld pixels differ from cv::StereoBM (%s)\n", scorer.opencvMismatches(),
                   scorer.opencvCompared(), config.bmConfig().describe().c_str());
+    if (config.bmLeftRightCheck())
+      std::printf("                 %lld of them where the border columns' votes decide the left-right check (the "
+                  "hardware computes no clamped window), %lld otherwise\n",
+                  scorer.opencvBorderVotePixels(), scorer.opencvUnexplained());
     printWritten(written);
   }
   if (!o.vcd.path.empty() && sim.vcd_first_cycle < 0)
     std::fprintf(stderr, "stereo_tb: warning: the run ended at cycle %lld, before --vcd-start %lld: no waveform written\n",
                  sim.simulated_cycles, o.vcd.start);
-  return tb::verdict("stereo_tb", failureReason(o, sim, report, device, scorer.opencvMismatches()));
+  return tb::verdict("stereo_tb", failureReason(o, sim, report, device, scorer.opencvUnexplained()));
 }
 
 }  // namespace

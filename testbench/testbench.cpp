@@ -388,7 +388,7 @@ long long watchdogLimit(const SimOptions& options, int max_width) {
   const stereo::PipelineConfig& c = options.config;
   // The matching stages lag further: census c / 2 rows and columns, the check D - 1 and the median W + 1 pixels.
   const double matching_lag = static_cast<double>(c.sad.censusRadius()) * (max_width + 1) +
-                              (c.sad.lrCheck() ? c.sad.disparities - 1 : 0) +
+                              c.checkLag() +
                               (c.sad.medianFilter() ? max_width + 1 : 0);
   const double first_output_wait =
       static_cast<double>(c.sweeps()) * ((c.sad.radius() + 2) * static_cast<double>(max_width) + matching_lag) +

@@ -95,9 +95,6 @@ void PipelineConfig::validate() const {
     if (b.prefilter != BmPrefilter::kXSobel)
       throw ConfigError("the hardware implements the xsobel prefilter only (normalized runs in stereo_golden)");
     if (sad.sgm()) throw ConfigError("aggregation sgm applies to --mode sad only");
-    if (b.leftRightCheck())
-      throw ConfigError("disp12-max-diff (the left-right check) is a software step the hardware model does not run "
-                        "(use stereo_golden)");
   }
   if (parallel_units < 1 || parallel_units > sad.disparities || sad.disparities % parallel_units != 0)
     throw ConfigError("parallel-units must divide disparities (" + str(sad.disparities) + "), got " +

@@ -304,7 +304,8 @@ cv::Mat1b speckleRejects(const cv::Mat1s& code, const cv::Mat1b& valid, int max_
 
 // ---- The whole model ----
 
-BmStages computeBmStages(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::BmConfig& config) {
+BmStages computeBmStages(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::BmConfig& config,
+                         BmVoters voters) {
   requirePair(left, right);
   config.validateFrame(left.cols, left.rows);
   const cv::Size size = left.size();
@@ -328,14 +329,16 @@ BmStages computeBmStages(const cv::Mat1b& left, const cv::Mat1b& right, const st
   s.flags += low_texture & kBmLowTexture;
   s.flags += not_unique & kBmNotUnique;
 
-  // Pixels that matched: searched, textured and unique. The left-right check sees all of them, including the
-  // margin columns outside the valid region.
+  // Pixels that matched: searched, textured and unique. cv::StereoBM's left-right check sees all of them,
+  // including the margin columns outside the valid region; kValidRegion keeps only the valid region's votes (the
+  // check's result outside it is masked below either way).
   cv::Mat1b matched(size, 0);
   matched(searched).setTo(255);
   matched &= ~(low_texture | not_unique);
   if (config.leftRightCheck()) {
     const cv::Mat1b mismatch =
-        leftRightRejects(s.code, matched, s.winner.cost, config.sad.disparities, config.disp12_max_diff);
+        leftRightRejects(s.code, voters == BmVoters::kValidRegion ? cv::Mat1b(matched & in_region) : matched,
+                         s.winner.cost, config.sad.disparities, config.disp12_max_diff);
     s.flags += mismatch & kBmLeftRightMismatch;
     matched &= ~mismatch;
   }
@@ -353,8 +356,9 @@ BmStages computeBmStages(const cv::Mat1b& left, const cv::Mat1b& right, const st
   return s;
 }
 
-stereo::DisparityMap computeBm(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::BmConfig& config) {
-  return computeBmStages(left, right, config).map;
+stereo::DisparityMap computeBm(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::BmConfig& config,
+                               BmVoters voters) {
+  return computeBmStages(left, right, config, voters).map;
 }
 
 BmParams toBmParams(const stereo::BmConfig& config) {

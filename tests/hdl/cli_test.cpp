@@ -141,6 +141,11 @@ TEST_F(HdlCli, OpenCvModeIsNotInTheHdlYet) {
                                                    (dir_ / "out").string()}),
                                    dir_),
                  "not in the HDL yet");
+  // The SystemC model's left-right check of the OpenCV mode does not change that.
+  expectRejected(tooltest::runTool(binary_, small({"--model", "hdl", "--mode", "opencv-bm", "--disp12-max-diff", "1",
+                                                   "--out-dir", (dir_ / "out").string()}),
+                                   dir_),
+                 "not in the HDL yet");
 }
 
 // SGM runs in the SystemC model only: --model hdl/lockstep and --export-vectors refuse it before any build.

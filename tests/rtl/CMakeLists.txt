@@ -13,7 +13,7 @@ stereo_add_gtest(test_rtl_blocks
   LABELS sim
   TIMEOUT 60)
 stereo_add_gtest(test_rtl_latency
-  SOURCES block_latency_test.cpp matching_blocks_test.cpp sgm_blocks_test.cpp
+  SOURCES block_latency_test.cpp matching_blocks_test.cpp sgm_blocks_test.cpp bm_lr_check_test.cpp
   LIBS stereo_rtl stereo_sc_gtest_main
   LABELS sim
   TIMEOUT 60)

@@ -65,6 +65,12 @@ stereo_add_gtest(test_tb_opencv_mode
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+# The OpenCV mode's left-right check (BmLrCheck): small frames, N 0 .. 2, P < D, gaps; the scoreboard seen failing.
+stereo_add_gtest(test_tb_bm_lr_check
+  SOURCES bm_lr_check_sim_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 120)
 # The checkers seen failing: the test-only FaultInjector breaks the output stream or one input once per test.
 stereo_add_gtest(test_tb_checkers
   SOURCES checker_test.cpp input_fault_test.cpp trace_opencv_test.cpp

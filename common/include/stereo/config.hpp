@@ -31,6 +31,13 @@ struct PipelineConfig {
     return b;
   }
   bool openCvMode() const { return mode == Mode::kOpenCvBm; }
+  // The OpenCV mode's left-right check (disp12MaxDiff >= 0, the BmLrCheck block).
+  bool bmLeftRightCheck() const { return openCvMode() && bm.leftRightCheck(); }
+  // A left-right check of either mode: its output lags the tree's winners by D - 1 pixels (checkLag()).
+  bool leftRightCheck() const { return sad.lrCheck() || bmLeftRightCheck(); }
+  int checkLag() const { return leftRightCheck() ? sad.disparities - 1 : 0; }
+  // Stages after the tree that delay the output and flush a frame on slots of their own (the check, the median).
+  bool delayedOutput() const { return leftRightCheck() || sad.medianFilter(); }
   // Pixels entering the SAD datapath: 8-bit grey, or prefiltered values in [0, 2 cap].
   std::uint32_t maxPixel() const { return openCvMode() ? bmConfig().maxPrefiltered() : 255u; }
 

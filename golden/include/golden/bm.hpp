@@ -170,8 +170,15 @@ struct BmStages {
 // Empty inputs or different sizes -> stereo::InputError; config or frame outside what the mode accepts ->
 // stereo::ConfigError (config.validateFrame). The map: frac_bits 4, value = the CV_16S code cv::StereoBM outputs
 // (FILTERED = -16 included), valid = 255 where the code is not FILTERED.
-BmStages computeBmStages(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::BmConfig& config);
-stereo::DisparityMap computeBm(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::BmConfig& config);
+//
+// Which pixels vote in the left-right check: cv::StereoBM's, every matched pixel of the searched region
+// (kSearchedRegion), or only those of the valid region (kValidRegion), the votes a pipeline that computes no
+// clamped border window has: the SystemC model's scoreboard reference (docs/opencv_compat.md).
+enum class BmVoters { kSearchedRegion, kValidRegion };
+BmStages computeBmStages(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::BmConfig& config,
+                         BmVoters voters = BmVoters::kSearchedRegion);
+stereo::DisparityMap computeBm(const cv::Mat1b& left, const cv::Mat1b& right, const stereo::BmConfig& config,
+                               BmVoters voters = BmVoters::kSearchedRegion);
 
 // The same parameters for golden::runStereoBM (cv::StereoBM), minDisparity 0.
 BmParams toBmParams(const stereo::BmConfig& config);
