@@ -132,7 +132,8 @@ Resources BmLrCheck::estimate() const {
   // per bit, as LrCheck's running winners); the vote's entry through a D:1 select into the strict compare; the
   // (v + 8) >> 4 adder and the D-way decode of the load.
   r += mux(3, (cb + ob + 1) * disparities_, true);
-  r += mux(disparities_, cb + 1, false) + comparator(cb) + adder(ob, false) + glue(lutTree(disparities_) + disparities_);
+  r += mux(disparities_, cb + 1, false) + comparator(cb) + adder(ob, false);
+  r += glue(lutTree(disparities_) + disparities_);
   // The left codes' delay line (D - 1 pixels), the position counter, the retired word's write address.
   r += cost::registerBits(static_cast<long long>(disparities_ - 1) * (ob + 1));
   r += counter(pb) + adder(pb, false);

@@ -60,7 +60,9 @@ void FrameScorer::operator()(const FrameOutcome& f) {
                                          golden::computeBm(f.frame->left, f.frame->right, bm_config_,
                                                            golden::BmVoters::kValidRegion));
         row.border_vote_pixels = cv::countNonZero(border);
-        row.opencv_unexplained = cv::countNonZero(differs(out, opencv_run->map) != border);
+        // On OpenCV's 32-bit path its own check is corrupt (docs/stereobm_behaviour.md): no verdict there.
+        row.opencv_unexplained =
+            bm_config_.openCvShortPath() ? cv::countNonZero(differs(out, opencv_run->map) != border) : 0;
         opencv_border_votes_ += row.border_vote_pixels;
       }
       opencv_mismatches_ += row.opencv_mismatches;

@@ -465,6 +465,9 @@ int run(const Options& o) {
   const tb::Model model = tb::parseModel(o.model);
   const stereo::PipelineConfig config = pipelineConfig(o, in.scene);
   if (model != tb::Model::kSystemC) tb::hdl::checkSupported(config, tb::hdl::defaultToolchain());
+  if (config.bmLeftRightCheck() && !config.bmConfig().openCvShortPath())
+    warnings.add("opencv_bug", "cv::StereoBM's 32-bit path (prefilter cap > 31 or window > 21) corrupts its left-right "
+                               "check (an OpenCV 4.6 bug): the differences from it are reported, not a verdict");
   const rtl::Cyclone2Device& device = rtl::Cyclone2::find(o.device);
   const nlohmann::json synthesis =
       o.synthesis.empty() ? nlohmann::json() : tb::synthesisSummary(o.synthesis, config, device.name);

@@ -86,7 +86,8 @@ TEST(BmLrCheck, HandWorkedVotesTiesAndLatency) {
     checks.push_back(std::make_unique<rtl::BmLrCheck>(("check" + tag).c_str(), checkConfig(n)));
     outs.push_back(std::make_unique<sc_core::sc_signal<rtl::WinnerBeat>>(("out" + tag).c_str()));
     recs.push_back(std::make_unique<harness::Recorder<rtl::WinnerBeat>>(("rec" + tag).c_str()));
-    checks.back()->clk(clk), checks.back()->reset(reset), checks.back()->coded(in), checks.back()->checked(*outs.back());
+    rtl::BmLrCheck& check = *checks.back();
+    check.clk(clk), check.reset(reset), check.coded(in), check.checked(*outs.back());
     recs.back()->clk(clk), recs.back()->in(*outs.back());
   }
   sc_core::sc_start(period() * static_cast<double>(script.size() + 8));

@@ -55,10 +55,11 @@ TEST_P(BmLrCheckSim, EqualsGoldenAndStereoBmOutsideTheBorderVotes) {
   options.seed = p.seed;
   options.input_gap_probability = options.output_stall_probability = p.gaps;
   const stereo::BmConfig bm = options.config.bmConfig();
-  const auto [left, right] = simtest::makePair(simtest::SceneKind::kSynthetic, p.width, p.height, p.seed, p.disparities);
+  const auto [left, right] =
+      simtest::makePair(simtest::SceneKind::kSynthetic, p.width, p.height, p.seed, p.disparities);
   const stereo::DisparityMap expected = golden::computeBm(left, right, bm, golden::BmVoters::kValidRegion);
-  std::vector<tb::Frame> frames{tb::Frame{left, right, expected},
-                                tb::Frame{right, left, golden::computeBm(right, left, bm, golden::BmVoters::kValidRegion)}};
+  const stereo::DisparityMap swapped = golden::computeBm(right, left, bm, golden::BmVoters::kValidRegion);
+  std::vector<tb::Frame> frames{tb::Frame{left, right, expected}, tb::Frame{right, left, swapped}};
   const tb::SimResult r = tb::runSimulation(options, frames);
   simtest::expectVerified(r);
   EXPECT_EQ(r.compared_pixels, 2LL * p.width * p.height);
@@ -89,7 +90,8 @@ TEST(BmLrCheckSim, ScoreboardFailsOnAWrongTolerance) {
   tb::SimOptions options;
   options.config = lrConfig(p, 2);
   const stereo::BmConfig wrong = lrConfig(p, 0).bmConfig();
-  const auto [left, right] = simtest::makePair(simtest::SceneKind::kSynthetic, p.width, p.height, p.seed, p.disparities);
+  const auto [left, right] =
+      simtest::makePair(simtest::SceneKind::kSynthetic, p.width, p.height, p.seed, p.disparities);
   const stereo::DisparityMap wrong_map = golden::computeBm(left, right, wrong, golden::BmVoters::kValidRegion);
   ASSERT_GT(cv::countNonZero(differs(wrong_map, golden::computeBm(left, right, options.config.bmConfig(),
                                                                    golden::BmVoters::kValidRegion))),

@@ -165,6 +165,29 @@ TEST_F(StereoTbCli, ReportFollowsTimeMultiplexingAndGroundTruth) {
   EXPECT_GT(j["accuracy"]["coverage"].get<double>(), 0.5);
 }
 
+// --mode opencv-bm --disp12-max-diff runs the hardware's check: it passes, and every pixel that differs from
+// cv::StereoBM is a border-vote pixel; on OpenCV's 32-bit path (cap 40) the run warns that OpenCV's check is corrupt.
+TEST_F(StereoTbCli, OpenCvLeftRightCheckCountsTheBorderVotes) {
+  for (const char* cap : {"31", "40"}) {
+    std::vector<std::string> args = pair();
+    for (const char* a : {"--mode", "opencv-bm", "--disp12-max-diff", "0", "--texture-threshold", "0"})
+      args.emplace_back(a);
+    args.insert(args.end(), {"--prefilter-cap", cap});
+    const tooltest::ToolRun r = run(args);
+    ASSERT_EQ(r.status, 0) << cap << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(tooltest::readText(out_ / "report.json"));
+    const nlohmann::json& v = j["verification"];
+    EXPECT_TRUE(v["passed"].get<bool>()) << cap;
+    EXPECT_EQ(v["golden_mismatches"], 0) << cap;
+    EXPECT_EQ(v["opencv_unexplained"], 0) << cap;
+    ASSERT_TRUE(v.contains("opencv_border_vote_pixels")) << cap;
+    bool warned = false;
+    for (const nlohmann::json& w : j["warnings"]) warned = warned || w["id"] == "opencv_bug";
+    EXPECT_EQ(warned, std::string(cap) == "40") << cap;
+    if (std::string(cap) == "31") EXPECT_EQ(v["opencv_mismatches"], v["opencv_border_vote_pixels"]);
+  }
+}
+
 TEST_F(StereoTbCli, BadInputIsRejectedWithOneLineAndNoOutput) {
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = pair();
