@@ -243,6 +243,29 @@ TEST(TopEstimate, LineBuffersPackIntoM4kAsComputedByHand) {
   }
 }
 
+// disp12MaxDiff in the OpenCV mode adds BmLrCheck: its row memory is two M4K banks of D words of the code and a
+// voted bit, its open votes D x (costBits + outputBits + 1) registers; the footprint counts the same memory.
+TEST(TopEstimate, OpenCvLeftRightCheckAddsItsBlockAndTwoM4kBanks) {
+  for (int d : {16, 64}) {
+    stereo::PipelineConfig off = testcfg::pipeline(9, d, d, 640);
+    off.mode = stereo::Mode::kOpenCvBm;
+    stereo::PipelineConfig on = off;
+    on.bm.disp12_max_diff = 1;
+    const rtl::ResourceEstimate e_off = estimateOf(off), e_on = estimateOf(on);
+    const rtl::Resources& check = block(e_on, "bm_lr_check").resources;
+    const int word = on.bmConfig().outputBits() + 1;
+    EXPECT_EQ(check.memory_bits, rtl::packIntoM4k(d, word).bits * 2) << "D " << d;
+    EXPECT_EQ(check.m4k_blocks, 2) << "D " << d;
+    EXPECT_EQ(e_on.total.m4k_blocks, e_off.total.m4k_blocks + 2) << "D " << d;
+    EXPECT_GE(check.registers, static_cast<long long>(d) * (on.costBits() + word)) << "D " << d;
+    EXPECT_GT(e_on.total.logic_elements, e_off.total.logic_elements + check.logic_elements - 1) << "D " << d;
+    EXPECT_THROW(block(e_off, "bm_lr_check"), std::runtime_error);
+    rtl::StereoTop top(sc_core::sc_gen_unique_name("footprint_top"), on);
+    rtl::StereoTop plain(sc_core::sc_gen_unique_name("footprint_top"), off);
+    EXPECT_EQ(top.footprint().line_buffers.m4k_blocks, plain.footprint().line_buffers.m4k_blocks + 2) << "D " << d;
+  }
+}
+
 TEST(TopEstimate, GrowsWithTheLineWidth) {
   long long previous_bits = 0;
   int previous_blocks = 0;
