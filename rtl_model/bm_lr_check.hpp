@@ -19,9 +19,9 @@
 // it has a vote whose code differs from v by more than 16 N (1/16 px). A column nobody voted for does not reject.
 // Votes and checks never leave a row: valid pixels lie in columns >= D - 1 + r and reach back at most D - 1.
 //
-// The hardware's votes come from the valid region only (the pipeline computes no winner where a window leaves
-// the image); cv::StereoBM also takes votes from the columns beside it (docs/opencv_compat.md says what that
-// leaves).
+// The hardware's votes come from the valid region only (where a window leaves the image the stream gives it the
+// neighbouring row's pixels, not OpenCV's clamped columns); cv::StereoBM also takes votes from the r columns
+// beside it (docs/opencv_compat.md says what that leaves).
 //
 // Ports: coded (SubpixelUnit's winner bus: code and winning cost; slot.pixel_valid = in the valid region and
 // unique), checked (the winner beat of pixel p: code, slot.pixel_valid cleared when rejected; the slot's other
