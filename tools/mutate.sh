@@ -50,7 +50,7 @@ declare -A sets=(
   [common]='^(DisparityMap|ImageIo|Pfm|GroundTruth|Masks|DerivedOcclusion|Metrics|PipelineConfig|Cases/PfmMalformed|LoaderBadInput|GoldenCli)\.|^Cases/PfmMalformed'
   [matching]='^MatchingBlocks\.|^MatchingSim\.'
   [sgm]='^SgmSim\.|^SgmBlocks\.|^SgmPath'
-  [bmlr]='^BmLrCheck\.|^(Grid/)?BmLrCheckSim\.'
+  [bmlr]='^BmLrCheck\.|^(Grid/)?BmLrCheckSim\.|^FrameScorerLeftRight\.'
   [browser]='^ReportBrowser\.'
   [eval]='^(Pictures|Progress)\.'
   # The Verilog twin's mutants: lockstep against the SystemC model (the RTL's assertions on) in the configuration with
@@ -79,7 +79,7 @@ declare -A targets=(
   [common]='test_eval_unit test_rtl_unit test_golden_cli stereo_golden'
   [matching]='test_rtl_latency test_tb_matching'
   [sgm]='test_tb_sgm test_rtl_latency test_rtl_unit'
-  [bmlr]='test_rtl_latency test_tb_bm_lr_check'
+  [bmlr]='test_rtl_latency test_tb_bm_lr_check test_tb_report_content'
   [browser]='test_tb_report_browser stereo_tb'
   [eval]='test_eval_unit'
   [hdl]='test_hdl_lockstep'

@@ -79,7 +79,7 @@ stereo_add_gtest(test_tb_checkers
   TIMEOUT 120)
 # report.json's and report.html's content from a hand-made result (no simulation), and the synthesis field check.
 stereo_add_gtest(test_tb_report_content
-  SOURCES report_content_test.cpp
+  SOURCES report_content_test.cpp frame_scorer_test.cpp
   LIBS ${TB_TEST_LIBS}
   LABELS unit
   TIMEOUT 60)
