@@ -105,7 +105,9 @@ TEST(BmLrCheck, HandWorkedVotesTiesAndLatency) {
       const int p = s - (d - 1);
       const bool valid = at.count(p) && !rejected.at(n).count(p);
       EXPECT_EQ(b.slot.pixel_valid, valid) << "N " << n << ", pixel " << p;
-      if (at.count(p)) EXPECT_EQ(b.disparity, at[p].code) << "N " << n << ", pixel " << p;
+      if (at.count(p)) {
+        EXPECT_EQ(b.disparity, at[p].code) << "N " << n << ", pixel " << p;
+      }
       checked_valid += valid;
     }
     EXPECT_EQ(checked_valid, static_cast<int>(pixels.size() - rejected.at(n).size())) << "N " << n;
