@@ -5,9 +5,10 @@
 # (the upper end of the bracket, as stereo_synth's own comparison), registers / flip-flops and M4K blocks, and
 # the LE ratio netlist / estimate. A block outside 10 % or a total outside 5 % (the tolerances the estimator is
 # calibrated to, docs/architecture.md) is marked "**out**" and listed after the table.
-# The default configurations span what the Verilog twin elaborates today (box aggregation only): cost SAD and
-# census (c 3, 5, 7, 9), windows 3 to 9, D 16 and 64, P = D and P < D (1, 2, 4 and 8 disparity groups), the
-# left-right check and the median on and off, lines of 640 pixels and of 128, 320 and 1024.
+# The default configurations span what the Verilog twin elaborates: cost SAD and census (c 3, 5, 7, 9), windows 3
+# to 9, D 16 and 64, P = D and P < D (1, 2, 4 and 8 disparity groups), the left-right check and the median on and
+# off, lines of 640 pixels and of 128, 320 and 1024, and SGM (each kind of path, all four, P = D and P < D, the
+# design-space pick at 640 wide).
 #
 # Usage: tools/synth_sweep.sh [-o DIR] [-c 'LABEL|STEREO_SYNTH OPTIONS' ...]
 #   -o DIR   keeps each run's stereo_synth folder (synth.json, synth.md, the Yosys log and netlist) in DIR/LABEL and
@@ -36,6 +37,10 @@ configs=(
   "census3_w5_d64_p16_lr1_med3_mw1024|--cost census --census-window 3 --window 5 --disparities 64 --parallel-units 16 --max-width 1024 --lr-check 1 --median 3"
   "census5_w9_d16_p16_mw640|--cost census --census-window 5 --window 9 --disparities 16 --parallel-units 16 --max-width 640"
   "census3_w3_d64_p8_mw640|--cost census --census-window 3 --window 3 --disparities 64 --parallel-units 8 --max-width 640"
+  "sgm_all_sad_w5_d16_p4_mw128|--window 5 --disparities 16 --parallel-units 4 --max-width 128 --aggregation sgm --sgm-paths all --sgm-p1 16 --sgm-p2 64"
+  "sgm_L_census5_w3_d16_p16_mw320|--cost census --census-window 5 --window 3 --disparities 16 --parallel-units 16 --max-width 320 --aggregation sgm --sgm-paths L --sgm-p1 16 --sgm-p2 64"
+  "sgm_TTR_census3_w3_d16_p8_med3_mw640|--cost census --census-window 3 --window 3 --disparities 16 --parallel-units 8 --max-width 640 --median 3 --aggregation sgm --sgm-paths T,TR --sgm-p1 8 --sgm-p2 32"
+  "sgm_LTTR_census5_w3_d64_p32_lr2_mw640|--cost census --census-window 5 --window 3 --disparities 64 --parallel-units 32 --max-width 640 --lr-check 2 --aggregation sgm --sgm-paths L,T,TR --sgm-p1 72 --sgm-p2 288"
 )
 out=""
 given=()
