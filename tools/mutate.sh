@@ -51,6 +51,7 @@ declare -A sets=(
   [matching]='^MatchingBlocks\.|^MatchingSim\.'
   [sgm]='^SgmSim\.|^SgmBlocks\.|^SgmPath'
   [fill]='^HoleFillSim\.|^GoldenHoleFill\.|^MatchingBlocks\.HoleFill'
+  [bmlr]='^BmLrCheck\.|^(Grid/)?BmLrCheckSim\.|^FrameScorerLeftRight\.'
   [browser]='^ReportBrowser\.'
   [eval]='^(Pictures|Progress)\.'
   # The Verilog twin's mutants: lockstep against the SystemC model (the RTL's assertions on) in the configuration with
@@ -80,6 +81,7 @@ declare -A targets=(
   [matching]='test_rtl_latency test_tb_matching'
   [sgm]='test_tb_sgm test_rtl_latency test_rtl_unit'
   [fill]='test_tb_hole_fill test_golden_census test_rtl_latency'
+  [bmlr]='test_rtl_latency test_tb_bm_lr_check test_tb_report_content'
   [browser]='test_tb_report_browser stereo_tb'
   [eval]='test_eval_unit'
   [hdl]='test_hdl_lockstep'

@@ -142,6 +142,11 @@ TEST_F(HdlCli, OpenCvModeIsNotInTheHdlYet) {
                                                    (dir_ / "out").string()}),
                                    dir_),
                  "not in the HDL yet");
+  // The SystemC model's left-right check of the OpenCV mode does not change that.
+  expectRejected(tooltest::runTool(binary_, small({"--model", "hdl", "--mode", "opencv-bm", "--disp12-max-diff", "1",
+                                                   "--out-dir", (dir_ / "out").string()}),
+                                   dir_),
+                 "not in the HDL yet");
 }
 
 // SGM in the twin from the command line: --model hdl and lockstep pass at the L path's configuration of the

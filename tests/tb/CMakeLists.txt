@@ -71,6 +71,12 @@ stereo_add_gtest(test_tb_opencv_mode
   LIBS ${TB_TEST_LIBS}
   LABELS sim
   TIMEOUT 300)
+# The OpenCV mode's left-right check (BmLrCheck): small frames, N 0 .. 2, P < D, gaps; the scoreboard seen failing.
+stereo_add_gtest(test_tb_bm_lr_check
+  SOURCES bm_lr_check_sim_test.cpp
+  LIBS ${TB_TEST_LIBS}
+  LABELS sim
+  TIMEOUT 120)
 # The checkers seen failing: the test-only FaultInjector breaks the output stream or one input once per test.
 stereo_add_gtest(test_tb_checkers
   SOURCES checker_test.cpp input_fault_test.cpp trace_opencv_test.cpp
@@ -79,7 +85,7 @@ stereo_add_gtest(test_tb_checkers
   TIMEOUT 120)
 # report.json's and report.html's content from a hand-made result (no simulation), and the synthesis field check.
 stereo_add_gtest(test_tb_report_content
-  SOURCES report_content_test.cpp
+  SOURCES report_content_test.cpp frame_scorer_test.cpp
   LIBS ${TB_TEST_LIBS}
   LABELS unit
   TIMEOUT 60)
