@@ -184,7 +184,9 @@ TEST_F(StereoTbCli, OpenCvLeftRightCheckCountsTheBorderVotes) {
     bool warned = false;
     for (const nlohmann::json& w : j["warnings"]) warned = warned || w["id"] == "opencv_bug";
     EXPECT_EQ(warned, std::string(cap) == "40") << cap;
-    if (std::string(cap) == "31") EXPECT_EQ(v["opencv_mismatches"], v["opencv_border_vote_pixels"]);
+    if (std::string(cap) == "31") {
+      EXPECT_EQ(v["opencv_mismatches"], v["opencv_border_vote_pixels"]);
+    }
   }
 }
 
