@@ -7,21 +7,6 @@
 
 namespace tb {
 
-namespace {
-
-// 255 where two maps differ (validity, or value where both are valid).
-cv::Mat1b differs(const stereo::DisparityMap& a, const stereo::DisparityMap& b) {
-  cv::Mat1b out(a.value.size(), 0);
-  for (int y = 0; y < out.rows; ++y)
-    for (int x = 0; x < out.cols; ++x) {
-      const bool va = a.valid(y, x) != 0, vb = b.valid(y, x) != 0;
-      if (va != vb || (va && a.value(y, x) != b.value(y, x))) out(y, x) = 255;
-    }
-  return out;
-}
-
-}  // namespace
-
 FrameScorer::FrameScorer(const stereo::PipelineConfig& config, GroundTruthFrames& truth, const cv::Mat1b& mask,
                          bool keep_stereobm, std::optional<golden::SgbmParams> sgbm)
     : config_(config),
@@ -56,13 +41,15 @@ void FrameScorer::operator()(const FrameOutcome& f) {
       if (bm_config_.leftRightCheck()) {
         // The hardware's check has only the valid region's votes: it may differ from cv::StereoBM exactly where
         // the golden model's answer with all of OpenCV's votes differs from its answer with those.
-        const cv::Mat1b border = differs(golden::computeBm(f.frame->left, f.frame->right, bm_config_),
-                                         golden::computeBm(f.frame->left, f.frame->right, bm_config_,
-                                                           golden::BmVoters::kValidRegion));
+        const cv::Mat1b border = stereo::DisparityMap::differences(
+            golden::computeBm(f.frame->left, f.frame->right, bm_config_),
+            golden::computeBm(f.frame->left, f.frame->right, bm_config_, golden::BmVoters::kValidRegion));
         row.border_vote_pixels = cv::countNonZero(border);
         // On OpenCV's 32-bit path its own check is corrupt (docs/stereobm_behaviour.md): no verdict there.
         row.opencv_unexplained =
-            bm_config_.openCvShortPath() ? cv::countNonZero(differs(out, opencv_run->map) != border) : 0;
+            bm_config_.openCvShortPath()
+                ? cv::countNonZero(stereo::DisparityMap::differences(out, opencv_run->map) != border)
+                : 0;
         opencv_border_votes_ += row.border_vote_pixels;
       }
       opencv_mismatches_ += row.opencv_mismatches;

@@ -35,32 +35,49 @@ cv::Mat1f DisparityMap::toFloat() const {
   return out;
 }
 
-long long DisparityMap::mismatches(const DisparityMap& a, const DisparityMap& b, long long* validity_mismatches) {
-  checkShape(a, "DisparityMap::mismatches");
-  checkShape(b, "DisparityMap::mismatches");
-  if (a.value.size() != b.value.size()) throw std::invalid_argument("DisparityMap::mismatches: maps differ in size");
-  // Values are compared exactly in the finer of the two fixed-point formats, so maps with different
-  // frac_bits (plain SAD against StereoBM's 1/16 px) compare by disparity, not by raw code.
+namespace {
+
+// Calls differ(y, x, validity_differs) for every pixel whose value or validity differs between a and b. Values are
+// compared exactly in the finer of the two fixed-point formats, so maps with different frac_bits (plain SAD against
+// StereoBM's 1/16 px) compare by disparity, not by raw code.
+template <typename Visit>
+void visitDifferences(const DisparityMap& a, const DisparityMap& b, const char* what, Visit differ) {
+  checkShape(a, what);
+  checkShape(b, what);
+  if (a.value.size() != b.value.size()) throw std::invalid_argument(std::string(what) + ": maps differ in size");
   const int frac = std::max(a.frac_bits, b.frac_bits);
   const int shift_a = frac - a.frac_bits;
   const int shift_b = frac - b.frac_bits;
-  long long total = 0;
-  long long validity = 0;
   for (int y = 0; y < a.value.rows; ++y) {
     for (int x = 0; x < a.value.cols; ++x) {
       const bool va = a.valid(y, x) != 0;
       const bool vb = b.valid(y, x) != 0;
-      if (va != vb) {
-        ++validity;
-        ++total;
-      } else if (va && static_cast<long long>(a.value(y, x)) * (1LL << shift_a) !=
-                           static_cast<long long>(b.value(y, x)) * (1LL << shift_b)) {
-        ++total;
-      }
+      if (va != vb)
+        differ(y, x, true);
+      else if (va && static_cast<long long>(a.value(y, x)) * (1LL << shift_a) !=
+                         static_cast<long long>(b.value(y, x)) * (1LL << shift_b))
+        differ(y, x, false);
     }
   }
+}
+
+}  // namespace
+
+long long DisparityMap::mismatches(const DisparityMap& a, const DisparityMap& b, long long* validity_mismatches) {
+  long long total = 0;
+  long long validity = 0;
+  visitDifferences(a, b, "DisparityMap::mismatches", [&](int, int, bool validity_differs) {
+    ++total;
+    if (validity_differs) ++validity;
+  });
   if (validity_mismatches) *validity_mismatches = validity;
   return total;
+}
+
+cv::Mat1b DisparityMap::differences(const DisparityMap& a, const DisparityMap& b) {
+  cv::Mat1b out(a.value.size(), 0);
+  visitDifferences(a, b, "DisparityMap::differences", [&](int y, int x, bool) { out(y, x) = 255; });
+  return out;
 }
 
 }  // namespace stereo

@@ -35,17 +35,6 @@ stereo::PipelineConfig lrConfig(const LrPoint& p, int max_diff) {
   return c;
 }
 
-// 255 where two maps differ (validity, or value where both are valid).
-cv::Mat1b differs(const stereo::DisparityMap& a, const stereo::DisparityMap& b) {
-  cv::Mat1b out(a.value.size(), 0);
-  for (int y = 0; y < out.rows; ++y)
-    for (int x = 0; x < out.cols; ++x) {
-      const bool va = a.valid(y, x) != 0, vb = b.valid(y, x) != 0;
-      if (va != vb || (va && a.value(y, x) != b.value(y, x))) out(y, x) = 255;
-    }
-  return out;
-}
-
 class BmLrCheckSim : public ::testing::TestWithParam<LrPoint> {};
 
 TEST_P(BmLrCheckSim, EqualsGoldenAndStereoBmOutsideTheBorderVotes) {
@@ -71,8 +60,8 @@ TEST_P(BmLrCheckSim, EqualsGoldenAndStereoBmOutsideTheBorderVotes) {
   EXPECT_LT(cv::countNonZero(expected.valid), cv::countNonZero(golden::computeBm(left, right, off).valid));
   // Against cv::StereoBM: different exactly where the border columns' votes decide.
   const golden::BmResult opencv = golden::runStereoBM(left, right, golden::toBmParams(bm));
-  const cv::Mat1b border = differs(golden::computeBm(left, right, bm), expected);
-  EXPECT_EQ(cv::countNonZero(differs(r.outputs[0], opencv.map) != border), 0);
+  const cv::Mat1b border = stereo::DisparityMap::differences(golden::computeBm(left, right, bm), expected);
+  EXPECT_EQ(cv::countNonZero(stereo::DisparityMap::differences(r.outputs[0], opencv.map) != border), 0);
   // Those pixels are few (a small share of the valid region).
   EXPECT_LE(cv::countNonZero(border), cv::countNonZero(opencv.map.valid) / 10 + 1);
 }
@@ -93,9 +82,9 @@ TEST(BmLrCheckSim, ScoreboardFailsOnAWrongTolerance) {
   const auto [left, right] =
       simtest::makePair(simtest::SceneKind::kSynthetic, p.width, p.height, p.seed, p.disparities);
   const stereo::DisparityMap wrong_map = golden::computeBm(left, right, wrong, golden::BmVoters::kValidRegion);
-  ASSERT_GT(cv::countNonZero(differs(wrong_map, golden::computeBm(left, right, options.config.bmConfig(),
-                                                                   golden::BmVoters::kValidRegion))),
-            0);
+  const stereo::DisparityMap right_map =
+      golden::computeBm(left, right, options.config.bmConfig(), golden::BmVoters::kValidRegion);
+  ASSERT_GT(cv::countNonZero(stereo::DisparityMap::differences(wrong_map, right_map)), 0);
   std::vector<tb::Frame> frames{tb::Frame{left, right, wrong_map}};
   const tb::SimResult r = tb::runSimulation(options, frames);
   EXPECT_GT(r.validity_mismatches, 0);

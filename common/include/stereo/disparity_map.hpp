@@ -15,6 +15,8 @@ struct DisparityMap {
   cv::Mat1f toFloat() const;
   // Number of pixels whose value or validity differs between a and b (value compared only where both are valid).
   static long long mismatches(const DisparityMap& a, const DisparityMap& b, long long* validity_mismatches = nullptr);
+  // 255 at each pixel mismatches() counts, 0 elsewhere.
+  static cv::Mat1b differences(const DisparityMap& a, const DisparityMap& b);
 };
 
 }  // namespace stereo
