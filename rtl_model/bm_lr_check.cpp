@@ -24,8 +24,8 @@ BmLrCheck::BmLrCheck(sc_core::sc_module_name name, const stereo::PipelineConfig&
       max_diff_(checkedMaxDiff(config)),
       open_(static_cast<std::size_t>(config.sad.disparities)),
       left_(static_cast<std::size_t>(config.sad.disparities)),
-      even_(config.sad.disparities, kWordBytes),
-      odd_(config.sad.disparities, kWordBytes) {}
+      even_(config.sad.disparities, DisparityCell::kBytes),
+      odd_(config.sad.disparities, DisparityCell::kBytes) {}
 
 bool BmLrCheck::rejects(int v, bool voted0, int code0, bool voted1, int code1, int max_diff) {
   const int tolerance = 16 * max_diff;
@@ -55,10 +55,9 @@ void BmLrCheck::tick() {
   if (read_.position) {
     bool valid = read_.pixel.valid;
     if (valid) {
-      const std::uint8_t* w0 = (read_bank0_ == 0 ? even_ : odd_).q();
-      const std::uint8_t* w1 = same_column_ ? w0 : (read_bank0_ == 0 ? odd_ : even_).q();
-      const auto code = [](const std::uint8_t* w) { return static_cast<int>(w[0] | (w[1] << 8)); };
-      if (rejects(read_.pixel.code, w0[2] != 0, code(w0), w1[2] != 0, code(w1), max_diff_)) {
+      const DisparityCell w0 = DisparityCell::load((read_bank0_ == 0 ? even_ : odd_).q());
+      const DisparityCell w1 = same_column_ ? w0 : DisparityCell::load((read_bank0_ == 0 ? odd_ : even_).q());
+      if (rejects(read_.pixel.code, w0.valid, w0.disparity, w1.valid, w1.disparity, max_diff_)) {
         valid = false;
         ++rejected_;
       }
@@ -91,9 +90,8 @@ void BmLrCheck::tick() {
     }
     const Vote& done = open(disparities_ - 1);
     const int retired = wrap(next_position_ - (disparities_ - 1));
-    const std::uint8_t word[kWordBytes] = {static_cast<std::uint8_t>(done.code & 0xff),
-                                           static_cast<std::uint8_t>(done.code >> 8),
-                                           static_cast<std::uint8_t>(done.voted ? 1 : 0)};
+    std::uint8_t word[DisparityCell::kBytes];
+    DisparityCell{done.code, done.voted}.store(word);
     bank(retired).write(retired / 2, word);
     left_head_ = left_head_ == 0 ? disparities_ - 1 : left_head_ - 1;
     left_[static_cast<std::size_t>(left_head_)] = Left{w.disparity, w.slot.pixel_valid};

@@ -91,7 +91,6 @@ class BmLrCheck : public ClockedBlock {
     Left pixel;
     int at = 0;
   };
-  static constexpr int kWordBytes = 3;  // code (16 bits), voted
   void clear();
   Vote& open(int k) { return open_[static_cast<std::size_t>((open_head_ + k) % disparities_)]; }
   M4kRam& bank(int position) { return position % 2 == 0 ? even_ : odd_; }

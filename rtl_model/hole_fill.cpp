@@ -4,12 +4,8 @@
 
 namespace rtl {
 
-namespace {
-constexpr int kCellBytes = 3;  // the simulation's RAM word: two bytes of disparity and the valid flag
-}
-
 HoleFill::HoleFill(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
-    : ClockedBlock(name, clk), config_(config), margin_(config.sad.margin()), ram_(config.max_width, kCellBytes) {}
+    : ClockedBlock(name, clk), config_(config), margin_(config.sad.margin()), ram_(config.max_width, Cell::kBytes) {}
 
 MemoryFootprint HoleFill::footprint() const { return packIntoM4k(ram_.depth(), config_.disparityBits() + 1); }
 
@@ -57,8 +53,7 @@ void HoleFill::tick() {
     }
     const bool in_region = !s.out_invalid;
     const bool valid = in_region && s.emit_from_work && s.pixel_valid;
-    const std::uint8_t* q = ram_.q();
-    const Cell above{static_cast<std::uint16_t>(q[0] | (q[1] << 8)), q[2] != 0};
+    const Cell above = Cell::load(ram_.q());
     Cell result{stage1_.disparity, valid};
     if (in_region) {
       outside_run_ = 0;
@@ -81,9 +76,8 @@ void HoleFill::tick() {
       out_.slot.emit_from_work = true;
     }
     previous_ = result;
-    const std::uint8_t word[kCellBytes] = {static_cast<std::uint8_t>(result.disparity & 0xFF),
-                                           static_cast<std::uint8_t>(result.disparity >> 8),
-                                           static_cast<std::uint8_t>(result.valid ? 1 : 0)};
+    std::uint8_t word[Cell::kBytes];
+    result.store(word);
     ram_.write(s.column, word);
   }
   // Stage 1: register the beat and issue the read of its column.

@@ -57,13 +57,10 @@ class HoleFill : public ClockedBlock {
   long long filled() const { return filled_; }
 
  private:
-  struct Cell {
-    std::uint16_t disparity = 0;
-    bool valid = false;
-  };
+  using Cell = DisparityCell;
   const stereo::PipelineConfig config_;
   const int margin_;
-  M4kRam ram_;  // word: 2 bytes of disparity + 1 byte valid
+  M4kRam ram_;  // words: one Cell per column (the row above)
   WinnerBeat stage1_;
   bool stage1_event_ = false;
   Cell previous_;

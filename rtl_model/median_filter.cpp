@@ -5,7 +5,7 @@
 namespace rtl {
 
 namespace {
-constexpr int kCellBytes = 3;  // the simulation's RAM word: per row two bytes of disparity and the valid flag
+constexpr int kCellBytes = DisparityCell::kBytes;  // the simulation's RAM word: a cell per row
 }
 
 MedianFilter::MedianFilter(sc_core::sc_module_name name, const stereo::PipelineConfig& config)
@@ -120,19 +120,10 @@ void MedianFilter::tick() {
   if (stage1_event_) {
     const std::uint8_t* q = ram_.q();
     std::copy(window_.begin() + 3, window_.end(), window_.begin());
-    for (int j = 0; j < 2; ++j) {
-      const std::uint8_t* b = q + j * kCellBytes;
-      window_[static_cast<std::size_t>(6 + j)] =
-          Cell{static_cast<std::uint16_t>(b[0] | (b[1] << 8)), b[2] != 0};
-    }
+    for (int j = 0; j < 2; ++j) window_[static_cast<std::size_t>(6 + j)] = Cell::load(q + j * kCellBytes);
     window_[8] = stage1_cell_;
     std::array<std::uint8_t, 2 * kCellBytes> back{};
-    for (int j = 0; j < 2; ++j) {
-      const Cell& c = window_[static_cast<std::size_t>(7 + j)];
-      back[static_cast<std::size_t>(j * kCellBytes)] = static_cast<std::uint8_t>(c.disparity & 0xFF);
-      back[static_cast<std::size_t>(j * kCellBytes + 1)] = static_cast<std::uint8_t>(c.disparity >> 8);
-      back[static_cast<std::size_t>(j * kCellBytes + 2)] = c.valid ? 1 : 0;
-    }
+    for (int j = 0; j < 2; ++j) window_[static_cast<std::size_t>(7 + j)].store(back.data() + j * kCellBytes);
     ram_.write(stage1_slot_.column, back.data());
   }
   stage2_slot_ = stage1_slot_;

@@ -65,13 +65,10 @@ class MedianFilter : public ClockedBlock {
   static std::uint16_t medianBack(const std::array<std::uint16_t, 4>& kept);
 
  private:
-  struct Cell {
-    std::uint16_t disparity = 0;
-    bool valid = false;
-  };
+  using Cell = DisparityCell;
   const stereo::PipelineConfig config_;
   const int groups_;
-  M4kRam ram_;  // words: [row y - 2, row y - 1], each 2 bytes of disparity + 1 byte valid
+  M4kRam ram_;  // words: [row y - 2, row y - 1], a Cell each
   Slot stage1_slot_;
   Cell stage1_cell_;
   bool stage1_event_ = false;

@@ -129,6 +129,24 @@ struct CostBeat {
   bool operator==(const CostBeat& o) const { return slot == o.slot && cost == o.cost; }
 };
 
+// A disparity (or an OpenCV code) with its valid flag, as the blocks after the tree keep one per column in block RAM
+// (the median's rows, the hole fill's row above, the OpenCV check's votes): on the FPGA a word of disparityBits()
+// + 1 bits; in the simulation's M4kRam words kBytes bytes, the value's two little-endian bytes and the flag.
+struct DisparityCell {
+  static constexpr int kBytes = 3;
+  std::uint16_t disparity = 0;
+  bool valid = false;
+
+  static DisparityCell load(const std::uint8_t* word) {
+    return DisparityCell{static_cast<std::uint16_t>(word[0] | (word[1] << 8)), word[2] != 0};
+  }
+  void store(std::uint8_t* word) const {
+    word[0] = static_cast<std::uint8_t>(disparity & 0xFF);
+    word[1] = static_cast<std::uint8_t>(disparity >> 8);
+    word[2] = valid ? 1 : 0;
+  }
+};
+
 // Winner-take-all output: the best disparity over the groups evaluated so far for the slot's pixel.
 struct WinnerBeat {
   Slot slot;
