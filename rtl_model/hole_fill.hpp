@@ -14,8 +14,8 @@
 //   - any other pixel outside V (left margin, top and bottom rows) takes the pixel above when the frame has had a
 //     pixel in V and that one is valid: only the bottom rows' columns >= D - 1 + m have one; else it is invalid.
 // A filled pixel leaves with out_invalid low, emit_from_work and pixel_valid high, so DisparityOutput keeps it.
-// The design runs with delayed output (sad.delayedOutput()), so a frame's last pixels reach this block on flush
-// slots of their own, each with its stream column; it adds no lag in pixels.
+// The design runs with delayed output (PipelineConfig::delayedOutput()), so a frame's last pixels reach this block
+// on flush slots of their own, each with its stream column; it adds no lag in pixels.
 // Ports: in (the beat of each pixel from the MedianFilter, the LrCheck or the WtaTree), out (the same beat, filled).
 // Latency: 2 cycles (the beat registered with the registered M4K read of its column; the choice into the output
 // register).
